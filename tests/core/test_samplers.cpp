@@ -1,0 +1,135 @@
+// Sampler moments and Kolmogorov-Smirnov tests against the exact CDFs, with fixed seeds.
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include "core/error.hpp"
+#include "core/samplers.hpp"
+#include "core/size_distribution.hpp"
+
+using namespace sizetopo;
+
+namespace {
+// KS statistic of `x` against `cdf`.
+template <class F>
+double ks_distance(std::vector<double> x, F cdf) {
+    std::sort(x.begin(), x.end());
+    const double n = double(x.size());
+    double d = 0;
+    for (size_t i = 0; i < x.size(); ++i) {
+        const double f = cdf(x[i]);
+        d = std::max({d, f - i / n, (i + 1) / n - f});
+    }
+    return d;
+}
+// Critical KS distance at significance 1e-3 (asymptotic, sqrt(-ln(alpha/2)/2)/sqrt(n)).
+double ks_critical(size_t n) { return std::sqrt(-0.5 * std::log(0.0005)) / std::sqrt(double(n)); }
+void moments(const std::vector<double>& x, double& mean, double& var) {
+    double s = 0, s2 = 0;
+    for (double v : x) { s += v; s2 += v * v; }
+    mean = s / x.size();
+    var = s2 / x.size() - mean * mean;
+}
+}  // namespace
+
+TEST(Samplers, NormalMomentsAndKS) {
+    Rng rng(11, 0);
+    NormalSampler normal;
+    std::vector<double> x(50000);
+    for (auto& v : x) v = normal(rng);
+    double m, var;
+    moments(x, m, var);
+    EXPECT_NEAR(m, 0.0, 4 / std::sqrt(50000.0));
+    EXPECT_NEAR(var, 1.0, 4 * std::sqrt(2.0 / 50000));
+    EXPECT_LT(ks_distance(x, normal_cdf), ks_critical(x.size()));
+}
+
+TEST(Samplers, RayleighMomentsAndKS) {
+    Rng rng(12, 0);
+    const double s = 1.28;
+    std::vector<double> x(50000);
+    for (auto& v : x) v = sample_rayleigh(rng, s);
+    double m, var;
+    moments(x, m, var);
+    EXPECT_NEAR(m, s * std::sqrt(M_PI / 2), 4 * s * std::sqrt((4 - M_PI) / 2 / 50000));
+    EXPECT_NEAR(var, (4 - M_PI) / 2 * s * s, 0.03 * s * s);
+    EXPECT_LT(ks_distance(x, [&](double v) { return 1 - std::exp(-v * v / (2 * s * s)); }), ks_critical(x.size()));
+}
+
+TEST(Samplers, UniformKS) {
+    Rng rng(13, 0);
+    std::vector<double> x(50000);
+    for (auto& v : x) v = sample_uniform(rng, -1.0, 3.0);
+    EXPECT_LT(ks_distance(x, [](double v) { return std::clamp((v + 1) / 4, 0.0, 1.0); }), ks_critical(x.size()));
+}
+
+TEST(Samplers, TruncatedNormalStaysInsideAndMatchesCDF) {
+    Rng rng(14, 0);
+    TruncatedNormalSampler t(1.0, 0.5, 0.2, 1.5);
+    std::vector<double> x(50000);
+    for (auto& v : x) {
+        v = t(rng);
+        ASSERT_GT(v, 0.2);
+        ASSERT_LT(v, 1.5);
+    }
+    const double lo = normal_cdf((0.2 - 1) / 0.5), hi = normal_cdf((1.5 - 1) / 0.5);
+    EXPECT_NEAR(t.acceptance_probability(), hi - lo, 1e-12);
+    EXPECT_LT(ks_distance(x, [&](double v) { return (normal_cdf((v - 1) / 0.5) - lo) / (hi - lo); }), ks_critical(x.size()));
+}
+
+TEST(Samplers, TruncatedNormalInFarTailThrows) {
+    Rng rng(15, 0);
+    TruncatedNormalSampler t(0.0, 1.0, 40.0, 41.0);
+    EXPECT_THROW(t(rng), Error);
+}
+
+class SizeDistributionTest : public ::testing::TestWithParam<std::tuple<SizeKind, double>> {};
+
+TEST_P(SizeDistributionTest, MeanOneSdSigmaAndKS) {
+    const auto [kind, sigma] = GetParam();
+    SizeDistribution d{kind, sigma};
+    SizeSampler sample(d);
+    Rng rng(100 + int(sigma * 10), std::uint64_t(kind));
+    const size_t n = 40000;
+    std::vector<double> x(n);
+    for (auto& v : x) { v = sample(rng); ASSERT_GT(v, 0.0); }
+    double m, var;
+    moments(x, m, var);
+    // Moment-matched before truncation; the (0, inf) window moves the Gaussian mean by at most
+    // +0.0075 at sigma 0.4 (granocentric.md §5 item 6), so allow that plus 5 standard errors.
+    const double trunc = kind == SizeKind::gaussian ? 0.008 : 0.0;
+    EXPECT_NEAR(m, 1.0, trunc + 5 * sigma / std::sqrt(double(n)) + 1e-12);
+    EXPECT_NEAR(std::sqrt(var), sigma, 0.02 * sigma + 1e-12 + (kind == SizeKind::gaussian ? 0.01 * sigma : 0.0));
+    if (sigma > 0) { EXPECT_LT(ks_distance(x, [&](double v) { return d.cdf(v); }), ks_critical(n)); }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, SizeDistributionTest,
+                         ::testing::Combine(::testing::Values(SizeKind::gaussian, SizeKind::lognormal),
+                                            ::testing::Values(0.1, 0.2, 0.3, 0.4)));
+
+TEST(SizeDistribution, MonoIsExactlyOne) {
+    SizeSampler s(SizeDistribution{SizeKind::mono, 0.0});
+    Rng rng(1, 1);
+    for (int i = 0; i < 10; ++i) EXPECT_EQ(s(rng), 1.0);
+}
+
+TEST(SizeDistribution, TruncationWindowIsHonouredAndCDFNormalised) {
+    SizeDistribution d{SizeKind::lognormal, 0.4, 0.5, 2.0};
+    SizeSampler s(d);
+    Rng rng(3, 3);
+    std::vector<double> x(30000);
+    for (auto& v : x) { v = s(rng); ASSERT_GT(v, 0.5); ASSERT_LT(v, 2.0); }
+    EXPECT_DOUBLE_EQ(d.cdf(0.5), 0.0);
+    EXPECT_DOUBLE_EQ(d.cdf(2.0), 1.0);
+    EXPECT_LT(ks_distance(x, [&](double v) { return d.cdf(v); }), ks_critical(x.size()));
+}
+
+TEST(SizeDistribution, BadParametersAreRejected) {
+    EXPECT_THROW((SizeDistribution{SizeKind::gaussian, -0.1}).validate(), Error);
+    EXPECT_THROW((SizeDistribution{SizeKind::mono, 0.2}).validate(), Error);
+    EXPECT_THROW((SizeDistribution{SizeKind::gaussian, 0.1, 1.5, 1.0}).validate(), Error);
+    EXPECT_THROW((SizeDistribution{SizeKind::gaussian, 0.1, 1.5, 3.0}).validate(), Error);  // keeps < 50 %
+    EXPECT_THROW(parse_size_kind("weibull"), Error);
+    EXPECT_EQ(parse_size_kind("LN"), SizeKind::lognormal);
+    EXPECT_EQ(parse_size_kind("Gaussian"), SizeKind::gaussian);
+}
