@@ -27,6 +27,9 @@ ifeq ($(DEBUG),1)
   LDFLAGS += -fsanitize=address,undefined
 endif
 
+# Extra link libraries of one test folder (tests/DIR -> TEST_LDLIBS_DIR); one line per folder.
+TEST_LDLIBS_tess :=
+
 LIB_SRC   := $(shell find lib -name '*.cpp' | sort)
 LIB_OBJ   := $(patsubst %.cpp,$(BUILD)/obj/%.o,$(LIB_SRC)) $(BUILD)/obj/version.o
 LIBRARY   := $(BUILD)/libsizetopo.a
