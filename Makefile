@@ -21,7 +21,8 @@ endif
 HDF5_CFLAGS := $(shell pkg-config --cflags hdf5-serial 2>/dev/null)
 HDF5_LIBS   := $(shell pkg-config --libs hdf5-serial 2>/dev/null)
 CPPFLAGS += -Ilib -isystem /usr/include/eigen3 $(patsubst -I%,-isystem %,$(HDF5_CFLAGS)) -DCGAL_DISABLE_ROUNDING_MATH_CHECK
-CXXFLAGS += -std=c++20 $(OPTFLAGS) -Wall -Wextra -Wpedantic -fopenmp -MMD -MP
+# -Wno-restrict: GCC 12 false positive on std::string concatenation at -O3 (GCC PR 105651).
+CXXFLAGS += -std=c++20 $(OPTFLAGS) -Wall -Wextra -Wpedantic -Wno-restrict -fopenmp -MMD -MP
 LDLIBS   += $(HDF5_LIBS) -lcrypto -lgmp -lmpfr -fopenmp
 ifeq ($(DEBUG),1)
   LDFLAGS += -fsanitize=address,undefined

@@ -1,0 +1,26 @@
+// Storage for the invocation record.
+#include "core/invocation.hpp"
+
+namespace sizetopo {
+namespace {
+std::string tool_name = "unknown";
+std::string command_line;
+
+std::string shell_quote(const std::string& a) {
+    if (!a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./=:,+@%") == std::string::npos)
+        return a;
+    std::string q = "'";
+    for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+}  // namespace
+
+void set_invocation(const std::string& tool, int argc, char** argv) {
+    tool_name = tool;
+    command_line.clear();
+    for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + shell_quote(argv[i]);
+}
+const std::string& invocation_tool() { return tool_name; }
+const std::string& invocation_command_line() { return command_line; }
+
+}  // namespace sizetopo

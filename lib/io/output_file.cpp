@@ -1,0 +1,99 @@
+// Atomic file writes and whole-file reads.
+#include "io/output_file.hpp"
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+#include "core/error.hpp"
+#include "core/signals.hpp"
+
+namespace sizetopo::io {
+
+namespace {
+std::string directory_of(const std::string& target) {
+    const auto parent = std::filesystem::path(target).parent_path();
+    return parent.empty() ? "." : parent.string();
+}
+void write_all(int fd, std::string_view bytes, const std::string& name) {
+    size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            io_error(name, std::string("write failed: ") + std::strerror(errno));
+        }
+        done += size_t(n);
+    }
+}
+}  // namespace
+
+void check_writable(const std::string& target) {
+    if (target == "-") return;
+    const std::string dir = directory_of(target);
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) io_error(target, "output directory '" + dir + "' does not exist");
+    if (::access(dir.c_str(), W_OK) != 0) io_error(target, "output directory '" + dir + "' is not writable");
+}
+
+void write_output(const std::string& target, std::string_view bytes) {
+    if (target == "-") {
+        write_all(STDOUT_FILENO, bytes, "stdout");
+        return;
+    }
+    check_writable(target);
+    const std::string tmp = target + ".tmp." + std::to_string(::getpid());
+    signals::install();
+    signals::register_temporary(tmp);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) {
+        signals::unregister_temporary(tmp);
+        io_error(target, std::string("cannot create temporary file: ") + std::strerror(errno));
+    }
+    try {
+        write_all(fd, bytes, target);
+        // Test hook: widen the window in which a signal finds only the temporary (tests/tools/io.sh).
+        if (const char* d = std::getenv("SIZETOPO_TEST_WRITE_DELAY_MS"))
+            std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(d)));
+        if (::close(fd) != 0) io_error(target, std::string("close failed: ") + std::strerror(errno));
+    } catch (...) {
+        ::unlink(tmp.c_str());
+        signals::unregister_temporary(tmp);
+        throw;
+    }
+    if (::rename(tmp.c_str(), target.c_str()) != 0) {
+        const int e = errno;
+        ::unlink(tmp.c_str());
+        signals::unregister_temporary(tmp);
+        io_error(target, std::string("cannot rename temporary into place: ") + std::strerror(e));
+    }
+    signals::unregister_temporary(tmp);
+}
+
+std::string read_input(const std::string& path) {
+    if (path == "-") {
+        std::ostringstream s;
+        s << std::cin.rdbuf();
+        return s.str();
+    }
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) io_error(path, "no such file");
+    if (std::filesystem::is_directory(path, ec)) io_error(path, "is a directory, expected a file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) io_error(path, std::string("cannot open: ") + std::strerror(errno));
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string replace_extension(const std::string& target, const std::string& extension) {
+    return std::filesystem::path(target).replace_extension(extension).string();
+}
+
+}  // namespace sizetopo::io
