@@ -1,0 +1,31 @@
+// Format conversion of packings.
+#include "io/convert.hpp"
+#include "core/error.hpp"
+#include "io/h5.hpp"
+#include "io/output_file.hpp"
+
+namespace sizetopo::io {
+
+void convert_packing(const ConvertOptions& opt) {
+    const PackingFormat from = opt.from ? *opt.from : guess_packing_format(opt.input).value_or(PackingFormat::h5);
+    const PackingFormat to = opt.to ? *opt.to : guess_packing_format(opt.output).value_or(PackingFormat::h5);
+    check_writable(opt.output);
+    Provenance prov;
+    Packing p;
+    if (from == PackingFormat::h5) {
+        const H5In in = H5In::open(opt.input);
+        p = read_packing(in);
+        prov.input(in);
+    } else {
+        const std::string text = read_input(opt.input);
+        const std::string name = opt.input == "-" ? "stdin" : opt.input;
+        p = import_text(text, from, name, opt.import);
+        prov.input(name, sha256_hex(text), {});
+        p.parameters.set("import_units_per_metre", opt.import.units_per_metre);
+    }
+    prov.param("export_units_per_metre", opt.export_units_per_metre);
+    if (to == PackingFormat::h5) write_packing(p, opt.output, prov);
+    else write_output(opt.output, export_text(p, to, opt.export_units_per_metre));
+}
+
+}  // namespace sizetopo::io
