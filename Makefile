@@ -98,6 +98,11 @@ $(BUILD)/bench/%: $(BUILD)/obj/bench/%.o $(LIBRARY) | $(call DEPS_STAMP,bench)
 test: tools tests
 	@BUILD=$(BUILD) tests/run.sh
 
+# Benchmarks: each part adds its own target, e.g. `bench: bench-model` (see the blocks below and
+# pipelines/*.mk); `make bench` builds them all and runs every prerequisite of `bench`.
+bench: benches
+	@echo "benchmarks done (figures above; machine: $$(nproc) cores)"
+
 install: tools
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin/

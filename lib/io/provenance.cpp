@@ -81,7 +81,7 @@ std::vector<std::pair<std::string, std::string>> Provenance::csv_metadata() cons
     std::vector<std::pair<std::string, std::string>> m;
     const auto c = chain();
     for (size_t i = 0; i < c.size(); ++i) {
-        char buf[32];
+        char buf[48];
         std::snprintf(buf, sizeof buf, "provenance.%02zu.", i);
         for (auto& [k, v] : c[i].fields) m.emplace_back(buf + k, v);
     }
