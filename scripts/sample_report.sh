@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Writes the Markdown report of `make sample` (stdout) from what the stages left in DIR.
+set -euo pipefail
+dir=$1
+echo "# sizetopo sample run"
+echo
+echo "Made by \`make sample\` on $(date -u +%Y-%m-%dT%H:%M:%SZ) with sizetopo $(git describe --always --dirty 2>/dev/null || echo unknown)."
+echo
+echo "## Files"
+echo
+for f in "$dir"/*; do
+  [ -f "$f" ] || continue
+  case "$f" in *report.md*) continue ;; esac
+  printf -- '- `%s` (%s bytes)\n' "$(basename "$f")" "$(stat -c %s "$f")"
+done
+if ls "$dir"/*.png >/dev/null 2>&1; then
+  echo; echo "## Figures"; echo
+  for f in "$dir"/*.png; do printf '![%s](%s)\n\n' "$(basename "$f" .png)" "$(basename "$f")"; done
+fi
+for f in "$dir"/*.summary.csv; do
+  [ -f "$f" ] || continue
+  echo; echo "## $(basename "$f" .summary.csv)"; echo
+  grep -v '^#' "$f" | head -1 | sed 's/,/ | /g; s/^/| /; s/$/ |/'
+  grep -v '^#' "$f" | head -1 | sed 's/[^,]*/---/g; s/,/ | /g; s/^/| /; s/$/ |/'
+  grep -v '^#' "$f" | tail -n +2 | sed 's/,/ | /g; s/^/| /; s/$/ |/'
+done
