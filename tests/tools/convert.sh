@@ -83,3 +83,5 @@ check "SIGTERM during write exits 5" test "$rc" = 5
 check "SIGTERM leaves no output and no temporary" bash -c '! ls sig.h5 sig.h5.tmp.* 2>/dev/null | grep -q .'
 check "--help shows examples and exit codes" bash -c "$BIN/convert --help | grep -q 'Exit codes' && $BIN/convert --help | grep -q 'Examples'"
 check "--version" bash -c "$BIN/convert --version | grep -q sizetopo"
+printf 'output = "cfg.h5"\nlength-unit = "um"\n' > opts.toml
+check "--config reads options from a TOML file" bash -c "$BIN/convert p.xyzr --config opts.toml && h5dump -a /parameters/import_units_per_metre cfg.h5 | grep -Eq '1e\+06|1000000'"
