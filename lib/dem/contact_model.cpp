@@ -1,0 +1,244 @@
+// ContactModel: slot resolution, validation, pair coefficients and the per-contact evaluation.
+#include "dem/contact_model.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "dem/jkr.hpp"
+
+namespace sizetopo::dem {
+
+namespace {
+
+template <class Entry>
+const Entry* find_entry(const std::vector<Entry>& registry, const std::string& keyword, const char* slot) {
+    for (const auto& e : registry)
+        if (keyword == e.keyword) return &e;
+    std::string known;
+    for (const auto& e : registry) known += std::string(known.empty() ? "" : ", ") + e.keyword;
+    usage_error(std::string("unknown ") + slot + " model '" + keyword + "' (known: " + known + ")");
+}
+
+std::string fmt(double v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+}
+
+}  // namespace
+
+const char* to_string(Rupture r) { return r == Rupture::marshall ? "marshall" : "lammps"; }
+const char* to_string(SlidingLimit s) { return s == SlidingLimit::marshall ? "marshall" : "seed"; }
+const char* to_string(RollingVelocity r) { return r == RollingVelocity::marshall ? "marshall" : "wang"; }
+const char* to_string(LeverArm l) { return l == LeverArm::radius ? "radius" : "contact-point"; }
+
+Rupture parse_rupture(const std::string& s) {
+    if (s == "marshall") return Rupture::marshall;
+    if (s == "lammps") return Rupture::lammps;
+    usage_error("rupture must be 'marshall' or 'lammps', got '" + s + "'");
+}
+SlidingLimit parse_sliding_limit(const std::string& s) {
+    if (s == "marshall") return SlidingLimit::marshall;
+    if (s == "seed") return SlidingLimit::seed;
+    usage_error("sliding limit must be 'marshall' or 'seed', got '" + s + "'");
+}
+RollingVelocity parse_rolling_velocity(const std::string& s) {
+    if (s == "marshall") return RollingVelocity::marshall;
+    if (s == "wang") return RollingVelocity::wang;
+    usage_error("rolling velocity must be 'marshall' or 'wang', got '" + s + "'");
+}
+LeverArm parse_lever_arm(const std::string& s) {
+    if (s == "radius") return LeverArm::radius;
+    if (s == "contact-point") return LeverArm::contact_point;
+    usage_error("lever arm must be 'radius' or 'contact-point', got '" + s + "'");
+}
+
+std::string describe(const ContactOptions& o) {
+    return "normal=" + o.normal + " damping=" + o.damping + " sliding=" + o.sliding +
+           " twisting=" + o.twisting + " rolling=" + o.rolling + " rupture=" + to_string(o.rupture) +
+           " sliding_limit=" + to_string(o.sliding_limit) +
+           " rolling_velocity=" + to_string(o.rolling_velocity) + " lever_arm=" + to_string(o.lever_arm) +
+           " twisting_prefactor=" + fmt(o.twisting_prefactor) + " friction=" + fmt(o.friction) +
+           " damping_alpha=" + fmt(o.damping_alpha) +
+           " critical_rolling_angle=" + fmt(o.critical_rolling_angle) +
+           " synchronized_history=" + (o.synchronized_history ? "true" : "false");
+}
+
+void ContactModel::validate(const ContactOptions& o) {
+    const auto* normal = find_entry(normal_models(), o.normal, "normal");
+    find_entry(damping_models(), o.damping, "damping");
+    const auto* sliding = find_entry(sliding_models(), o.sliding, "sliding");
+    const auto* twisting = find_entry(twisting_models(), o.twisting, "twisting");
+    const auto* rolling = find_entry(rolling_models(), o.rolling, "rolling");
+    if (rolling->needs_cohesion && !normal->cohesive)
+        usage_error(std::string("rolling model '") + rolling->keyword + "' (k_R = 4F_C x^{3/2}) needs an adhesive "
+                    "normal model, but normal model '" + normal->keyword + "' has F_C = 0; use --rolling none");
+    if (twisting->needs_sliding_stiffness && !sliding->has_stiffness)
+        usage_error(std::string("twisting model '") + twisting->keyword + "' (k_Q = k_T a²/2) needs a sliding "
+                    "stiffness, but sliding model '" + sliding->keyword + "' has none; use --twisting none");
+    if (!(o.friction >= 0.0) || !std::isfinite(o.friction))
+        usage_error("friction coefficient must be >= 0, got " + fmt(o.friction));
+    if (!(o.damping_alpha >= 0.0) || !std::isfinite(o.damping_alpha))
+        usage_error("damping alpha must be >= 0, got " + fmt(o.damping_alpha));
+    if (!(o.critical_rolling_angle > 0.0) || !std::isfinite(o.critical_rolling_angle))
+        usage_error("critical rolling angle must be > 0, got " + fmt(o.critical_rolling_angle));
+    if (!(o.twisting_prefactor > 0.0) || !std::isfinite(o.twisting_prefactor))
+        usage_error("twisting prefactor must be > 0, got " + fmt(o.twisting_prefactor));
+}
+
+ContactModel::ContactModel(const ContactOptions& options, const Material& particle, const Material& wall)
+    : options_(options), particle_(particle), wall_(wall) {
+    validate(options);
+    auto check_material = [](const Material& m, const char* what, bool may_be_rigid) {
+        if (!(m.youngs_modulus > 0.0) || (!may_be_rigid && !std::isfinite(m.youngs_modulus)))
+            usage_error(std::string(what) + " Young's modulus must be > 0, got " + fmt(m.youngs_modulus));
+        if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
+            usage_error(std::string(what) + " Poisson ratio must lie in (-1, 0.5), got " + fmt(m.poisson_ratio));
+        if (!(m.surface_energy >= 0.0) || !std::isfinite(m.surface_energy))
+            usage_error(std::string(what) + " surface energy must be >= 0, got " + fmt(m.surface_energy));
+    };
+    check_material(particle, "particle", false);
+    check_material(wall, "wall", true);
+    if (!(particle.density > 0.0) || !std::isfinite(particle.density))
+        usage_error("particle density must be > 0, got " + fmt(particle.density));
+    normal_ = find_entry(normal_models(), options.normal, "normal");
+    damping_ = find_entry(damping_models(), options.damping, "damping");
+    sliding_ = find_entry(sliding_models(), options.sliding, "sliding");
+    twisting_ = find_entry(twisting_models(), options.twisting, "twisting");
+    rolling_ = find_entry(rolling_models(), options.rolling, "rolling");
+    if (normal_->cohesive && !(particle.surface_energy > 0.0))
+        usage_error(std::string("normal model '") + normal_->keyword + "' needs a surface energy > 0; use --normal hertz");
+    coeffs_.friction = options.friction;
+    coeffs_.damping_alpha = options.damping_alpha;
+    coeffs_.critical_rolling_angle = options.critical_rolling_angle;
+    coeffs_.twisting_prefactor = options.twisting_prefactor;
+    coeffs_.seed_limit_weight = options.sliding_limit == SlidingLimit::seed ? 3.0 : 0.0;
+    coeffs_.kuhn_bagi_weight = options.rolling_velocity == RollingVelocity::marshall ? 1.0 : 0.0;
+    coeffs_.lever_shift = options.lever_arm == LeverArm::contact_point ? 0.5 : 0.0;
+}
+
+PairCoefficients ContactModel::make_pair(double r_eff, double m_eff, double e_eff, double g_eff) const {
+    PairCoefficients p;
+    p.effective_radius = r_eff;
+    p.effective_mass = m_eff;
+    p.effective_modulus = e_eff;
+    p.effective_shear_modulus = g_eff;
+    if (normal_->cohesive) {
+        const double gamma = particle_.surface_energy;
+        p.pulloff_force = 3.0 * std::numbers::pi * gamma * r_eff;                                // F_C, §1.1
+        p.zero_load_radius = std::cbrt(9.0 * std::numbers::pi * gamma * r_eff * r_eff / e_eff);  // a0, §1.1
+        p.critical_overlap = p.zero_load_radius * p.zero_load_radius / (2.0 * std::cbrt(6.0) * r_eff);
+        p.rupture_overlap = options_.rupture == Rupture::marshall
+                                ? p.critical_overlap
+                                : -jkr::overlap_ratio_force_minimum * p.critical_overlap;
+    }
+    return p;
+}
+
+PairCoefficients ContactModel::pair(double radius_i, double mass_i, double radius_j, double mass_j) const {
+    auto p = make_pair(radius_i * radius_j / (radius_i + radius_j), mass_i * mass_j / (mass_i + mass_j),
+                       effective_modulus(particle_, particle_), effective_shear_modulus(particle_, particle_));
+    p.radius_i = radius_i;
+    p.radius_j = radius_j;
+    p.size_asymmetry = (radius_j - radius_i) / (radius_i + radius_j);
+    return p;
+}
+
+PairCoefficients ContactModel::wall(double radius_i, double mass_i) const {
+    auto p = make_pair(radius_i, mass_i, effective_modulus(particle_, wall_), effective_shear_modulus(particle_, wall_));
+    p.radius_i = radius_i;
+    p.radius_j = 0.0;
+    p.size_asymmetry = 1.0;  // limit r_j → ∞ of (r_j − r_i)/(r_i + r_j)
+    p.wall = true;
+    return p;
+}
+
+ContactKinematics ContactModel::kinematics(const PairCoefficients& pc, const Vec3& n, double overlap,
+                                           const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j) const {
+    ContactKinematics k;
+    // Lever arms: r, or the distance to the contact plane (half the overlap from each centre;
+    // for a wall the plane is the wall itself).
+    k.lever_i = pc.radius_i - (pc.wall ? 2.0 : 1.0) * coeffs_.lever_shift * overlap;
+    k.lever_j = pc.radius_j - coeffs_.lever_shift * overlap;
+    // v_c = (v_i − v_j) + (l_i Ω_i + l_j Ω_j) × n (reference §2.1).
+    const Vec3 contact_velocity = v_rel + (k.lever_i * w_i + k.lever_j * w_j).cross(n);
+    k.normal_velocity = v_rel.dot(n);
+    k.slip_velocity = contact_velocity - contact_velocity.dot(n) * n;
+    const Vec3 w_rel = w_i - w_j;
+    k.twist_rate = w_rel.dot(n);
+    // v_L = −R(Ω_i − Ω_j) × n + ½((r_j − r_i)/(r_i + r_j)) v_s (Kuhn & Bagi 2004 via Marshall
+    // 2009; the second term is dropped for Wang et al. 2015). Reference §2.1.
+    k.rolling_velocity = -pc.effective_radius * w_rel.cross(n) +
+                         (0.5 * coeffs_.kuhn_bagi_weight * pc.size_asymmetry) * k.slip_velocity;
+    return k;
+}
+
+ContactResult ContactModel::evaluate(const PairCoefficients& pc, const Vec3& n, double overlap, const Vec3& v_rel,
+                                     const Vec3& w_i, const Vec3& w_j, ContactHistory& history, double dt) const {
+    ContactResult r;
+    NormalState normal;
+    if (!normal_->evaluate(pc, overlap, history, normal)) {
+        r.overlap = overlap;
+        return r;
+    }
+    const ContactKinematics k = kinematics(pc, n, overlap, v_rel, w_i, w_j);
+    const double eta = damping_->coefficient(coeffs_, pc, normal);
+    const double normal_force = normal.elastic_force + eta * k.normal_velocity;  // seed Eq. 1
+    SlidingState sliding;
+    sliding_->evaluate(coeffs_, pc, normal, eta, n, k.slip_velocity, dt, history.sliding, sliding);
+    double twist_energy = 0.0, roll_energy = 0.0;
+    const double twist_torque =
+        twisting_->evaluate(coeffs_, normal, sliding, k.twist_rate, dt, history.twist, twist_energy);
+    const Vec3 roll_torque =
+        rolling_->evaluate(coeffs_, pc, normal, n, k.rolling_velocity, dt, history.rolling, roll_energy);
+
+    // Assembly (reference §2.5): force on i is −F_n n + F_s; sliding torques r_i n×F_s and
+    // r_j n×F_s; twisting ±M_t n; rolling ±M_r.
+    r.active = true;
+    r.force_i = -normal_force * n + sliding.force;
+    const Vec3 n_cross_fs = n.cross(sliding.force);
+    r.torque_i = k.lever_i * n_cross_fs + twist_torque * n + roll_torque;
+    r.torque_j = k.lever_j * n_cross_fs - twist_torque * n - roll_torque;
+    r.overlap = overlap;
+    r.contact_radius = normal.contact_radius;
+    r.normal_force = normal_force;
+    r.elastic_normal_force = normal.elastic_force;
+    r.sliding_force = sliding.force.norm();
+    r.twisting_torque = twist_torque;
+    r.rolling_torque = roll_torque.norm();
+    r.normal_energy = normal.energy;
+    r.spring_energy = sliding.energy + twist_energy + roll_energy;
+    return r;
+}
+
+ContactResult ContactModel::evaluate_pair(const PairCoefficients& pc, const Vec3& separation, const Vec3& v_i,
+                                          const Vec3& w_i, const Vec3& v_j, const Vec3& w_j,
+                                          ContactHistory& history, double dt) const {
+    const double distance = separation.norm();
+    const double overlap = pc.radius_i + pc.radius_j - distance;
+    // Far apart and not bonded: nothing to compute (also avoids n = 0/0 for coincident centres).
+    if (!history.touching && overlap < 0.0) {
+        ContactResult r;
+        r.overlap = overlap;
+        return r;
+    }
+    const Vec3 n = separation / distance;
+    return evaluate(pc, n, overlap, v_i - v_j, w_i, w_j, history, dt);
+}
+
+ContactResult ContactModel::evaluate_wall(const PairCoefficients& pc, const Wall& wall, const Vec3& x_i,
+                                          const Vec3& v_i, const Vec3& w_i, ContactHistory& history,
+                                          double dt) const {
+    const double overlap = pc.radius_i - (x_i - wall.point).dot(wall.normal);
+    if (!history.touching && overlap < 0.0) {
+        ContactResult r;
+        r.overlap = overlap;
+        return r;
+    }
+    const Vec3 n = -wall.normal;  // from the particle towards the wall
+    return evaluate(pc, n, overlap, v_i - wall.velocity, w_i, Vec3::Zero(), history, dt);
+}
+
+}  // namespace sizetopo::dem

@@ -1,0 +1,40 @@
+// Velocity-Verlet integrator (translation and rotation of spheres, no orientation tracking).
+#include "dem/integrator.hpp"
+
+namespace sizetopo::dem {
+
+void Integrator::first_half(Particles& p) const {
+    const double half = 0.5 * dt_;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.fixed[i]) continue;
+        p.velocity[i] += half * (p.force[i] / p.mass[i] + gravity_);
+        p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+        p.position[i] += dt_ * p.velocity[i];
+    }
+}
+
+void Integrator::second_half(Particles& p) const {
+    const double half = 0.5 * dt_;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.fixed[i]) continue;
+        p.velocity[i] += half * (p.force[i] / p.mass[i] + gravity_);
+        p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+    }
+}
+
+void Integrator::synchronized_velocities(const Particles& p, std::vector<Vec3>& v, std::vector<Vec3>& w) const {
+    const double half = 0.5 * dt_;
+    v.resize(p.size());
+    w.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.fixed[i]) {
+            v[i] = p.velocity[i];
+            w[i] = p.angular_velocity[i];
+            continue;
+        }
+        v[i] = p.velocity[i] + half * (p.force[i] / p.mass[i] + gravity_);
+        w[i] = p.angular_velocity[i] + (half / p.inertia[i]) * p.torque[i];
+    }
+}
+
+}  // namespace sizetopo::dem

@@ -1,0 +1,43 @@
+// JKR contact in normalised form: closed-form contact radius a(δ), force, elastic energy, key points.
+#pragma once
+#include <cmath>
+
+namespace sizetopo::dem::jkr {
+
+// Normalised variables (references/dem-model.md §1.2): x = a/a0, D = δ/δ_C, force in units of
+// F_C = 3πγR, energy in units of F_C δ_C.
+
+/// 6^{1/3}, the constant of the normalised overlap law.
+inline const double cbrt6 = std::cbrt(6.0);
+
+/// Overlap δ/δ_C of a contact of radius x = a/a0: 6^{1/3}(2x² − (4/3)x^{1/2})
+/// (seed Eq. 1 with JKR 1971; reference §1.2).
+inline double overlap_ratio(double x) { return cbrt6 * (2.0 * x * x - (4.0 / 3.0) * std::sqrt(x)); }
+
+/// Elastic normal force F_ne/F_C = 4(x³ − x^{3/2}), positive repulsive (seed Eq. 1; Marshall 2009).
+inline double force_ratio(double x) { return 4.0 * (x * x * x - x * std::sqrt(x)); }
+
+/// Contact radius x = a/a0 at overlap D = δ/δ_C, stable branch (x ≥ 6^{−2/3}), valid for D ≥ −1.
+/// Closed form of the depressed quartic z⁴ − 4z − 3D = 0 with x = 6^{−2/3}z² (Ferrari; reference
+/// §1.4): no iteration, no cancellation, exact at the turning point D = −1.
+double contact_radius_ratio(double D);
+
+/// Elastic energy W(x)/(F_C δ_C) = ∫F_ne dδ = 4·6^{1/3}[(4/5)x⁵ − (4/3)x^{7/2} + x²/3] (our
+/// integration of §1.2's parametric law; dW/dδ = F_ne). Defined up to a constant.
+inline double energy_ratio(double x) {
+    const double x2 = x * x;
+    return 4.0 * cbrt6 * (0.8 * x2 * x2 * x - (4.0 / 3.0) * x2 * x * std::sqrt(x) + x2 / 3.0);
+}
+
+/// x at first touch, δ = 0: (2/3)^{2/3}; the force there is −8/9 F_C (the snap-in).
+inline const double x_touch = std::cbrt(4.0 / 9.0);
+/// x at the displacement-controlled rupture δ = −δ_C (Marshall 2009): 6^{−2/3}; F = −5/9 F_C.
+inline const double x_rupture_marshall = 1.0 / std::cbrt(36.0);
+/// x at the force minimum −F_C (load-control pull-off, where LAMMPS breaks): 2^{−2/3}.
+inline const double x_force_minimum = 1.0 / std::cbrt(4.0);
+/// Overlap ratio at the force minimum: −9^{−1/3} = −0.480750 (reference §1.3).
+inline const double overlap_ratio_force_minimum = -1.0 / std::cbrt(9.0);
+/// Overlap ratio at zero force (a contact at rest): 2·6^{1/3}/3 = 1.211414 (reference §1.1).
+inline const double overlap_ratio_zero_force = 2.0 * std::cbrt(6.0) / 3.0;
+
+}  // namespace sizetopo::dem::jkr
