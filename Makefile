@@ -41,6 +41,7 @@ TESTS     := $(patsubst %,$(BUILD)/tests/test_%,$(TEST_DIRS))
 BENCH_SRC := $(wildcard bench/*.cpp)
 BENCHES   := $(patsubst bench/%.cpp,$(BUILD)/bench/%,$(BENCH_SRC))
 DEPS_STAMP = $(BUILD)/.deps-$(1)
+BIN := $(BUILD)/bin
 
 .PHONY: all tools tests benches test bench sample paper paper-small deps install clean help
 all: tools

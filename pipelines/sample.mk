@@ -2,7 +2,7 @@
 # Each stage is a target added to SAMPLE_STAGES (one block per tool, below).
 SAMPLE_OUT := out/sample
 SAMPLE_STAGES := sample-convert
-BIN := $(BUILD)/bin
+
 
 .PHONY: sample $(SAMPLE_STAGES)
 sample: tools $(call DEPS_STAMP,sample)

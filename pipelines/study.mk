@@ -1,0 +1,102 @@
+# The study as a Make pipeline: for each case (size distribution, sigma, Ad) and seed, one run
+# directory ROOT/<dist>/sigma<S>/ad<A>/seed<K>/ holding
+#   deposit.args -> packing.h5 -> tess.args -> tess.h5 -> local.args -> local.h5 + profiles.csv
+# then per study ROOT/fit/{params.csv,laws.csv}, ROOT/mc/<dist>_sigma<S>_ad<A>.{h5,profiles.csv,
+# summary.csv} and ROOT/compare/{agreement.csv,report.md,figures}.
+#
+# Every *.args file holds one stage's options and is rewritten only when they change, so changing
+# e.g. TESS_OPTS re-runs tessellate, localstats and what follows, and nothing upstream.
+# Every heavy command is prefixed with $(RUN) (empty: local). On a Slurm cluster:
+#   make -j64 paper RUN="srun -n1 -c2 --exclusive"
+# Any stage can be replaced: DEPOSIT=/path/to/other-deposit, TESSELLATE=..., etc.
+# Ad label 'nonadh' means no adhesion (gamma = 0; plotted at Ad = 1e-5 as the paper does).
+
+RUN ?=
+DEPOSIT ?= $(BIN)/deposit
+TESSELLATE ?= $(BIN)/tessellate
+LOCALSTATS ?= $(BIN)/localstats
+FITPARAMS ?= $(BIN)/fitparams
+GRANOCENTRIC_MC ?= $(BIN)/granocentric-mc
+COMPARE ?= $(BIN)/compare
+DEPOSIT_OPTS ?=
+TESS_OPTS ?=
+LOCAL_OPTS ?=
+FIT_OPTS ?=
+MC_OPTS ?=
+COMPARE_OPTS ?=
+STUDY_ARGS := scripts/study_args.sh
+UPDATE := scripts/update_if_changed.sh
+
+# --- per-run stages (pattern rules; the stem is ROOT/<dist>/sigma<S>/ad<A>/seed<K>) --------------
+%/deposit.args: FORCE
+	@$(STUDY_ARGS) deposit $* '$(STUDY_N)' '$(DEPOSIT_OPTS)' | $(UPDATE) $@
+%/tess.args: FORCE
+	@echo '$(TESS_OPTS)' | $(UPDATE) $@
+%/local.args: FORCE
+	@echo '$(LOCAL_OPTS)' | $(UPDATE) $@
+
+%/packing.h5: %/deposit.args
+	$(RUN) $(DEPOSIT) $$(cat $<) --quiet -o $@
+%/tess.h5: %/packing.h5 %/tess.args
+	$(RUN) $(TESSELLATE) $< $$(cat $*/tess.args) -o $@
+%/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args
+	$(RUN) $(LOCALSTATS) $*/packing.h5 $*/tess.h5 $$(cat $*/local.args) -o $*/local.h5 --profiles $*/profiles.csv
+
+# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS) -----------------------------------
+# sigma 0 is monodisperse whatever the distribution, so it is run once, as 'mono'.
+define study_cases
+$(sort $(foreach d,$(2),$(foreach s,$(3),$(foreach a,$(4),$(if $(filter 0,$(s)),mono,$(d))/sigma$(s)/ad$(a)))))
+endef
+define study
+$(1)_CASES := $(call study_cases,$(1),$(2),$(3),$(4))
+$(1)_RUNS := $$(foreach c,$$($(1)_CASES),$$(foreach k,$(5),$(1)/$$(c)/seed$$(k)))
+$(1)_LOCALS := $$(addsuffix /local.h5,$$($(1)_RUNS))
+$(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
+# Keep every per-run file (they are intermediate to Make's pattern chains, not temporary).
+.SECONDARY: $$(foreach r,$$($(1)_RUNS),$$(addprefix $$(r)/,deposit.args packing.h5 tess.args tess.h5 local.args profiles.csv))
+$(1)/%: STUDY_N := $(6)
+$(1)/%: STUDY_MC_CELLS := $(7)
+
+$(1)/fit/params.csv $(1)/fit/laws.csv &: $$($(1)_LOCALS) $(1)/fit/fit.args
+	@mkdir -p $(1)/fit
+	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv --laws $(1)/fit/laws.csv
+$(1)/fit/fit.args: FORCE
+	@echo '$$(FIT_OPTS)' | $$(UPDATE) $$@
+$(1)/mc/mc.args: FORCE
+	@echo '$$(STUDY_MC_CELLS) $$(MC_OPTS)' | $$(UPDATE) $$@
+$(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/params.csv $(1)/mc/mc.args
+	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
+$(1)/compare/compare.args: FORCE
+	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
+$(1)/compare/report.md: $$($(1)_MC) $(1)/fit/params.csv $(1)/compare/compare.args
+	@mkdir -p $(1)/compare
+	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --params $(1)/fit/params.csv --laws $(1)/fit/laws.csv $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --report $$@
+endef
+
+# --- the paper's study and a reduced one --------------------------------------------------------------
+PAPER_ROOT ?= runs
+PAPER_DISTS ?= gaussian lognormal
+PAPER_SIGMAS ?= 0 0.1 0.2 0.3 0.4
+PAPER_ADS ?= 12 2.4 0.48 0.015 nonadh
+PAPER_SEEDS ?= 1 2 3
+PAPER_N ?= 5000
+PAPER_MC_CELLS ?= 10000000
+$(eval $(call study,$(PAPER_ROOT),$(PAPER_DISTS),$(PAPER_SIGMAS),$(PAPER_ADS),$(PAPER_SEEDS),$(PAPER_N),$(PAPER_MC_CELLS)))
+
+SMALL_ROOT ?= runs-small
+SMALL_DISTS ?= gaussian lognormal
+SMALL_SIGMAS ?= 0.2 0.4
+SMALL_ADS ?= 12 0.48 nonadh
+SMALL_SEEDS ?= 1 2
+SMALL_N ?= 1000
+SMALL_MC_CELLS ?= 1000000
+$(eval $(call study,$(SMALL_ROOT),$(SMALL_DISTS),$(SMALL_SIGMAS),$(SMALL_ADS),$(SMALL_SEEDS),$(SMALL_N),$(SMALL_MC_CELLS)))
+
+.PHONY: paper paper-small paper-runs paper-small-runs
+paper: tools $(PAPER_ROOT)/compare/report.md
+	@echo "report: $(PAPER_ROOT)/compare/report.md"
+paper-small: tools $(SMALL_ROOT)/compare/report.md
+	@echo "report: $(SMALL_ROOT)/compare/report.md"
+# Only the DEM runs and their local statistics (useful on a cluster before the group stages).
+paper-runs: tools $($(PAPER_ROOT)_LOCALS)
+paper-small-runs: tools $($(SMALL_ROOT)_LOCALS)
