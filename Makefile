@@ -41,6 +41,8 @@ TESTS     := $(patsubst %,$(BUILD)/tests/test_%,$(TEST_DIRS))
 BENCH_SRC := $(wildcard bench/*.cpp)
 BENCHES   := $(patsubst bench/%.cpp,$(BUILD)/bench/%,$(BENCH_SRC))
 DEPS_STAMP = $(BUILD)/.deps-$(1)
+# Objects reached only through pattern rules would count as intermediate and be deleted after each build.
+.SECONDARY: $(LIB_OBJ) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(TOOL_SRC) $(wildcard tests/*/*.cpp) $(BENCH_SRC))
 BIN := $(BUILD)/bin
 
 .PHONY: all tools tests benches test bench sample paper paper-small deps install clean help
