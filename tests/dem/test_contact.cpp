@@ -170,7 +170,10 @@ TEST(Rolling, SlopeCapAndElasticUnloading) {
         if (n == 1000) {
             EXPECT_NEAR(r.rolling_torque / (n * dt), slope, 1e-6 * slope);
             EXPECT_NEAR(slope, 2.8274e-9, 1e-4 * 2.8274e-9);
-            // the rolling torque on i opposes Ω_i: the z torque minus the sliding part is negative
+            // No slip for equal radii, so the torques are pure rolling and oppose Ω_i = +Ωẑ, Ω_j = −Ωẑ.
+            EXPECT_LT(r.torque_i.z(), 0.0);
+            EXPECT_GT(r.torque_j.z(), 0.0);
+            EXPECT_NEAR(r.sliding_force, 0.0, 1e-25);
         }
     }
     const double cap = r.rolling_torque;
