@@ -1,0 +1,44 @@
+// Figures: gnuplot produces valid, non-empty PNG and SVG files, atomically.
+#include <gtest/gtest.h>
+#include <cstdlib>
+#include <filesystem>
+#include "compare/figure.hpp"
+
+using namespace sizetopo::compare;
+
+TEST(Figure, RendersValidPngAndSvg) {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+    Figure f;
+    f.title = "test";
+    f.xlabel = "r / r_{p0}";
+    f.ylabel = "{/Symbol f}_{local}";
+    f.series = {Series::of("DEM", SeriesStyle::errorbars, {0.5, 1, 1.5}, {0.3, 0.35, 0.4}, {0.01, 0.01, 0.02}),
+                Series::of("model", SeriesStyle::lines, {0.5, 1, 1.5}, {0.31, 0.36, 0.41})};
+    const std::string base = ::testing::TempDir() + "/fig_test";
+    render(f, base);
+    EXPECT_TRUE(looks_like_png(base + ".png"));
+    EXPECT_TRUE(looks_like_svg(base + ".svg"));
+    EXPECT_GT(std::filesystem::file_size(base + ".png"), 1000u);
+    for (auto& e : std::filesystem::directory_iterator(::testing::TempDir()))
+        EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+}
+
+TEST(Figure, ScriptHoldsDataInlineAndLabels) {
+    Figure f;
+    f.xlabel = "Ad";
+    f.log_x = true;
+    f.series = {Series::of("fit", SeriesStyle::lines, {1e-5, 1}, {2.2, 3.2})};
+    const std::string g = gnuplot_script(f, "svg", "x.svg");
+    EXPECT_NE(g.find("set logscale x"), std::string::npos);
+    EXPECT_NE(g.find("1e-05 2.2"), std::string::npos);
+    EXPECT_NE(g.find("title \"fit\""), std::string::npos);
+}
+
+TEST(Figure, LooksLikeRejectsOtherFiles) {
+    const std::string p = ::testing::TempDir() + "/not_an_image.txt";
+    FILE* fp = std::fopen(p.c_str(), "w");
+    std::fputs("hello", fp);
+    std::fclose(fp);
+    EXPECT_FALSE(looks_like_png(p));
+    EXPECT_FALSE(looks_like_svg(p));
+}
