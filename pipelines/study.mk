@@ -100,3 +100,15 @@ paper-small: tools $(SMALL_ROOT)/compare/report.md
 # Only the DEM runs and their local statistics (useful on a cluster before the group stages).
 paper-runs: tools $($(PAPER_ROOT)_LOCALS)
 paper-small-runs: tools $($(SMALL_ROOT)_LOCALS)
+
+# A tiny study for the pipeline tests (tests/tools/pipeline.sh, tests/tools/slurm.sh).
+TINY_ROOT ?= out/tiny-study
+TINY_DISTS ?= gaussian
+TINY_SIGMAS ?= 0.3
+TINY_ADS ?= 12 0.48
+TINY_SEEDS ?= 1
+TINY_N ?= 200
+TINY_MC_CELLS ?= 20000
+$(eval $(call study,$(TINY_ROOT),$(TINY_DISTS),$(TINY_SIGMAS),$(TINY_ADS),$(TINY_SEEDS),$(TINY_N),$(TINY_MC_CELLS)))
+.PHONY: tiny-study
+tiny-study: tools $(TINY_ROOT)/compare/report.md
