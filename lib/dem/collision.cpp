@@ -111,9 +111,11 @@ CollisionResult run_collision(const CollisionSetup& setup) {
             const double energy = 0.5 * m_eff * relative_velocity().squaredNorm() + 0.5 * rotational +
                                   c.normal_energy + c.spring_energy;
             const double elapsed = system.time() - touch_time;
-            if ((bound_energy > 0.0 && energy < bound_energy && elapsed > 10.0 * dt) || elapsed > max_time) {
+            // Only once past the first maximum of the overlap, so max_overlap is that of the impact.
+            const bool bound = bound_energy > 0.0 && energy < bound_energy && c.overlap < out.max_overlap;
+            if (bound || elapsed > max_time) {
                 out.stuck = true;
-                out.contact_time = elapsed * units.time();
+                out.contact_time = std::numeric_limits<double>::infinity();
                 out.max_overlap *= units.length;
                 out.tangential_restitution = std::numeric_limits<double>::quiet_NaN();
                 return out;

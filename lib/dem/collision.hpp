@@ -29,7 +29,7 @@ struct CollisionResult {
     double restitution = 0;           ///< e_n = −(v_out·n)/(v_in·n); 0 when stuck
     double tangential_restitution = 0;///< β = −(v_c,t,out·t)/|v_c,t,in| of the contact point; NaN if v_c,t,in = 0
     bool stuck = false;
-    double contact_time = 0;          ///< s, first touch to rupture (to the end of the run if stuck)
+    double contact_time = 0;          ///< s, first touch to rupture; +inf when stuck
     double max_overlap = 0;           ///< m
     TimeStep time_step;               ///< in s
     long steps = 0;
