@@ -1,0 +1,71 @@
+// Geometry of one granocentric cell: the solid angle of a neighbour (paper Eq. 4), the cone
+// half-angle for a redistributed solid angle (Eq. 5), the navigation-map sheet (Eq. 6 corrected)
+// and the volume of a cone capped by that sheet (Eq. 7). Lengths in units of r_p0.
+#pragma once
+#include <cmath>
+#include <numbers>
+
+namespace sizetopo::model {
+
+/// Solid angle of the cone tangent to a neighbour of radius r_p whose surface lies d_s from the
+/// surface of the central sphere of radius r_c (paper Eq. 4): Omega = 2 pi (1 - cos asin x),
+/// x = r_p / D, D = r_c + r_p + d_s. Written as 2 pi x^2 / (1 + sqrt(1 - x^2)), which is the same
+/// quantity without the cancellation of 1 - sqrt(1 - x^2) for small x (granocentric.md §3 (iv));
+/// multiplied through by D^2 it is 2 pi r_p^2 / (D (D + sqrt(D^2 - r_p^2))), one division.
+inline double solid_angle(double r_c, double r_p, double d_s) {
+    const double D = r_c + r_p + d_s;
+    const double rp2 = r_p * r_p;
+    return 2.0 * std::numbers::pi * rp2 / (D * (D + std::sqrt((D - r_p) * (D + r_p))));
+}
+
+/// Cone half-angle for a solid angle Omega (paper Eq. 5): theta_c = arccos(1 - Omega / (2 pi)).
+inline double cone_half_angle(double omega) { return std::acos(1.0 - omega / (2.0 * std::numbers::pi)); }
+
+/// Distance from the central centre to the navigation-map interface along a ray at angle theta
+/// from the line of centres (granocentric.md §2, the corrected Eq. 6):
+///   rho(theta) = (2 r_c + d_s)(2 r_p + d_s) / (2 [D cos theta - (r_c - r_p)]).
+/// Returns +inf where the ray never meets the sheet (D cos theta <= r_c - r_p).
+inline double sheet_distance(double r_c, double r_p, double d_s, double theta) {
+    const double D = r_c + r_p + d_s;
+    const double den = 2.0 * (D * std::cos(theta) - (r_c - r_p));
+    if (!(den > 0.0)) return INFINITY;
+    return (2.0 * r_c + d_s) * (2.0 * r_p + d_s) / den;
+}
+
+/// True when a cone of solid angle `omega` around the neighbour's direction stays inside the
+/// sheet's asymptotic cone, i.e. r_p - r_c + D cos theta_c > 0 (granocentric.md §2, validity).
+/// Past it the capped volume is infinite and the raw Eq. 7 would return a finite wrong number.
+inline bool cone_meets_sheet(double r_c, double r_p, double d_s, double omega) {
+    const double D = r_c + r_p + d_s;
+    const double w = omega / (2.0 * std::numbers::pi);  // 1 - cos theta_c, exact from Eq. 5
+    return (2.0 * r_p + d_s) - D * w > 0.0;
+}
+
+/// Volume of the cone of solid angle `omega` (half-angle from Eq. 5) from the central centre to
+/// the sheet: paper Eq. 7,
+///   V = pi (d_s + 2 r_c)^3 (d_s + 2 r_p) / (24 D) * { (d_s + 2 r_p)^2 / [r_p - r_c + D cos theta_c]^2 - 1 }.
+/// With b = d_s + 2 r_p, w = 1 - cos theta_c = omega / (2 pi) and den = r_p - r_c + D cos theta_c
+/// = b - D w, the brace is D w (b + den) / den^2, so
+///   V = pi (d_s + 2 r_c)^3 b w (b + den) / (24 den^2),
+/// algebraically identical and free of the cancellation at small theta_c. Returns +inf when the
+/// cone passes the sheet's asymptote (see cone_meets_sheet).
+inline double capped_cone_volume(double r_c, double r_p, double d_s, double omega) {
+    const double D = r_c + r_p + d_s;
+    const double a = d_s + 2.0 * r_c;
+    const double b = d_s + 2.0 * r_p;
+    const double w = omega / (2.0 * std::numbers::pi);
+    const double den = b - D * w;
+    if (!(den > 0.0)) return INFINITY;
+    return std::numbers::pi * a * a * a * b * w * (b + den) / (24.0 * den * den);
+}
+
+/// Eq. 7 exactly as printed (with theta_c), for tests and documentation; no validity check.
+inline double capped_cone_volume_eq7(double r_c, double r_p, double d_s, double theta_c) {
+    const double D = r_c + r_p + d_s;
+    const double b = d_s + 2.0 * r_p;
+    const double a = d_s + 2.0 * r_c;
+    const double den = r_p - r_c + D * std::cos(theta_c);
+    return std::numbers::pi * a * a * a * b / (24.0 * D) * (b * b / (den * den) - 1.0);
+}
+
+}  // namespace sizetopo::model

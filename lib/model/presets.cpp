@@ -1,0 +1,34 @@
+// The presets: ad12 (paper, "Omega*_tot = 2.2 pi, p_c = 0.3 and a Rayleigh distribution of d_s
+// with the scale parameter equal to 1.28 are used for Ad = 12") and non-adhesive (<Omega_tot>
+// ~ 3.2 pi and p_c ~ 0.41 for jammed packings, after Clusel 2009 / Newhall 2011; d_s uniform on
+// [0, r_p0]; z_min = 0, granocentric.md §5 item 4).
+#include "model/presets.hpp"
+#include <numbers>
+#include "core/error.hpp"
+
+namespace sizetopo::model {
+
+const std::vector<Preset>& presets() {
+    static const std::vector<Preset> list = {
+        {"ad12", "Ad = 12: Omega* = 2.2 pi, p_c = 0.3, z_min = 2, d_s Rayleigh scale 1.28", 2.2, 0.3, 2, "rayleigh:1.28"},
+        {"non-adhesive", "jammed non-adhesive: Omega* = 3.2 pi, p_c = 0.41, z_min = 0, d_s uniform on [0, 1]", 3.2, 0.41, 0, "uniform:1"},
+    };
+    return list;
+}
+
+void apply_preset(const std::string& name, ModelParams& p) {
+    std::string known;
+    for (const Preset& preset : presets()) {
+        if (name == preset.name) {
+            p.omega_star = preset.omega_star_over_pi * std::numbers::pi;
+            p.p_c = preset.p_c;
+            p.z_min = preset.z_min;
+            p.gap = preset.gap;
+            return;
+        }
+        known += std::string(known.empty() ? "" : ", ") + preset.name;
+    }
+    usage_error("--preset: unknown preset '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace sizetopo::model
