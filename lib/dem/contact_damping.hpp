@@ -23,3 +23,16 @@ struct DampingNone {
 };
 
 }  // namespace sizetopo::dem
+
+namespace sizetopo::dem {
+
+/// The α that LAMMPS `damping tsuji` derives from its restitution input e (Tsuji et al. 1992
+/// polynomial as LAMMPS implements it; reference §1.5). With m* the effective mass it does NOT
+/// reproduce e (the α that does is √2 times larger, reference §1.5 table): use it only to map a
+/// LAMMPS input onto ours.
+inline double lammps_tsuji_alpha(double e) {
+    const double e2 = e * e, e3 = e2 * e;
+    return 1.2728 - 4.2783 * e + 11.087 * e2 - 22.348 * e3 + 27.467 * e2 * e2 - 18.022 * e2 * e3 + 4.8218 * e3 * e3;
+}
+
+}  // namespace sizetopo::dem
