@@ -106,6 +106,12 @@ test: tools tests
 bench: benches
 	@echo "benchmarks done (figures above; machine: $$(nproc) cores)"
 
+# bench-dem (issue 4): contact evaluations per second on one core for a touching polydisperse bed.
+.PHONY: bench-dem
+bench: bench-dem
+bench-dem: $(BUILD)/bench/dem_contacts
+	OMP_NUM_THREADS=1 $(BUILD)/bench/dem_contacts --benchmark_min_time=0.5
+
 install: tools
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin/

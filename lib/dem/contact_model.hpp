@@ -108,6 +108,7 @@ struct ContactResult {
 struct NormalState {
     double overlap = 0;
     double radius_ratio = 0;     ///< x = a/a0 (0 without adhesion)
+    double radius_ratio_15 = 0;  ///< x^{3/2}, shared by the force, sliding limit and rolling stiffness
     double contact_radius = 0;   ///< a
     double elastic_force = 0;    ///< F_ne
     double stiffness = 0;        ///< k_N = (4/3)E*a

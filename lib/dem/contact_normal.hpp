@@ -19,6 +19,7 @@ struct NormalHertz {
         h.touching = true;
         s.overlap = overlap;
         s.radius_ratio = 0.0;
+        s.radius_ratio_15 = 0.0;
         s.contact_radius = std::sqrt(p.effective_radius * overlap);
         s.stiffness = 4.0 / 3.0 * p.effective_modulus * s.contact_radius;  // k_N (reference §1.5)
         s.elastic_force = s.stiffness * overlap;
@@ -32,6 +33,10 @@ struct NormalHertz {
 struct NormalJKR {
     static constexpr const char* keyword = "jkr";
     static constexpr bool cohesive = true;
+    static double energy_at_touch() {
+        static const double e = jkr::energy_ratio(jkr::x_touch);
+        return e;
+    }
     static bool evaluate(const PairCoefficients& p, double overlap, ContactHistory& h, NormalState& s) {
         if (!h.touching) {
             if (overlap < 0.0) return false;
@@ -41,13 +46,16 @@ struct NormalJKR {
             return false;
         }
         const double x = jkr::contact_radius_ratio(overlap / p.critical_overlap);
+        const double x2 = x * x, x15 = x * std::sqrt(x);
         s.overlap = overlap;
         s.radius_ratio = x;
+        s.radius_ratio_15 = x15;
         s.contact_radius = x * p.zero_load_radius;
-        s.elastic_force = p.pulloff_force * jkr::force_ratio(x);
+        s.elastic_force = 4.0 * p.pulloff_force * (x2 * x - x15);  // jkr::force_ratio
         s.stiffness = 4.0 / 3.0 * p.effective_modulus * s.contact_radius;  // k_N (reference §1.5)
+        // jkr::energy_ratio(x) − jkr::energy_ratio(x_touch), with x^{7/2} = x² x^{3/2}.
         s.energy = p.pulloff_force * p.critical_overlap *
-                   (jkr::energy_ratio(x) - jkr::energy_ratio(jkr::x_touch));
+                   (4.0 * jkr::cbrt6 * (0.8 * x2 * x2 * x - (4.0 / 3.0) * x2 * x15 + x2 / 3.0) - energy_at_touch());
         return true;
     }
 };

@@ -16,7 +16,7 @@ struct RollingMarshall {
     static constexpr bool needs_cohesion = true;
     static Vec3 evaluate(const ModelCoefficients& c, const PairCoefficients& p, const NormalState& s,
                          const Vec3& n, const Vec3& rolling_velocity, double dt, Vec3& xi, double& energy) {
-        const double stiffness = 4.0 * p.pulloff_force * s.radius_ratio * std::sqrt(s.radius_ratio);
+        const double stiffness = 4.0 * p.pulloff_force * s.radius_ratio_15;
         project_to_tangent_plane(xi, n);
         xi += rolling_velocity * dt;
         const double cap = c.critical_rolling_angle * p.effective_radius;

@@ -31,8 +31,7 @@ struct SlidingMindlin {
         project_to_tangent_plane(xi, n);
         xi += slip_velocity * dt;
         Vec3 force = -out.stiffness * xi - eta * slip_velocity;
-        const double x15 = s.radius_ratio * std::sqrt(s.radius_ratio);
-        out.limit = c.friction * std::abs(s.elastic_force + c.seed_limit_weight * p.pulloff_force * x15 +
+        out.limit = c.friction * std::abs(s.elastic_force + c.seed_limit_weight * p.pulloff_force * s.radius_ratio_15 +
                                           2.0 * p.pulloff_force);
         const double magnitude2 = force.squaredNorm();
         if (magnitude2 > out.limit * out.limit) {

@@ -14,7 +14,8 @@ double contact_radius_ratio(double D) {
     const double m = 2.0 / (k + D + D * D / k);
     const double q = std::sqrt(2.0 * m);
     const double z = 0.5 * (q + std::sqrt(std::max(0.0, 8.0 / q - 2.0 * m)));
-    return z * z / std::cbrt(36.0);
+    static const double inv_cbrt36 = 1.0 / std::cbrt(36.0);
+    return z * z * inv_cbrt36;
 }
 
 }  // namespace sizetopo::dem::jkr
