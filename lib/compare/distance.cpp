@@ -17,8 +17,7 @@ PiecewiseCdf PiecewiseCdf::from_weighted(const std::vector<double>& values, cons
     std::vector<size_t> order(values.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return values[a] < values[b]; });
-    double total = 0;
-    for (double w : weights) total += w;
+    const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
     PiecewiseCdf c;
     if (total <= 0) return c;
     double acc = 0;
@@ -37,8 +36,7 @@ PiecewiseCdf PiecewiseCdf::from_weighted(const std::vector<double>& values, cons
 
 PiecewiseCdf PiecewiseCdf::from_histogram(const std::vector<double>& edges, const std::vector<double>& counts) {
     if (edges.size() != counts.size() + 1) internal_error("from_histogram: need K+1 edges for K counts");
-    double total = 0;
-    for (double w : counts) total += w;
+    const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
     PiecewiseCdf c;
     if (total <= 0) return c;
     double acc = 0;

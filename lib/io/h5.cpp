@@ -352,36 +352,33 @@ std::optional<std::string> H5In::attr_string(const std::string& object, const st
     return v[0];
 }
 
-std::vector<std::string> H5In::attr_names(const std::string& object) const {
+namespace {
+// Names by index (creation order where tracked, else alphabetical) from H5Aget_name_by_idx or
+// H5Lget_name_by_idx, which share one signature.
+template <class NameByIndex>
+std::vector<std::string> names_by_index(hid_t file, const std::string& object, NameByIndex name_by_idx) {
     std::vector<std::string> names;
-    if (!exists(object)) return names;
     for (H5_index_t index : {H5_INDEX_CRT_ORDER, H5_INDEX_NAME}) {
         names.clear();
         for (hsize_t i = 0;; ++i) {
             char buf[1024];
-            const ssize_t len = H5Aget_name_by_idx(file_.get(), object.c_str(), index, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT);
-            if (len < 0) break;
+            if (name_by_idx(file, object.c_str(), index, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT) < 0) break;
             names.emplace_back(buf);
         }
-        if (!names.empty()) return names;
+        if (!names.empty()) break;
     }
     return names;
 }
+}  // namespace
+
+std::vector<std::string> H5In::attr_names(const std::string& object) const {
+    if (!exists(object)) return {};
+    return names_by_index(file_.get(), object, H5Aget_name_by_idx);
+}
 
 std::vector<std::string> H5In::children(const std::string& group) const {
-    std::vector<std::string> names;
-    if (!exists(group)) return names;
-    for (H5_index_t index : {H5_INDEX_CRT_ORDER, H5_INDEX_NAME}) {
-        names.clear();
-        for (hsize_t i = 0;; ++i) {
-            char buf[1024];
-            const ssize_t len = H5Lget_name_by_idx(file_.get(), group.c_str(), index, H5_ITER_INC, i, buf, sizeof buf, H5P_DEFAULT);
-            if (len < 0) break;
-            names.emplace_back(buf);
-        }
-        if (!names.empty()) return names;
-    }
-    return names;
+    if (!exists(group)) return {};
+    return names_by_index(file_.get(), group, H5Lget_name_by_idx);
 }
 
 }  // namespace sizetopo::io
