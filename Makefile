@@ -112,6 +112,12 @@ bench: bench-dem
 bench-dem: $(BUILD)/bench/dem_contacts
 	OMP_NUM_THREADS=1 $(BUILD)/bench/dem_contacts --benchmark_min_time=0.5
 
+# --- granocentric-mc benchmark (issue 3): cells/s for 1e7 ad12 cells, lognormal sigma 0.4 ---------
+.PHONY: bench-model
+bench: bench-model
+bench-model: $(BUILD)/bench/granocentric_mc
+	$(BUILD)/bench/granocentric_mc
+
 install: tools
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin/

@@ -1,4 +1,4 @@
-// The parallel Monte Carlo driver (OpenMP, ordered merge of per-block statistics).
+// The parallel Monte Carlo driver (OpenMP rounds of blocks, slots merged in block order).
 #include "model/monte_carlo.hpp"
 #include <atomic>
 #include <chrono>
@@ -17,35 +17,42 @@ RunResult run_monte_carlo(const Granocentric& model, const RunSettings& s) {
     const int threads = s.threads > 0 ? s.threads : omp_get_max_threads();
     std::atomic<bool> stop{false};
 
+    // Rounds of `round` blocks: the blocks of a round run in parallel (dynamic schedule), each
+    // into its own slot; then one thread merges the slots in block order. Memory is `round`
+    // slots whatever the number of cells, and no thread waits for another within a round.
+    const std::uint64_t round = std::uint64_t(threads) * 8;
+    std::vector<McStatistics> slot_stats(round, McStatistics(s.binning, s.flagged));
+    std::vector<std::vector<Cell>> slot_cells(s.keep_cells ? round : 0);
 #pragma omp parallel num_threads(threads)
     {
         CellScratch scratch;
-        McStatistics block_stats(s.binning, s.flagged);
-        std::vector<Cell> block_cells;
-        // ordered: each block's statistics join the total in block order (deterministic sums).
-#pragma omp for ordered schedule(dynamic, 1)
-        for (std::uint64_t b = 0; b < n_blocks; ++b) {
-            block_stats.clear();
-            block_cells.clear();
-            if (!stop.load(std::memory_order_relaxed)) {
+        for (std::uint64_t base = 0; base < n_blocks; base += round) {
+            const std::uint64_t in_round = std::min(round, n_blocks - base);
+#pragma omp for schedule(dynamic, 1)
+            for (std::uint64_t k = 0; k < in_round; ++k) {
+                const std::uint64_t b = base + k;
+                McStatistics& stats = slot_stats[k];
+                stats.clear();
                 const std::uint64_t first = b * s.block_cells;
                 const std::uint64_t count = std::min(s.block_cells, s.cells - first);
                 CellStream stream(model.params().sizes, s.seed, b);
+                if (s.keep_cells) slot_cells[k].clear();
                 for (std::uint64_t i = 0; i < count; ++i) {
                     const Cell c = model.cell(stream, scratch);
-                    block_stats.add(c);
-                    if (s.keep_cells) block_cells.push_back(c);
+                    stats.add(c);
+                    if (s.keep_cells) slot_cells[k].push_back(c);
                 }
-            }
-#pragma omp ordered
+            }  // implicit barrier: the round is complete
+#pragma omp single
             {
-                if (!stop.load(std::memory_order_relaxed)) {
-                    result.stats.merge(block_stats);
-                    result.cells.insert(result.cells.end(), block_cells.begin(), block_cells.end());
-                    if (s.on_progress) s.on_progress(result.stats.cells);
-                    if (s.should_stop && s.should_stop()) stop = true;
+                for (std::uint64_t k = 0; k < in_round; ++k) {
+                    result.stats.merge(slot_stats[k]);
+                    if (s.keep_cells) result.cells.insert(result.cells.end(), slot_cells[k].begin(), slot_cells[k].end());
                 }
-            }
+                if (s.on_progress) s.on_progress(result.stats.cells);
+                if (s.should_stop && s.should_stop()) stop = true;
+            }  // implicit barrier: every thread sees `stop`
+            if (stop.load()) break;
         }
     }
     result.interrupted = stop.load();

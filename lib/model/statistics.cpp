@@ -153,6 +153,19 @@ void McStatistics::merge(const McStatistics& o) {
     }
 }
 
-void McStatistics::clear() { *this = McStatistics(binning, policy); }
+void McStatistics::clear() {
+    // Reset in place (no reallocation: clear() runs once per block).
+    cells = flagged = saturated = 0;
+    r_c = nb = z = phi = omega_tot = v_c = Moments{};
+    sum_particle_volume = sum_cell_volume = 0;
+    nb_vs_r = LinearFit{};
+    std::fill(nb_pdf.counts.begin(), nb_pdf.counts.end(), 0);
+    std::fill(z_pdf.counts.begin(), z_pdf.counts.end(), 0);
+    for (BinnedHistogram* h : {&phi_pdf, &omega_pdf, &v_c_pdf}) {
+        std::fill(h->counts.begin(), h->counts.end(), 0);
+        h->underflow = h->overflow = 0;
+    }
+    std::fill(profile.begin(), profile.end(), ProfileBin{});
+}
 
 }  // namespace sizetopo::model

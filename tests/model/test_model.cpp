@@ -204,3 +204,25 @@ TEST(Model, BadParametersAreRejected) {
     EXPECT_EQ(code(with([](ModelParams& p) { p.omega_star = 4 * pi; })), 0);
     EXPECT_EQ(code(with([](ModelParams& p) { p.p_c = 0; })), 0);
 }
+
+TEST(Model, AgreesWithTheIndependentReferenceImplementation) {
+    // Means printed in granocentric.md §5 (items 4 and 11) from an independent implementation
+    // with 3e5 cells. Allowed: half a unit of the printed last digit plus 4 combined standard
+    // errors (theirs taken equal to ours).
+    struct Expect { const char* preset; int z_min; double nb, nb_digit, z, z_digit, phi, phi_digit; };
+    for (const Expect e : {Expect{"non-adhesive", 0, 15.06, 0.01, 6.12, 0.01, 0.572, 0.001},
+                           Expect{"non-adhesive", 2, 14.54, 0.01, 7.09, 0.01, 0.596, 0.001},
+                           Expect{"ad12", 2, NAN, 0, 5.37, 0.01, NAN, 0},
+                           Expect{"ad12", 0, 15.34, 0.01, 4.47, 0.01, 0.304, 0.001}}) {
+        ModelParams p = preset(e.preset);
+        p.z_min = e.z_min;
+        const McStatistics s = run(p, 300000, 31, 2).stats;
+        auto tol = [](double digit, const Moments& m) { return digit / 2 + 4 * std::sqrt(2.0) * m.sem(); };
+        if (!std::isnan(e.nb)) { EXPECT_NEAR(s.nb.mean(), e.nb, tol(e.nb_digit, s.nb)) << e.preset << " z_min " << e.z_min; }
+        EXPECT_NEAR(s.z.mean(), e.z, tol(e.z_digit, s.z)) << e.preset << " z_min " << e.z_min;
+        if (!std::isnan(e.phi)) { EXPECT_NEAR(s.phi.mean(), e.phi, tol(e.phi_digit, s.phi)) << e.preset << " z_min " << e.z_min; }
+    }
+    // Ad12 with Gaussian sigma = 0.4: 0.38% of the cells are flagged (§5 item 11)
+    const McStatistics g = run(preset("ad12", SizeKind::gaussian, 0.4), 300000, 32, 2).stats;
+    EXPECT_NEAR(g.flagged_fraction(), 0.0038, 0.0005 + 4 * std::sqrt(0.0038 / 3e5));
+}
