@@ -20,3 +20,14 @@ $(SAMPLE_OUT)/fcc_lattice.xyz: $(SAMPLE_OUT)/fcc_lattice.h5
 	$(BIN)/convert $< -o $@
 $(SAMPLE_OUT)/fcc_lattice.dump: $(SAMPLE_OUT)/fcc_lattice.h5
 	$(BIN)/convert $< --to lammps-dump -o $@
+
+# --- granocentric-mc: the paper's two published parameter sets, lognormal sigma = 0.4 ------------
+SAMPLE_STAGES += sample-model
+SAMPLE_MC_CELLS ?= 300000
+sample-model: $(SAMPLE_OUT)/mc_profiles.png
+$(SAMPLE_OUT)/mc_%.h5 $(SAMPLE_OUT)/mc_%_profiles.csv $(SAMPLE_OUT)/mc_%.summary.csv: $(BIN)/granocentric-mc
+	@mkdir -p $(@D)
+	$(BIN)/granocentric-mc --preset $* --distribution lognormal --sigma 0.4 --cells $(SAMPLE_MC_CELLS) --seed 1 --quiet \
+	  -o $(SAMPLE_OUT)/mc_$*.h5 --profiles $(SAMPLE_OUT)/mc_$*_profiles.csv --summary $(SAMPLE_OUT)/mc_$*.summary.csv
+$(SAMPLE_OUT)/mc_profiles.png: $(SAMPLE_OUT)/mc_ad12_profiles.csv $(SAMPLE_OUT)/mc_non-adhesive_profiles.csv pipelines/plot_mc_profiles.gp $(call DEPS_STAMP,sample)
+	gnuplot -e "ad12='$(word 1,$^)'; nonadh='$(word 2,$^)'; out='$@.tmp'" pipelines/plot_mc_profiles.gp && mv $@.tmp $@

@@ -22,5 +22,5 @@ for f in "$dir"/*.summary.csv; do
   echo; echo "## $(basename "$f" .summary.csv)"; echo
   grep -v '^#' "$f" | head -1 | sed 's/,/ | /g; s/^/| /; s/$/ |/'
   grep -v '^#' "$f" | head -1 | sed 's/[^,]*/---/g; s/,/ | /g; s/^/| /; s/$/ |/'
-  grep -v '^#' "$f" | tail -n +2 | sed 's/,/ | /g; s/^/| /; s/$/ |/'
+  grep -v '^#' "$f" | tail -n +2 | awk -F, '{ printf "|"; for (i = 1; i <= NF; i++) printf " %s |", ($i ~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ ? sprintf("%.4g", $i) : $i); print "" }'
 done
