@@ -1,0 +1,55 @@
+// Faces of one cell on the sphere of directions: clipping small-circle arcs and the boundary
+// integrals that turn them into exact cell volumes and face areas.
+#pragma once
+#include <cstddef>
+#include <span>
+#include <vector>
+#include "tess/site.hpp"
+
+namespace sizetopo::tess {
+
+/// Per-site sums over the arcs processed so far for one cell.
+struct CellAccumulator {
+    std::vector<double> cone_volume;  ///< (1/3) ∫_{F_k} h_k^-3 dΩ: the part of the cell volume seen through face k
+    std::vector<double> area;         ///< area of face k
+    std::vector<unsigned char> has_arc;  ///< face k has at least one arc of positive length
+    double h_min = 0.0;               ///< smallest h on any arc: the farthest cell point is at 1 / h_min
+    bool open = false;                ///< an arc of the infinity site was found: the cell is not closed
+    void reset(std::size_t n_sites);
+};
+
+/// Outcome of one pair: either handled (arcs integrated, possibly none), or the pair's circle
+/// is shared with a third site collinear with them in (a, b) space and one of the pair is the
+/// middle one, whose face is degenerate (references/tessellation.md §4.1 step 4). Then the pair
+/// (redirect_u, redirect_v) of the outer sites carries the arc and must be processed instead.
+struct PairOutcome {
+    bool redirected = false;
+    int redirect_u = -1, redirect_v = -1;
+};
+
+/// Precomputed per-site quantities used by every arc.
+struct SiteCache {
+    std::vector<double> norm_a;  ///< |a_k|
+    void build(std::span<const Site> sites);
+};
+
+/// The arc of the circle h_u = h_v on the unit sphere where h_u >= h_k for every constraint k
+/// (every site when all_sites is true). Integrates the Stokes boundary
+/// forms of the volume and the area of faces u and v along it (adaptive Gauss-Kronrod 7/15) and
+/// adds them to `acc`. Never uses constructed vertices, only the sites' (a, b), so lattice
+/// degeneracies cannot produce inconsistent polygons.
+PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, int u, int v,
+                           std::span<const int> constraints, bool all_sites, CellAccumulator& acc);
+
+/// Mean over [u, 1] of the face-area density g(u) = sqrt(2 a b u + a^2 + b^2) / (a u + b)^3 of a
+/// site with |a| = alpha, offset b (exposed for tests). h = alpha u + b.
+double mean_area_density(double alpha, double b, double h);
+
+/// Gauss-Kronrod 7/15 nodes (positive half, last = 0) and weights (exposed for tests).
+struct GaussKronrod15 {
+    static const double nodes[8];
+    static const double kronrod_weights[8];
+    static const double gauss_weights[4];  ///< for nodes[1], nodes[3], nodes[5], nodes[7]
+};
+
+}  // namespace sizetopo::tess

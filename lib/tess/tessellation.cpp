@@ -1,0 +1,443 @@
+// The tessellation driver: candidate sites per cell from a periodic cell list, growth of the
+// search until proven sufficient, OpenMP over cells (references/tessellation.md §4.1-4.2).
+#include "tess/tessellation.hpp"
+#include <omp.h>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include "core/error.hpp"
+#include "tess/backend.hpp"
+#include "tess/cell_solver.hpp"
+
+namespace sizetopo::tess {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// Faces whose area is below this fraction of the cell's surface are degeneracies (an edge or a
+// vertex shared by several cells, as in lattices), not faces.
+constexpr double degenerate_face_fraction = 1e-11;
+// Sites farther than this factor times the sampled cell radius are left out of the triangulation;
+// the final check puts them back if the exact farthest point says they might matter.
+constexpr double prune_factor = 1.3;
+constexpr double growth = 1.6;
+
+/// What a site of a cell stands for.
+struct SiteMeta {
+    SiteKind kind;
+    std::int64_t particle = -1;
+    std::array<std::int32_t, 3> shift{0, 0, 0};
+    double centre_distance = 0.0;  // |D| (scaled), spheres only
+};
+
+/// Uniform grid over the (scaled, wrapped) centres.
+struct CellList {
+    std::array<int, 3> n{1, 1, 1};
+    Vec3 origin = Vec3::Zero(), size = Vec3::Ones();
+    std::vector<int> start;  // CSR over grid cells
+    std::vector<int> items;
+    int index(int x, int y, int z) const { return (z * n[1] + y) * n[0] + x; }
+};
+
+std::string describe(std::int64_t i) { return "sphere " + std::to_string(i); }
+
+/// Fibonacci directions on the unit sphere (quasi-uniform), for the first estimate of a cell's size.
+std::vector<Vec3> sample_directions(int count) {
+    std::vector<Vec3> dirs;
+    const double golden = pi * (3.0 - std::sqrt(5.0));
+    for (int k = 0; k < count; ++k) {
+        const double z = 1.0 - (2.0 * k + 1.0) / count;
+        const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+        dirs.emplace_back(r * std::cos(golden * k), r * std::sin(golden * k), z);
+    }
+    return dirs;
+}
+
+/// Everything one thread needs to build and solve cells.
+struct Worker {
+    CellSolver solver;
+    std::vector<Site> gathered, used;
+    std::vector<SiteMeta> gathered_meta, used_meta;
+    std::vector<double> closest;
+    std::vector<unsigned char> keep;
+};
+
+struct FaceOut {
+    std::int64_t neighbour;
+    std::array<std::int32_t, 3> shift;
+    double area, gap;
+};
+
+struct CellOut {
+    double volume = 0.0, max_distance = 0.0, wall_area = 0.0;
+    std::int32_t status = 0;
+    std::vector<FaceOut> faces;
+    std::string error;
+};
+
+class Driver {
+public:
+    Driver(const Input& in, const Options& opt, const std::string& where)
+        : opt_(opt), where_(where), backend_(find_backend(opt.method)) {
+        validate_and_scale(in);
+        build_cell_list();
+        directions_ = sample_directions(192);
+    }
+
+    Result run() {
+        const std::int64_t n = static_cast<std::int64_t>(pos_.size());
+        std::vector<CellOut> cells(static_cast<std::size_t>(n));
+        const int threads = opt_.threads > 0 ? opt_.threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+        {
+            Worker worker;
+#pragma omp for schedule(dynamic, 16)
+            for (std::int64_t i = 0; i < n; ++i) {
+                try {
+                    solve_cell(static_cast<int>(i), worker, cells[static_cast<std::size_t>(i)]);
+                } catch (const std::exception& e) {
+                    cells[static_cast<std::size_t>(i)].error = e.what();
+                }
+            }
+        }
+        for (const CellOut& c : cells)
+            if (!c.error.empty()) data_error(where_, c.error);
+        return assemble(cells);
+    }
+
+private:
+    const Options& opt_;
+    std::string where_;
+    const Backend& backend_;
+    double scale_ = 1.0;  // mean radius: internal lengths are in units of it
+    std::vector<Vec3> pos_;  // scaled, wrapped into the box on periodic axes
+    std::vector<std::array<std::int32_t, 3>> wrap_;  // original = wrapped - wrap * box
+    std::vector<double> rad_;
+    std::vector<double> orig_radius_;
+    Vec3 box_ = Vec3::Zero();
+    std::array<bool, 3> periodic_{};
+    double r_max_ = 0.0;
+    double top_ = std::numeric_limits<double>::quiet_NaN();  // scaled top plane (clip or open)
+    bool top_is_clip_ = false;
+    double search_limit_ = 0.0;
+    CellList grid_;
+    std::vector<Vec3> directions_;
+
+    void validate_and_scale(const Input& in) {
+        const std::size_t n = in.positions.size();
+        if (n == 0) data_error(where_, "the packing has no spheres");
+        if (in.radii.size() != n)
+            data_error(where_, "radius has " + std::to_string(in.radii.size()) + " entries for " + std::to_string(n) + " positions");
+        if (opt_.floor == Floor::object && !backend_.supports_floor_object)
+            usage_error(std::string("--floor object is not defined for --method ") + backend_.name);
+        if (!(opt_.area_threshold >= 0.0 && opt_.area_threshold < 1.0))
+            usage_error("--area-threshold must be in [0, 1)");
+        periodic_ = in.periodic;
+        double sum_r = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3& p = in.positions[i];
+            if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+                data_error(where_ + ": position", describe(i) + " has a non-finite coordinate");
+            if (!std::isfinite(in.radii[i]) || !(in.radii[i] > 0.0))
+                data_error(where_ + ": radius", describe(i) + " has radius " + std::to_string(in.radii[i]) + ", expected a finite value > 0");
+            sum_r += in.radii[i];
+            r_max_ = std::max(r_max_, in.radii[i]);
+        }
+        for (int ax = 0; ax < 3; ++ax) {
+            const bool walls = ax < 2 && !periodic_[ax];
+            if ((periodic_[ax] || walls) && !(std::isfinite(in.box[ax]) && in.box[ax] > 0.0))
+                data_error(where_ + ": box", std::string("edge ") + "xyz"[ax] + " must be finite and > 0, found " + std::to_string(in.box[ax]));
+            if (periodic_[ax] && in.box[ax] <= 2.0 * r_max_)
+                data_error(where_ + ": box", std::string("periodic edge ") + "xyz"[ax] + " = " + std::to_string(in.box[ax]) +
+                                                 " is not longer than the largest sphere diameter " + std::to_string(2.0 * r_max_) +
+                                                 ": a sphere would overlap its own periodic image");
+        }
+        scale_ = sum_r / static_cast<double>(n);
+        r_max_ /= scale_;
+        box_ = in.box / scale_;
+        pos_.resize(n);
+        wrap_.resize(n);
+        rad_.resize(n);
+        orig_radius_ = in.radii;
+        double z_top = -std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < n; ++i) {
+            rad_[i] = in.radii[i] / scale_;
+            Vec3 p = in.positions[i] / scale_;
+            for (int ax = 0; ax < 3; ++ax) {
+                if (periodic_[ax]) {
+                    const double k = std::floor(p[ax] / box_[ax]);
+                    p[ax] -= k * box_[ax];
+                    if (p[ax] >= box_[ax]) { p[ax] -= box_[ax]; wrap_[i][ax] = static_cast<std::int32_t>(-k - 1); }
+                    else wrap_[i][ax] = static_cast<std::int32_t>(-k);
+                } else if (ax < 2 && !(p[ax] > 0.0 && p[ax] < box_[ax])) {
+                    data_error(where_ + ": position", describe(i) + std::string(" has its centre outside the walls of the non-periodic ") + "xyz"[ax] + " axis");
+                }
+            }
+            pos_[i] = p;
+            z_top = std::max(z_top, p.z() + rad_[i]);
+            if (!periodic_[2]) {
+                if (opt_.floor == Floor::clip && !(p.z() > 0.0))
+                    data_error(where_ + ": position", describe(i) + " has its centre at or below the floor z = 0");
+                if (opt_.floor == Floor::object && !(p.z() + rad_[i] > 0.0))
+                    data_error(where_ + ": position", describe(i) + " lies entirely below the floor z = 0");
+            }
+        }
+        if (!periodic_[2]) {
+            if (std::isfinite(opt_.top_clip)) {
+                top_ = opt_.top_clip / scale_;
+                top_is_clip_ = true;
+                for (std::size_t i = 0; i < n; ++i)
+                    if (!(pos_[i].z() < top_))
+                        data_error(where_ + ": position", describe(i) + " has its centre at or above the top clip plane z = " + std::to_string(opt_.top_clip));
+            } else {
+                // The free top: an internal plane one mean diameter above the highest sphere top.
+                // Cells reaching it are reported unbounded.
+                top_ = z_top + 2.0;
+            }
+        }
+        // No cell can need a search radius beyond this (a box diagonal plus margins).
+        double extent = 0.0;
+        for (int ax = 0; ax < 3; ++ax) extent += std::pow(ax == 2 && !periodic_[2] ? top_ : box_[ax], 2);
+        search_limit_ = 4.0 * std::sqrt(extent) + 4.0 * r_max_ + 10.0;
+    }
+
+    void build_cell_list() {
+        const double cell = 2.0;  // one mean diameter
+        Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+        for (const Vec3& p : pos_) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+        for (int ax = 0; ax < 3; ++ax) {
+            if (periodic_[ax]) {
+                grid_.origin[ax] = 0.0;
+                grid_.n[ax] = std::max(1, static_cast<int>(std::floor(box_[ax] / cell)));
+                grid_.size[ax] = box_[ax] / grid_.n[ax];
+            } else {
+                grid_.origin[ax] = lo[ax];
+                const double span = hi[ax] - lo[ax];
+                grid_.n[ax] = std::max(1, std::min(4096, static_cast<int>(std::floor(span / cell)) + 1));
+                grid_.size[ax] = std::max(span / grid_.n[ax], 1e-9);
+            }
+        }
+        const std::size_t n_cells = static_cast<std::size_t>(grid_.n[0]) * grid_.n[1] * grid_.n[2];
+        std::vector<int> count(n_cells + 1, 0), cell_of(pos_.size());
+        for (std::size_t i = 0; i < pos_.size(); ++i) {
+            int c[3];
+            for (int ax = 0; ax < 3; ++ax)
+                c[ax] = std::clamp(static_cast<int>(std::floor((pos_[i][ax] - grid_.origin[ax]) / grid_.size[ax])), 0, grid_.n[ax] - 1);
+            cell_of[i] = grid_.index(c[0], c[1], c[2]);
+            ++count[static_cast<std::size_t>(cell_of[i]) + 1];
+        }
+        for (std::size_t k = 1; k <= n_cells; ++k) count[k] += count[k - 1];
+        grid_.start = count;
+        grid_.items.resize(pos_.size());
+        for (std::size_t i = 0; i < pos_.size(); ++i) grid_.items[static_cast<std::size_t>(count[static_cast<std::size_t>(cell_of[i])]++)] = static_cast<int>(i);
+    }
+
+    void add_wall(Worker& w, SiteKind kind, const Vec3& a, double b) {
+        Site s;
+        s.a = a;
+        s.b = b;
+        w.gathered.push_back(s);
+        w.gathered_meta.push_back(SiteMeta{kind});
+    }
+
+    /// Sites of cell i: infinity, walls, spheres with centre distance < cutoff.
+    void gather(int i, double cutoff, Worker& w) {
+        w.gathered.clear();
+        w.gathered_meta.clear();
+        add_wall(w, SiteKind::infinity, Vec3::Zero(), 0.0);
+        const Vec3& p = pos_[static_cast<std::size_t>(i)];
+        const double r = rad_[static_cast<std::size_t>(i)];
+        for (int ax = 0; ax < 2; ++ax)
+            if (!periodic_[ax]) {
+                add_wall(w, SiteKind::side_wall, -Vec3::Unit(ax) / p[ax], 0.0);
+                add_wall(w, SiteKind::side_wall, Vec3::Unit(ax) / (box_[ax] - p[ax]), 0.0);
+            }
+        if (!periodic_[2]) {
+            // references/tessellation.md §1: clip plane z = 0: a = (0,0,-1/z_i), b = 0; floor as
+            // an object: a = (0,0,-1)/(z_i + r_i), b = 1/(z_i + r_i); plane z = H: a = (0,0,1/(H - z_i)).
+            if (opt_.floor == Floor::clip) add_wall(w, SiteKind::floor, Vec3(0, 0, -1.0 / p.z()), 0.0);
+            else add_wall(w, SiteKind::floor, Vec3(0, 0, -1.0 / (p.z() + r)), 1.0 / (p.z() + r));
+            add_wall(w, SiteKind::top, Vec3(0, 0, 1.0 / (top_ - p.z())), 0.0);
+        }
+        int lo[3], hi[3];
+        for (int ax = 0; ax < 3; ++ax) {
+            lo[ax] = static_cast<int>(std::floor((p[ax] - cutoff - grid_.origin[ax]) / grid_.size[ax]));
+            hi[ax] = static_cast<int>(std::floor((p[ax] + cutoff - grid_.origin[ax]) / grid_.size[ax]));
+            if (!periodic_[ax]) { lo[ax] = std::max(lo[ax], 0); hi[ax] = std::min(hi[ax], grid_.n[ax] - 1); }
+        }
+        const double cutoff2 = cutoff * cutoff;
+        for (int gz = lo[2]; gz <= hi[2]; ++gz)
+            for (int gy = lo[1]; gy <= hi[1]; ++gy)
+                for (int gx = lo[0]; gx <= hi[0]; ++gx) {
+                    const int g[3] = {gx, gy, gz};
+                    int wrapped[3];
+                    std::array<std::int32_t, 3> shift{0, 0, 0};
+                    Vec3 offset = Vec3::Zero();
+                    for (int ax = 0; ax < 3; ++ax) {
+                        const int nn = grid_.n[ax];
+                        const int q = g[ax] >= 0 ? g[ax] / nn : -((-g[ax] + nn - 1) / nn);
+                        wrapped[ax] = g[ax] - q * nn;
+                        shift[ax] = q;
+                        offset[ax] = q * box_[ax];
+                    }
+                    const int cell = grid_.index(wrapped[0], wrapped[1], wrapped[2]);
+                    for (int s = grid_.start[static_cast<std::size_t>(cell)]; s < grid_.start[static_cast<std::size_t>(cell) + 1]; ++s) {
+                        const int j = grid_.items[static_cast<std::size_t>(s)];
+                        if (j == i && shift[0] == 0 && shift[1] == 0 && shift[2] == 0) continue;
+                        const Vec3 d = pos_[static_cast<std::size_t>(j)] + offset - p;
+                        const double d2 = d.squaredNorm();
+                        if (d2 >= cutoff2) continue;
+                        Site site;
+                        if (!backend_.sphere_site(d, r, rad_[static_cast<std::size_t>(j)], site)) {
+                            std::ostringstream msg;
+                            msg << describe(i) << " and " << describe(j) << ": centre distance " << std::sqrt(d2) * scale_
+                                << " with radii " << orig_radius_[static_cast<std::size_t>(i)] << " and " << orig_radius_[static_cast<std::size_t>(j)]
+                                << (opt_.method == "navigation" ? ": one sphere contains the other's centre region (overlap too large)"
+                                                                : ": the overlap puts the centre outside its own radical cell");
+                            throw std::runtime_error(msg.str());
+                        }
+                        w.gathered.push_back(site);
+                        SiteMeta meta{SiteKind::sphere, j, shift, std::sqrt(d2)};
+                        w.gathered_meta.push_back(meta);
+                    }
+                }
+    }
+
+    /// Farthest boundary distance over the sampled directions; infinite if one is uncovered.
+    double sampled_radius(const std::vector<Site>& sites) const {
+        double worst = 0.0;
+        for (const Vec3& dir : directions_) {
+            double h = 0.0;
+            for (const Site& s : sites) h = std::max(h, s.a.dot(dir) + s.b);
+            if (!(h > 0.0)) return std::numeric_limits<double>::infinity();
+            worst = std::max(worst, 1.0 / h);
+        }
+        return worst;
+    }
+
+    void solve_cell(int i, Worker& w, CellOut& out) {
+        const double r = rad_[static_cast<std::size_t>(i)];
+        double cutoff = r + r_max_ + 3.0;
+        for (;;) {
+            if (cutoff > search_limit_)
+                throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
+            gather(i, cutoff, w);
+            const double estimate = sampled_radius(w.gathered);
+            if (!std::isfinite(estimate)) { cutoff *= growth; continue; }
+            const std::size_t m = w.gathered.size();
+            w.closest.resize(m);
+            for (std::size_t k = 0; k < m; ++k) w.closest[k] = w.gathered[k].closest_distance();
+            double keep_radius = prune_factor * estimate;
+            bool solved = false;
+            for (int attempt = 0; attempt < 8; ++attempt) {
+                w.used.clear();
+                w.used_meta.clear();
+                for (std::size_t k = 0; k < m; ++k)
+                    if (k == 0 || w.closest[k] <= keep_radius) { w.used.push_back(w.gathered[k]); w.used_meta.push_back(w.gathered_meta[k]); }
+                w.solver.solve(w.used);
+                if (w.solver.open()) { keep_radius *= 2.0; continue; }
+                const double far = w.solver.max_distance();
+                if (far * (1.0 + 1e-12) < keep_radius) { solved = true; break; }
+                // Is any left-out site close enough to matter? Then put it back and solve again.
+                bool missing = false;
+                for (std::size_t k = 1; k < m; ++k) missing |= (w.closest[k] > keep_radius && w.closest[k] <= far * (1.0 + 1e-12));
+                if (!missing) { solved = true; break; }
+                keep_radius = far * 1.05;
+            }
+            if (!solved) { cutoff *= growth; continue; }
+            const double far = w.solver.max_distance();
+            // Unsearched spheres (centre distance >= cutoff) have closest_distance >= bound.
+            if (backend_.closest_distance_bound(cutoff, r, r_max_) <= far * (1.0 + 1e-12)) {
+                cutoff = std::max(cutoff * growth, 2.0 * far - r + r_max_ + 1e-9);
+                continue;
+            }
+            break;
+        }
+        record(i, w, out);
+    }
+
+    void record(int i, const Worker& w, CellOut& out) const {
+        const CellAccumulator& acc = w.solver.faces();
+        const std::size_t m = w.used.size();
+        double surface = 0.0;
+        for (std::size_t k = 0; k < m; ++k) surface += acc.has_arc[k] ? std::abs(acc.area[k]) : 0.0;
+        const double s2 = scale_ * scale_, s3 = s2 * scale_;
+        out.volume = w.solver.volume() * s3;
+        out.max_distance = w.solver.max_distance() * scale_;
+        out.status = 0;
+        out.wall_area = 0.0;
+        out.faces.clear();
+        const std::array<std::int32_t, 3>& wrap_i = wrap_[static_cast<std::size_t>(i)];
+        for (std::size_t k = 0; k < m; ++k) {
+            if (!acc.has_arc[k] || !(acc.area[k] > degenerate_face_fraction * surface)) continue;
+            const SiteMeta& meta = w.used_meta[k];
+            switch (meta.kind) {
+                case SiteKind::infinity: break;  // cannot happen for a solved cell
+                case SiteKind::floor: out.status |= status_touches_floor; out.wall_area += acc.area[k] * s2; break;
+                case SiteKind::top:
+                    out.status |= top_is_clip_ ? status_touches_top : status_unbounded;
+                    out.wall_area += acc.area[k] * s2;
+                    break;
+                case SiteKind::side_wall: out.status |= status_touches_wall; out.wall_area += acc.area[k] * s2; break;
+                case SiteKind::sphere: {
+                    if (opt_.area_threshold > 0.0 && acc.area[k] < opt_.area_threshold * surface) break;
+                    const std::size_t j = static_cast<std::size_t>(meta.particle);
+                    FaceOut f;
+                    f.neighbour = meta.particle;
+                    for (int ax = 0; ax < 3; ++ax) f.shift[ax] = wrap_[j][ax] + meta.shift[ax] - wrap_i[ax];
+                    f.area = acc.area[k] * s2;
+                    f.gap = (meta.centre_distance - rad_[static_cast<std::size_t>(i)] - rad_[j]) * scale_;
+                    out.faces.push_back(f);
+                    break;
+                }
+            }
+        }
+        std::sort(out.faces.begin(), out.faces.end(), [](const FaceOut& a, const FaceOut& b) {
+            return a.neighbour != b.neighbour ? a.neighbour < b.neighbour : a.shift < b.shift;
+        });
+        if (out.status & status_unbounded) { out.volume = std::numeric_limits<double>::quiet_NaN(); out.max_distance = std::numeric_limits<double>::infinity(); }
+    }
+
+    Result assemble(const std::vector<CellOut>& cells) const {
+        Result res;
+        const std::size_t n = cells.size();
+        res.volume.resize(n);
+        res.phi_local.resize(n);
+        res.status.resize(n);
+        res.max_distance.resize(n);
+        res.wall_area.resize(n);
+        res.neighbour_offsets.assign(n + 1, 0);
+        for (std::size_t i = 0; i < n; ++i) res.neighbour_offsets[i + 1] = res.neighbour_offsets[i] + static_cast<std::int64_t>(cells[i].faces.size());
+        const std::size_t k_total = static_cast<std::size_t>(res.neighbour_offsets[n]);
+        res.neighbours.reserve(k_total);
+        res.image_shift.reserve(k_total);
+        res.face_area.reserve(k_total);
+        res.gap.reserve(k_total);
+        for (std::size_t i = 0; i < n; ++i) {
+            const CellOut& c = cells[i];
+            res.volume[i] = c.volume;
+            const double r = orig_radius_[i];
+            res.phi_local[i] = 4.0 / 3.0 * pi * r * r * r / c.volume;
+            res.status[i] = c.status;
+            res.max_distance[i] = c.max_distance;
+            res.wall_area[i] = c.wall_area;
+            for (const FaceOut& f : c.faces) {
+                res.neighbours.push_back(f.neighbour);
+                res.image_shift.push_back(f.shift);
+                res.face_area.push_back(f.area);
+                res.gap.push_back(f.gap);
+            }
+        }
+        if (!top_is_clip_ && !periodic_[2]) res.open_top_height = top_ * scale_;
+        return res;
+    }
+};
+
+}  // namespace
+
+Result tessellate(const Input& input, const Options& options, const std::string& where) {
+    Driver driver(input, options, where);
+    return driver.run();
+}
+
+}  // namespace sizetopo::tess
