@@ -41,6 +41,10 @@ constexpr double gl8_nodes[4] = {0.183434642495649804939476142360184, 0.52553240
 constexpr double gl8_weights[4] = {0.362683783378361982965150449277196, 0.313706645877887287337962201986601,
                                    0.222381034453374470544355994426241, 0.101228536290376259152531354309962};
 
+// 4-point Gauss-Legendre on [-1, 1] (positive half).
+constexpr double gl4_nodes[2] = {0.339981043584856264802665759103245, 0.861136311594052575223946488892810};
+constexpr double gl4_weights[2] = {0.652145154862546142626936050778001, 0.347854845137453857373063949221999};
+
 // Integrand of the face area in q = h: f(q) = sqrt(2 b q + c) / q^3 with c = alpha^2 - b^2
 // (dA = h^-3 sqrt(h^2 + |a|^2 - (a·w)^2) dΩ, §1; with u = â·w, h^2 + alpha^2 (1 - u^2) = 2 b h + c).
 inline double area_density_q(double b, double c, double q) { return std::sqrt(std::max(0.0, 2.0 * b * q + c)) / (q * q * q); }
@@ -67,7 +71,14 @@ struct Side {
 double mean_area_density(double alpha, double b, double h) {
     const double h0 = alpha + b;
     const double c = (alpha - b) * (alpha + b);
-    if (h0 <= 1.5 * h) return gl8_area_mean(b, c, h, h0);  // short range: direct mean
+    if (h0 <= 1.02 * h) {
+        // Short range (near the face's pole), where the closed form would cancel: 4-point
+        // Gauss-Legendre on [h, h0], whose error is ~ (0.01)^8 relative.
+        const double mid = 0.5 * (h + h0), half = 0.5 * (h0 - h);
+        return 0.5 * (gl4_weights[0] * (area_density_q(b, c, mid - half * gl4_nodes[0]) + area_density_q(b, c, mid + half * gl4_nodes[0])) +
+                      gl4_weights[1] * (area_density_q(b, c, mid - half * gl4_nodes[1]) + area_density_q(b, c, mid + half * gl4_nodes[1])));
+    }
+    if (h0 <= 1.5 * h && c < 0.05 * alpha * alpha) return gl8_area_mean(b, c, h, h0);
     double integral;
     if (c <= 1e-12 * alpha * alpha) {
         // c = 0 (the floor as an object, a paraboloid): f = sqrt(2b) q^-5/2.

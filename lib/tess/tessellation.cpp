@@ -19,8 +19,10 @@ constexpr double pi = std::numbers::pi;
 constexpr double degenerate_face_fraction = 1e-11;
 // Sites farther than this factor times the sampled cell radius are left out of the triangulation;
 // the final check puts them back if the exact farthest point says they might matter.
-constexpr double prune_factor = 1.3;
+constexpr double prune_factor = 1.15;
 constexpr double growth = 1.6;
+// First search radius beyond r_i + r_max, in mean radii.
+constexpr double initial_margin = 4.0;
 
 /// What a site of a cell stands for.
 struct SiteMeta {
@@ -58,8 +60,6 @@ struct Worker {
     CellSolver solver;
     std::vector<Site> gathered, used;
     std::vector<SiteMeta> gathered_meta, used_meta;
-    std::vector<double> closest;
-    std::vector<unsigned char> keep;
 };
 
 struct FaceOut {
@@ -317,43 +317,71 @@ private:
 
     void solve_cell(int i, Worker& w, CellOut& out) {
         const double r = rad_[static_cast<std::size_t>(i)];
-        double cutoff = r + r_max_ + 3.0;
-        for (;;) {
-            if (cutoff > search_limit_)
-                throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
+        double cutoff = r + r_max_ + initial_margin;
+        gather(i, cutoff, w);
+        double estimate = sampled_radius(w.gathered);
+        while (!std::isfinite(estimate)) {  // some sampled direction is not closed yet
+            cutoff *= growth;
+            if (cutoff > search_limit_) throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
             gather(i, cutoff, w);
-            const double estimate = sampled_radius(w.gathered);
-            if (!std::isfinite(estimate)) { cutoff *= growth; continue; }
-            const std::size_t m = w.gathered.size();
-            w.closest.resize(m);
-            for (std::size_t k = 0; k < m; ++k) w.closest[k] = w.gathered[k].closest_distance();
-            double keep_radius = prune_factor * estimate;
-            bool solved = false;
-            for (int attempt = 0; attempt < 8; ++attempt) {
-                w.used.clear();
-                w.used_meta.clear();
-                for (std::size_t k = 0; k < m; ++k)
-                    if (k == 0 || w.closest[k] <= keep_radius) { w.used.push_back(w.gathered[k]); w.used_meta.push_back(w.gathered_meta[k]); }
+            estimate = sampled_radius(w.gathered);
+        }
+        double keep_radius = prune_factor * estimate;
+        bool need_solve = true;
+        for (int round = 0;; ++round) {
+            if (round > 64) throw std::runtime_error(describe(i) + ": the candidate search did not converge (internal error)");
+            if (need_solve) {
+                select(w, keep_radius);
                 w.solver.solve(w.used);
-                if (w.solver.open()) { keep_radius *= 2.0; continue; }
-                const double far = w.solver.max_distance();
-                if (far * (1.0 + 1e-12) < keep_radius) { solved = true; break; }
-                // Is any left-out site close enough to matter? Then put it back and solve again.
-                bool missing = false;
-                for (std::size_t k = 1; k < m; ++k) missing |= (w.closest[k] > keep_radius && w.closest[k] <= far * (1.0 + 1e-12));
-                if (!missing) { solved = true; break; }
-                keep_radius = far * 1.05;
+                need_solve = false;
             }
-            if (!solved) { cutoff *= growth; continue; }
-            const double far = w.solver.max_distance();
-            // Unsearched spheres (centre distance >= cutoff) have closest_distance >= bound.
-            if (backend_.closest_distance_bound(cutoff, r, r_max_) <= far * (1.0 + 1e-12)) {
-                cutoff = std::max(cutoff * growth, 2.0 * far - r + r_max_ + 1e-9);
+            if (w.solver.open()) {  // pruned too hard, or the gathered sites do not close the cell
+                keep_radius *= 2.0;
+                if (keep_radius > cutoff) {
+                    cutoff *= growth;
+                    if (cutoff > search_limit_) throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
+                    gather(i, cutoff, w);
+                }
+                need_solve = true;
                 continue;
             }
-            break;
+            const double far = w.solver.max_distance() * (1.0 + 1e-12);
+            // Spheres beyond the cutoff have closest_distance >= bound: if that is below the farthest
+            // cell point, search farther. Only sites that come within `far` can change the cell.
+            if (backend_.closest_distance_bound(cutoff, r, r_max_) <= far) {
+                const double old_cutoff = cutoff;
+                cutoff = std::max(cutoff * growth, 2.0 * far - r + r_max_ + 1e-9);
+                if (cutoff > search_limit_) throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
+                gather(i, cutoff, w);
+                for (std::size_t k = 0; k < w.gathered.size(); ++k)
+                    if (w.gathered_meta[k].kind == SiteKind::sphere && w.gathered_meta[k].centre_distance >= old_cutoff &&
+                        w.gathered[k].closest_distance() <= far) {
+                        need_solve = true;
+                        break;
+                    }
+                if (need_solve) keep_radius = std::max(keep_radius, far * 1.05);
+                continue;
+            }
+            // Every gathered site left out of the solve must stay beyond the farthest point.
+            bool missing = false;
+            for (std::size_t k = 1; k < w.gathered.size() && !missing; ++k)
+                missing = w.gathered[k].closest_distance() > keep_radius && w.gathered[k].closest_distance() <= far;
+            if (!missing) break;
+            keep_radius = far * 1.05;
+            need_solve = true;
         }
         record(i, w, out);
+    }
+
+    /// The gathered sites whose closest point is within keep_radius (and the infinity site).
+    void select(Worker& w, double keep_radius) const {
+        w.used.clear();
+        w.used_meta.clear();
+        for (std::size_t k = 0; k < w.gathered.size(); ++k)
+            if (k == 0 || w.gathered[k].closest_distance() <= keep_radius) {
+                w.used.push_back(w.gathered[k]);
+                w.used_meta.push_back(w.gathered_meta[k]);
+            }
     }
 
     void record(int i, const Worker& w, CellOut& out) const {
