@@ -29,7 +29,7 @@ ifeq ($(DEBUG),1)
 endif
 
 # Extra link libraries of one test folder (tests/DIR -> TEST_LDLIBS_DIR); one line per folder.
-TEST_LDLIBS_tess :=
+TEST_LDLIBS_tess := -lvoro++
 
 LIB_SRC   := $(shell find lib -name '*.cpp' | sort)
 LIB_OBJ   := $(patsubst %.cpp,$(BUILD)/obj/%.o,$(LIB_SRC)) $(BUILD)/obj/version.o

@@ -34,6 +34,8 @@ constexpr double tie_tolerance = 1e-11;
 // error itself is then orders of magnitude smaller.
 constexpr double quadrature_tolerance = 1e-10;
 constexpr int max_bisection_depth = 12;
+// An arc whose midpoint is beaten by another site by more than this (relative) is spurious.
+constexpr double spurious_arc_tolerance = 1e-9;
 
 // 8-point Gauss-Legendre on [-1, 1] (nodes symmetric; positive half).
 constexpr double gl8_nodes[4] = {0.183434642495649804939476142360184, 0.525532409916328985817739049189246,
@@ -260,8 +262,20 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
     const double h_amp = rho * std::hypot(side[0].ae1, side[0].ae2);
     const double h_phase = std::atan2(side[0].ae2, side[0].ae1);
     bool any = false;
+    const double owner_tol = spurious_arc_tolerance * (cache.norm_a[u] + std::abs(su.b));
     for (const Interval& arc : allowed) {
         if (!(arc.hi > arc.lo)) continue;
+        // Degenerate input (all b = 0: every site meets at w = 0 in the power diagram) makes
+        // CGAL perturb symbolically; evaluated without the perturbation, a triangulation link can
+        // leave measure-zero spurious pieces far from the cell. A genuine arc's midpoint is on the
+        // cell boundary: no site may beat h_u there.
+        const double mid = 0.5 * (arc.lo + arc.hi);
+        const Vec3 w_mid = c * n + rho * (std::cos(mid) * e1 + std::sin(mid) * e2);
+        const double h_mid = su.a.dot(w_mid) + su.b;
+        bool spurious = false;
+        for (const Site& sk : sites)
+            if (sk.a.dot(w_mid) + sk.b > h_mid + owner_tol) { spurious = true; break; }
+        if (spurious) continue;
         any = true;
         adaptive(adaptive, arc.lo, arc.hi, 0);
         double h_lo = std::min(h_centre + h_amp * std::cos(arc.lo - h_phase), h_centre + h_amp * std::cos(arc.hi - h_phase));

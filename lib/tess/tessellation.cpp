@@ -214,7 +214,7 @@ private:
                 grid_.origin[ax] = lo[ax];
                 const double span = hi[ax] - lo[ax];
                 grid_.n[ax] = std::max(1, std::min(4096, static_cast<int>(std::floor(span / cell)) + 1));
-                grid_.size[ax] = std::max(span / grid_.n[ax], 1e-9);
+                grid_.size[ax] = span > 0.0 ? span / grid_.n[ax] : cell;
             }
         }
         const std::size_t n_cells = static_cast<std::size_t>(grid_.n[0]) * grid_.n[1] * grid_.n[2];
@@ -261,9 +261,11 @@ private:
         }
         int lo[3], hi[3];
         for (int ax = 0; ax < 3; ++ax) {
-            lo[ax] = static_cast<int>(std::floor((p[ax] - cutoff - grid_.origin[ax]) / grid_.size[ax]));
-            hi[ax] = static_cast<int>(std::floor((p[ax] + cutoff - grid_.origin[ax]) / grid_.size[ax]));
-            if (!periodic_[ax]) { lo[ax] = std::max(lo[ax], 0); hi[ax] = std::min(hi[ax], grid_.n[ax] - 1); }
+            double first = std::floor((p[ax] - cutoff - grid_.origin[ax]) / grid_.size[ax]);
+            double last = std::floor((p[ax] + cutoff - grid_.origin[ax]) / grid_.size[ax]);
+            if (!periodic_[ax]) { first = std::max(first, 0.0); last = std::min(last, grid_.n[ax] - 1.0); }
+            lo[ax] = static_cast<int>(first);
+            hi[ax] = static_cast<int>(last);
         }
         const double cutoff2 = cutoff * cutoff;
         for (int gz = lo[2]; gz <= hi[2]; ++gz)
@@ -292,7 +294,7 @@ private:
                             std::ostringstream msg;
                             msg << describe(i) << " and " << describe(j) << ": centre distance " << std::sqrt(d2) * scale_
                                 << " with radii " << orig_radius_[static_cast<std::size_t>(i)] << " and " << orig_radius_[static_cast<std::size_t>(j)]
-                                << (opt_.method == "navigation" ? ": one sphere contains the other's centre region (overlap too large)"
+                                << (opt_.method == "navigation" ? ": one sphere contains the other (centre distance <= radius difference), the navigation map is undefined"
                                                                 : ": the overlap puts the centre outside its own radical cell");
                             throw std::runtime_error(msg.str());
                         }
@@ -332,7 +334,7 @@ private:
             if (round > 64) throw std::runtime_error(describe(i) + ": the candidate search did not converge (internal error)");
             if (need_solve) {
                 select(w, keep_radius);
-                w.solver.solve(w.used);
+                w.solver.solve(w.used, opt_.all_pairs ? CellSolver::Pairs::all : CellSolver::Pairs::triangulation);
                 need_solve = false;
             }
             if (w.solver.open()) {  // pruned too hard, or the gathered sites do not close the cell

@@ -33,6 +33,9 @@ struct Options {
     /// Faces smaller than this fraction of their cell's total face area are not neighbours (0: none).
     double area_threshold = 0.0;
     int threads = 0;  ///< OpenMP threads; 0: the OpenMP default
+    /// Propose face pairs by testing every pair instead of the regular triangulation (slow; an
+    /// independent check of the triangulation path in tests).
+    bool all_pairs = false;
 };
 
 /// Status bits per cell (tess.h5 /cells/status).
