@@ -31,3 +31,12 @@ $(SAMPLE_OUT)/mc_%.h5 $(SAMPLE_OUT)/mc_%_profiles.csv $(SAMPLE_OUT)/mc_%.summary
 	  -o $(SAMPLE_OUT)/mc_$*.h5 --profiles $(SAMPLE_OUT)/mc_$*_profiles.csv --summary $(SAMPLE_OUT)/mc_$*.summary.csv
 $(SAMPLE_OUT)/mc_profiles.png: $(SAMPLE_OUT)/mc_ad12_profiles.csv $(SAMPLE_OUT)/mc_non-adhesive_profiles.csv pipelines/plot_mc_profiles.gp $(call DEPS_STAMP,sample)
 	gnuplot -e "ad12='$(word 1,$^)'; nonadh='$(word 2,$^)'; out='$@.tmp'" pipelines/plot_mc_profiles.gp && mv $@.tmp $@
+
+# --- tessellate: exact navigation map of the lattice (clipped at the box top) and its summary -------
+SAMPLE_STAGES += sample-tessellate
+sample-tessellate: $(SAMPLE_OUT)/fcc_tess.h5 $(SAMPLE_OUT)/tessellate.summary.csv
+$(SAMPLE_OUT)/fcc_tess.h5 $(SAMPLE_OUT)/fcc_cells.csv &: $(SAMPLE_OUT)/fcc_lattice.h5 $(BIN)/tessellate
+	$(BIN)/tessellate $< -o $(SAMPLE_OUT)/fcc_tess.h5 --top-clip $$(grep -o 'Lz=[^ ]*' data/sample/fcc_lattice.xyzr | cut -d= -f2) --cells-csv $(SAMPLE_OUT)/fcc_cells.csv
+$(SAMPLE_OUT)/tessellate.summary.csv: $(SAMPLE_OUT)/fcc_cells.csv
+	awk -F, '/^#/ || /^id/ {next} {n++; v += $$2; p += $$3; nb += $$4; if ($$5 == 0) inner++} \
+	  END {print "cells,interior_cells,mean_volume_m3,mean_phi_local,mean_n_neighbours"; printf "%d,%d,%.10g,%.10g,%.4f\n", n, inner, v/n, p/n, nb/n}' $< > $@

@@ -95,6 +95,7 @@ void CellSolver::solve(std::span<const Site> sites, Pairs pairs) {
         s.pending.pop_back();
         s.process(sites, u, v, {}, true);
     }
+    s.acc.finalize();
 }
 
 const CellAccumulator& CellSolver::faces() const { return impl_->acc; }

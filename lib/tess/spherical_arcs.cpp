@@ -116,6 +116,17 @@ void CellAccumulator::reset(std::size_t n_sites) {
     has_arc.assign(n_sites, 0);
     h_min = std::numeric_limits<double>::infinity();
     open = false;
+    pairs.clear();
+}
+
+void CellAccumulator::finalize() {
+    std::sort(pairs.begin(), pairs.end(), [](const PairSums& a, const PairSums& b) { return a.u != b.u ? a.u < b.u : a.v < b.v; });
+    for (const PairSums& p : pairs) {
+        cone_volume[static_cast<std::size_t>(p.u)] += p.volume_u;
+        cone_volume[static_cast<std::size_t>(p.v)] += p.volume_v;
+        area[static_cast<std::size_t>(p.u)] += p.area_u;
+        area[static_cast<std::size_t>(p.v)] += p.area_v;
+    }
 }
 
 void SiteCache::build(std::span<const Site> sites) {
@@ -261,6 +272,7 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
     const double h_centre = su.b + c * side[0].an;
     const double h_amp = rho * std::hypot(side[0].ae1, side[0].ae2);
     const double h_phase = std::atan2(side[0].ae2, side[0].ae1);
+    std::sort(allowed.begin(), allowed.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
     bool any = false;
     const double owner_tol = spurious_arc_tolerance * (cache.norm_a[u] + std::abs(su.b));
     for (const Interval& arc : allowed) {
@@ -286,10 +298,7 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
     }
     if (!any) return outcome;
     acc.has_arc[u] = acc.has_arc[v] = 1;
-    acc.cone_volume[u] += total[0] / 3.0;
-    acc.cone_volume[v] += total[1] / 3.0;
-    acc.area[u] += total[2];
-    acc.area[v] += total[3];
+    acc.pairs.push_back({u, v, total[0] / 3.0, total[1] / 3.0, total[2], total[3]});
     return outcome;
 }
 

@@ -15,7 +15,14 @@ struct CellAccumulator {
     std::vector<unsigned char> has_arc;  ///< face k has at least one arc of positive length
     double h_min = 0.0;               ///< smallest h on any arc: the farthest cell point is at 1 / h_min
     bool open = false;                ///< an arc of the infinity site was found: the cell is not closed
+    /// Integrals of one pair's arcs, kept apart until finalize() so that the sums do not depend
+    /// on the order in which pairs were found (the triangulation's memory layout varies with
+    /// what the thread solved before; results must not depend on the thread count).
+    struct PairSums { int u, v; double volume_u, volume_v, area_u, area_v; };
+    std::vector<PairSums> pairs;
     void reset(std::size_t n_sites);
+    /// Adds the pair sums in (u, v) order into cone_volume and area.
+    void finalize();
 };
 
 /// Outcome of one pair: either handled (arcs integrated, possibly none), or the pair's circle

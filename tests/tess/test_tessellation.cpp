@@ -107,7 +107,7 @@ TEST(Tessellation, PolydisperseCellsFillTheClippedBox) {
     for (std::int32_t s : r.status) EXPECT_EQ(s & status_unbounded, 0);
 }
 
-TEST(Tessellation, TrianglationPairsEqualAllPairs) {
+TEST(Tessellation, TriangulationPairsEqualAllPairs) {
     // The regular-triangulation proposal of face pairs loses nothing against testing every pair.
     const Input in = rsa(150, 0.4, 0.35, 14);
     Options fast, slow;
@@ -141,9 +141,9 @@ TEST(Tessellation, SimpleCubicLatticeIsExactIncludingFloorAndTopCells) {
     }
 }
 
-TEST(Tessellation, FaceCentredCubicInteriorCellsAreExact) {
-    // 3x3x4 conventional cells of edge 1; layers at z = 1/4 + k/2. Interior cells (not next to a
-    // clip plane) are rhombic dodecahedra of volume 1/4 with 12 faces of area sqrt(2)/8.
+TEST(Tessellation, FaceCentredCubicLatticeIsExactIncludingFloorAndTopCells) {
+    // 3x3x4 conventional cells of edge 1; layers at z = 1/4 + k/2. Cells not next to a clip plane
+    // are rhombic dodecahedra of volume 1/4 with 12 faces of area sqrt(2)/8.
     Input in;
     const int n = 3, nz = 4;
     in.box = Vec3(n, n, nz);
@@ -163,7 +163,22 @@ TEST(Tessellation, FaceCentredCubicInteriorCellsAreExact) {
     for (std::size_t i = 0; i < r.size(); ++i) {
         sum += r.volume[i];
         const double z = in.positions[i].z();
-        if (z < 1.0 || z > nz - 1.0) continue;
+        if (z < 0.5 || z > nz - 0.5) {
+            // Next to a clip plane the layer beyond is missing: upper half of the dodecahedron on a
+            // square prism of height 1/4 (volume still 1/4); 8 neighbours, the 4 in-plane faces
+            // 3/2 of sqrt(2)/8 (half a rhombus plus a 1/sqrt(2) x 1/4 rectangle).
+            EXPECT_NEAR(r.volume[i], 0.25, 1e-12);
+            ASSERT_EQ(r.neighbour_offsets[i + 1] - r.neighbour_offsets[i], 8);
+            int big = 0;
+            for (auto k = r.neighbour_offsets[i]; k < r.neighbour_offsets[i + 1]; ++k) {
+                const double x = r.face_area[static_cast<std::size_t>(k)] / (std::sqrt(2.0) / 8.0);
+                big += std::abs(x - 1.5) < 1e-11;
+                EXPECT_TRUE(std::abs(x - 1.5) < 1e-11 || std::abs(x - 1.0) < 1e-11) << x;
+            }
+            EXPECT_EQ(big, 4);
+            EXPECT_NEAR(r.wall_area[i], 0.5, 1e-12);  // the square a/sqrt(2) x a/sqrt(2)
+            continue;
+        }
         ++interior;
         EXPECT_EQ(r.status[i], status_interior);
         EXPECT_NEAR(r.volume[i], 0.25, 1e-12);
@@ -292,4 +307,18 @@ TEST(Tessellation, BadInputIsRejectedWithOneClearMessage) {
     below.box = Vec3(10, 10, 10);
     below.positions[1].z() = -0.1;
     EXPECT_NE(message(below, Options{}).find("below the floor"), std::string::npos);
+}
+
+TEST(Tessellation, BitwiseIdenticalWhateverTheThreadCount) {
+    const Input in = rsa(400, 0.4, 0.35, 17);
+    Options one, two;
+    one.threads = 1;
+    two.threads = 2;
+    const Result a = tessellate(in, one), b = tessellate(in, two);
+    EXPECT_EQ(a.neighbours, b.neighbours);
+    EXPECT_EQ(a.status, b.status);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (!(std::isnan(a.volume[i]) && std::isnan(b.volume[i]))) { EXPECT_EQ(a.volume[i], b.volume[i]) << i; }
+    EXPECT_EQ(a.face_area, b.face_area);
+    EXPECT_EQ(a.wall_area, b.wall_area);
 }
