@@ -118,6 +118,12 @@ bench: bench-model
 bench-model: $(BUILD)/bench/granocentric_mc
 	$(BUILD)/bench/granocentric_mc
 
+# --- tessellate benchmark (issue 6): 5000 spheres sigma = 0.4 on 1 and 2 threads, 20k and 100k -------
+.PHONY: bench-tess
+bench: bench-tess
+bench-tess: $(BUILD)/bench/tessellate
+	$(BUILD)/bench/tessellate
+
 install: tools
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin/
