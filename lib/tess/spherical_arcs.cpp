@@ -66,13 +66,24 @@ struct Interval { double lo, hi; };
 struct Side {
     double an, ae1, ae2;  // a·n, a·e1, a·e2
     double alpha, b, h0;  // |a|, b, h at the pole â
+    AreaDensity area;
 };
 
 }  // namespace
 
-double mean_area_density(double alpha, double b, double h) {
-    const double h0 = alpha + b;
-    const double c = (alpha - b) * (alpha + b);
+AreaDensity::AreaDensity(double alpha_, double b_) : alpha(alpha_), b(b_) {
+    h0 = alpha + b;
+    c = (alpha - b) * (alpha + b);
+    if (c <= 1e-12 * alpha * alpha) kind = Kind::paraboloid;
+    else if (c >= 0.05 * alpha * alpha) kind = Kind::closed_form;
+    else kind = Kind::panels;
+    sc = std::sqrt(std::max(c, 0.0));
+    sp0 = std::sqrt(std::max(0.0, 2.0 * b * h0 + c));
+    inv_2c = kind == Kind::closed_form ? 0.5 / c : 0.0;
+    pole_term = (2.0 * b * h0 + c) * sp0 / (h0 * h0);
+}
+
+double AreaDensity::mean(double h) const {
     if (h0 <= 1.02 * h) {
         // Short range (near the face's pole), where the closed form would cancel: 4-point
         // Gauss-Legendre on [h, h0], whose error is ~ (0.01)^8 relative.
@@ -80,35 +91,43 @@ double mean_area_density(double alpha, double b, double h) {
         return 0.5 * (gl4_weights[0] * (area_density_q(b, c, mid - half * gl4_nodes[0]) + area_density_q(b, c, mid + half * gl4_nodes[0])) +
                       gl4_weights[1] * (area_density_q(b, c, mid - half * gl4_nodes[1]) + area_density_q(b, c, mid + half * gl4_nodes[1])));
     }
-    if (h0 <= 1.5 * h && c < 0.05 * alpha * alpha) return gl8_area_mean(b, c, h, h0);
     double integral;
-    if (c <= 1e-12 * alpha * alpha) {
-        // c = 0 (the floor as an object, a paraboloid): f = sqrt(2b) q^-5/2.
-        integral = (2.0 / 3.0) * std::sqrt(2.0 * b) * (std::pow(h, -1.5) - std::pow(h0, -1.5));
-    } else if (c >= 0.05 * alpha * alpha) {
-        // Closed form of ∫ sqrt(P)/q^3 dq, P = 2bq + c, by two reductions and
-        // ∫ dq / (q sqrt(P)) = c^-1/2 ln|(sqrt P - sqrt c)/(sqrt P + sqrt c)|.
-        const double sc = std::sqrt(c);
-        const double p0 = 2.0 * b * h0 + c, p = 2.0 * b * h + c;
-        const double sp0 = std::sqrt(p0), sp = std::sqrt(p);
-        const double t1 = (p * sp / (h * h) - p0 * sp0 / (h0 * h0)) / (2.0 * c);
-        const double t2 = b * (sp0 / h0 - sp / h) / (2.0 * c);
-        const double dj = (std::log(h0 / h) - 2.0 * std::log((sp0 + sc) / (sp + sc))) / sc;
-        integral = t1 + t2 - b * b * dj / (2.0 * c);
-    } else {
-        // Nearly degenerate c (extreme size ratios): geometric panels of ratio <= 1.5.
-        const int panels = static_cast<int>(std::ceil(std::log(h0 / h) / std::log(1.5)));
-        const double ratio = std::pow(h0 / h, 1.0 / panels);
-        integral = 0.0;
-        double lo = h;
-        for (int p = 0; p < panels; ++p) {
-            const double hi = (p + 1 == panels) ? h0 : lo * ratio;
-            integral += gl8_area_mean(b, c, lo, hi) * (hi - lo);
-            lo = hi;
+    switch (kind) {
+        case Kind::paraboloid:
+            // c = 0 (the floor as an object): f = sqrt(2b) q^-5/2.
+            integral = (2.0 / 3.0) * std::sqrt(2.0 * b) * (std::pow(h, -1.5) - std::pow(h0, -1.5));
+            break;
+        case Kind::closed_form: {
+            // ∫ sqrt(P)/q^3 dq, P = 2bq + c, by two reductions and
+            // ∫ dq / (q sqrt(P)) = c^-1/2 ln|(sqrt P - sqrt c)/(sqrt P + sqrt c)|; the two logarithms of
+            // the difference I(h0) - I(h) are merged into one.
+            const double p = 2.0 * b * h + c, sp = std::sqrt(p);
+            const double t1 = (p * sp / (h * h) - pole_term) * inv_2c;
+            const double t2 = b * (sp0 / h0 - sp / h) * inv_2c;
+            const double ratio = (sp + sc) / (sp0 + sc);
+            const double dj = std::log(h0 / h * ratio * ratio) / sc;
+            integral = t1 + t2 - b * b * dj * inv_2c;
+            break;
+        }
+        case Kind::panels:
+        default: {
+            if (h0 <= 1.5 * h) return gl8_area_mean(b, c, h, h0);
+            // Nearly degenerate c (extreme size ratios): geometric panels of ratio <= 1.5.
+            const int panels = static_cast<int>(std::ceil(std::log(h0 / h) / std::log(1.5)));
+            const double step = std::pow(h0 / h, 1.0 / panels);
+            integral = 0.0;
+            double lo = h;
+            for (int k = 0; k < panels; ++k) {
+                const double hi = (k + 1 == panels) ? h0 : lo * step;
+                integral += gl8_area_mean(b, c, lo, hi) * (hi - lo);
+                lo = hi;
+            }
         }
     }
     return integral / (h0 - h);
 }
+
+double mean_area_density(double alpha, double b, double h) { return AreaDensity(alpha, b).mean(h); }
 
 void CellAccumulator::reset(std::size_t n_sites) {
     cone_volume.assign(n_sites, 0.0);
@@ -203,8 +222,8 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
         return outcome;
     }
     const Side side[2] = {
-        {su.a.dot(n), su.a.dot(e1), su.a.dot(e2), cache.norm_a[u], su.b, cache.norm_a[u] + su.b},
-        {sv.a.dot(n), sv.a.dot(e1), sv.a.dot(e2), cache.norm_a[v], sv.b, cache.norm_a[v] + sv.b},
+        {su.a.dot(n), su.a.dot(e1), su.a.dot(e2), cache.norm_a[u], su.b, cache.norm_a[u] + su.b, AreaDensity(cache.norm_a[u], su.b)},
+        {sv.a.dot(n), sv.a.dot(e1), sv.a.dot(e2), cache.norm_a[v], sv.b, cache.norm_a[v] + sv.b, AreaDensity(cache.norm_a[v], sv.b)},
     };
 
     // Boundary 1-forms per unit psi, for faces u (+) and v (-):
@@ -224,7 +243,7 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
             const double denom = sd.alpha + a_w;
             const double sign = s == 0 ? 1.0 : -1.0;
             const double vol = sign * (sd.h0 + h) / (2.0 * h * h * sd.h0 * sd.h0) * cross / denom;
-            const double area = sign * mean_area_density(sd.alpha, sd.b, h) * cross / denom;
+            const double area = sign * sd.area.mean(h) * cross / denom;
             out[s] = vol;
             out[2 + s] = area;
             abs_out[s] = std::abs(vol);

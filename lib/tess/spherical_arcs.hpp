@@ -48,6 +48,17 @@ struct SiteCache {
 PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, int u, int v,
                            std::span<const int> constraints, bool all_sites, CellAccumulator& acc);
 
+/// The face-area density of one site, h^-3 sqrt(h^2 + |a|^2 - (a·w)^2), integrated from the
+/// site's pole: mean(h) is the mean over [u, 1] of g(u) = sqrt(2 alpha b u + alpha^2 + b^2) /
+/// (alpha u + b)^3 for h = alpha u + b (references/tessellation.md §1 "Face area"). The constants
+/// of the closed form are computed once per site and arc.
+struct AreaDensity {
+    AreaDensity(double alpha, double b);
+    double mean(double h) const;
+    double alpha, b, h0, c, sc, sp0, inv_2c, pole_term;  // pole_term = P(h0)^{3/2} / h0^2
+    enum class Kind { closed_form, paraboloid, panels } kind;
+};
+
 /// Mean over [u, 1] of the face-area density g(u) = sqrt(2 a b u + a^2 + b^2) / (a u + b)^3 of a
 /// site with |a| = alpha, offset b (exposed for tests). h = alpha u + b.
 double mean_area_density(double alpha, double b, double h);

@@ -81,7 +81,7 @@ public:
         : opt_(opt), where_(where), backend_(find_backend(opt.method)) {
         validate_and_scale(in);
         build_cell_list();
-        directions_ = sample_directions(192);
+        directions_ = sample_directions(128);
     }
 
     Result run() {
