@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
         "  collide --r1 10e-6 --r2 10e-6 --v 0.05,0.1,0.2,0.5\n"
         "  collide --r1 10e-6 --wall --alpha 0 --find-sticking-velocity\n"
         "  collide --r1 10e-6 --r2 5e-6 --v-range 0.1,2,20 --angle 30 --spin 1e4 -o sweep.csv\n"
-        "  collide --r1 10e-6 --r2 10e-6 --rupture lammps --rolling-velocity wang --twisting-prefactor 0.6667 --v 0.1"};
+        "  collide --r1 10e-6 --r2 10e-6 --rupture lammps --rolling-velocity wang --twisting-prefactor 0.6667 --lever-arm lammps --v 0.1"};
     return cli::run_tool(argc, argv, info, 0, common,
         [&](CLI::App& app) {
             app.add_option("--r1", setup.radius_1, "radius of particle 1, m")->required();
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
             app.add_option("--rolling-velocity", rolling_velocity, "rolling velocity: marshall (Kuhn–Bagi) or wang");
             app.add_option("--sliding-limit", sliding_limit, "sliding limit: marshall (μ|F_ne+2F_C|) or seed (printed Eq. 2)");
             app.add_option("--twisting-prefactor", setup.options.twisting_prefactor, "M_t,crit = c a F_s,crit (default 3π/16; LAMMPS 2/3)");
-            app.add_option("--lever-arm", lever_arm, "lever arm: contact-point (r − δ/2) or radius (r)");
+            app.add_option("--lever-arm", lever_arm, "lever arm: contact-point (r − δ/2), radius (r) or lammps (r in velocities, r − δ/2 in torques)");
             app.add_flag("--synchronized-history", setup.options.synchronized_history, "springs from full-step velocities");
             app.add_flag("--find-sticking-velocity", find_sticking, "bisect for the critical sticking speed");
             app.add_option("--tolerance", tolerance, "relative width of the sticking-speed bisection (default 1e-4)");

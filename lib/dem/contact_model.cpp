@@ -32,7 +32,9 @@ std::string fmt(double v) {
 const char* to_string(Rupture r) { return r == Rupture::marshall ? "marshall" : "lammps"; }
 const char* to_string(SlidingLimit s) { return s == SlidingLimit::marshall ? "marshall" : "seed"; }
 const char* to_string(RollingVelocity r) { return r == RollingVelocity::marshall ? "marshall" : "wang"; }
-const char* to_string(LeverArm l) { return l == LeverArm::radius ? "radius" : "contact-point"; }
+const char* to_string(LeverArm l) {
+    return l == LeverArm::radius ? "radius" : l == LeverArm::contact_point ? "contact-point" : "lammps";
+}
 
 Rupture parse_rupture(const std::string& s) {
     if (s == "marshall") return Rupture::marshall;
@@ -52,7 +54,8 @@ RollingVelocity parse_rolling_velocity(const std::string& s) {
 LeverArm parse_lever_arm(const std::string& s) {
     if (s == "radius") return LeverArm::radius;
     if (s == "contact-point") return LeverArm::contact_point;
-    usage_error("lever arm must be 'radius' or 'contact-point', got '" + s + "'");
+    if (s == "lammps") return LeverArm::lammps;
+    usage_error("lever arm must be 'radius', 'contact-point' or 'lammps', got '" + s + "'");
 }
 
 std::string describe(const ContactOptions& o) {
@@ -116,7 +119,8 @@ ContactModel::ContactModel(const ContactOptions& options, const Material& partic
     coeffs_.twisting_prefactor = options.twisting_prefactor;
     coeffs_.seed_limit_weight = options.sliding_limit == SlidingLimit::seed ? 3.0 : 0.0;
     coeffs_.kuhn_bagi_weight = options.rolling_velocity == RollingVelocity::marshall ? 1.0 : 0.0;
-    coeffs_.lever_shift = options.lever_arm == LeverArm::contact_point ? 0.5 : 0.0;
+    coeffs_.lever_shift_velocity = options.lever_arm == LeverArm::contact_point ? 0.5 : 0.0;
+    coeffs_.lever_shift_torque = options.lever_arm == LeverArm::radius ? 0.0 : 0.5;
 }
 
 PairCoefficients ContactModel::make_pair(double r_eff, double m_eff, double e_eff, double g_eff) const {
@@ -160,10 +164,13 @@ ContactKinematics ContactModel::kinematics(const PairCoefficients& pc, const Vec
     ContactKinematics k;
     // Lever arms: r, or the distance to the contact plane (half the overlap from each centre;
     // for a wall the plane is the wall itself).
-    k.lever_i = pc.radius_i - (pc.wall ? 2.0 : 1.0) * coeffs_.lever_shift * overlap;
-    k.lever_j = pc.radius_j - coeffs_.lever_shift * overlap;
+    const double wall_factor = pc.wall ? 2.0 : 1.0;
+    const double velocity_lever_i = pc.radius_i - wall_factor * coeffs_.lever_shift_velocity * overlap;
+    const double velocity_lever_j = pc.radius_j - coeffs_.lever_shift_velocity * overlap;
+    k.lever_i = pc.radius_i - wall_factor * coeffs_.lever_shift_torque * overlap;
+    k.lever_j = pc.radius_j - coeffs_.lever_shift_torque * overlap;
     // v_c = (v_i − v_j) + (l_i Ω_i + l_j Ω_j) × n (reference §2.1).
-    const Vec3 contact_velocity = v_rel + (k.lever_i * w_i + k.lever_j * w_j).cross(n);
+    const Vec3 contact_velocity = v_rel + (velocity_lever_i * w_i + velocity_lever_j * w_j).cross(n);
     k.normal_velocity = v_rel.dot(n);
     k.slip_velocity = contact_velocity - contact_velocity.dot(n) * n;
     const Vec3 w_rel = w_i - w_j;

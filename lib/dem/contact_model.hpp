@@ -21,9 +21,10 @@ enum class SlidingLimit { marshall, seed };
 /// Rolling velocity: Marshall/Kuhn–Bagi 2004 with the size-asymmetry term, or Wang et al. 2015
 /// without it (LAMMPS). Reference §2.1.
 enum class RollingVelocity { marshall, wang };
-/// Lever arm of the sliding force and of the contact-point velocity: the radius r (Marshall) or
-/// the distance to the contact plane r − δ/2 (LAMMPS; exact angular-momentum balance). §2.1, §5.2.
-enum class LeverArm { radius, contact_point };
+/// Lever arm of the sliding force and of the contact-point velocity: the radius r (Marshall), the
+/// distance to the contact plane r − δ/2 for both (exact angular-momentum balance), or LAMMPS's
+/// mix (2021 pair granular): r in the contact-point velocity, r − δ/2 in the torques. §2.1, §5.2.
+enum class LeverArm { radius, contact_point, lammps };
 
 /// Every choice of the contact model; the defaults are reference dem-model.md's recommendations.
 struct ContactOptions {
@@ -128,7 +129,8 @@ struct ModelCoefficients {
     double friction, damping_alpha, critical_rolling_angle, twisting_prefactor;
     double seed_limit_weight;      ///< 3 for the seed's Eq. 2, 0 for Marshall (see sliding)
     double kuhn_bagi_weight;       ///< 1 Marshall, 0 Wang
-    double lever_shift;            ///< 0 (r) or ½ (r − δ/2)
+    double lever_shift_velocity;   ///< l = r − shift·δ in the contact-point velocity: 0 or ½
+    double lever_shift_torque;     ///< the same in the sliding torques
 };
 
 /// Slot entries: a sub-model is a class whose static members fill one of these (contact_registry).
@@ -175,7 +177,7 @@ struct ContactKinematics {
     Vec3 rolling_velocity;  ///< v_L
     double twist_rate;      ///< Ω_t = (Ω_i − Ω_j)·n
     double normal_velocity; ///< (v_i − v_j)·n, positive approaching
-    double lever_i, lever_j;
+    double lever_i, lever_j;          ///< lever arms of the sliding torques
 };
 
 /// The contact law: one sub-model per slot, resolved once; evaluation is allocation-free.

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 
 #include "dem/collision.hpp"
 #include "dem/contact_damping.hpp"
+#include "dem/few_body.hpp"
 #include "dem/jkr.hpp"
 #include "reference_case.hpp"
 
@@ -63,7 +66,7 @@ ContactOptions lammps_conventions(double alpha) {
     o.rupture = Rupture::lammps;
     o.rolling_velocity = RollingVelocity::wang;
     o.twisting_prefactor = 2.0 / 3.0;
-    o.lever_arm = LeverArm::contact_point;
+    o.lever_arm = LeverArm::lammps;
     o.damping_alpha = alpha;
     return o;
 }
@@ -158,4 +161,60 @@ TEST(LammpsCrossCheck, QuasiStaticForceCurve) {
     EXPECT_NEAR(last_overlap / pc.critical_overlap, jkr::overlap_ratio_force_minimum, 2 * speed * dt / pc.critical_overlap);
     EXPECT_NEAR(min_force / pc.pulloff_force, -1.0, 1e-6);
     std::printf("force curve: %ld points, %ld in contact, largest relative force difference %.3g\n", points, in_contact, worst);
+}
+
+TEST(LammpsCrossCheck, ObliqueCollisionWithFrictionTwistingAndSpin) {
+    // Full state after the collision (positions, velocities, angular velocities of both spheres)
+    // against LAMMPS: JKR + tsuji + mindlin + twisting marshall; no rolling model in either code
+    // (rolling sds is not Marshall's law, reference §5.2). Exercises the sliding spring, its
+    // truncation, the lever arms r − δ/2, the tangential dashpot and the twisting spring.
+    if (!have_lmp()) GTEST_SKIP() << "LAMMPS ('" << lmp_command() << "') not found: install the Debian package lammps";
+    TempDir tmp;
+    const Material m = glass_like();
+    const double dt = 1e-9, e_tsuji = 0.6696;
+    struct Case { double v, angle, wx, wz; };
+    const Case cases[] = {{0.5, 40, 2e4, 3e4}, {0.2, 70, 0, -5e4}, {1.0, 20, 5e4, 0}};
+    double worst = 0.0;
+    for (const auto& c : cases) {
+        const long steps = 4000;
+        ASSERT_EQ(run_lammps(tmp.path, "oblique.in",
+                             {{"v", number(c.v)}, {"angle", number(c.angle)}, {"wx", number(c.wx)}, {"wz", number(c.wz)},
+                              {"dt", number(dt)}, {"r", number(radius)}, {"E", number(m.youngs_modulus)},
+                              {"nu", number(m.poisson_ratio)}, {"gamma", number(m.surface_energy)}, {"rho", number(m.density)},
+                              {"e_tsuji", number(e_tsuji)}, {"nsteps", std::to_string(steps)}, {"out", "state.dump"}}),
+                  0)
+            << "lmp failed; see " << (tmp.path / "log.lammps");
+        std::ifstream in(tmp.path / "state.dump");
+        std::string line;
+        while (std::getline(in, line) && line.rfind("ITEM: ATOMS", 0) != 0) {}
+        double lammps[2][9];
+        for (auto& atom : lammps) {
+            int id = 0;
+            ASSERT_TRUE(in >> id);
+            for (double& x : atom) in >> x;
+        }
+        auto o = lammps_conventions(lammps_tsuji_alpha(e_tsuji));
+        o.rolling = "none";
+        const ContactModel model(o, m);
+        FewBodySystem sys(model, dt, sizetopo::Vec3::Zero());
+        const double a = c.angle * std::numbers::pi / 180;
+        const sizetopo::Vec3 v1(c.v * std::cos(a) / 2, c.v * std::sin(a) / 2, 0);
+        sys.add_particle(-2.5 * dt * v1, v1, sizetopo::Vec3(c.wx, 0, c.wz), radius);
+        sys.add_particle(sizetopo::Vec3(2 * radius, 0, 0) + 2.5 * dt * v1, -v1, sizetopo::Vec3::Zero(), radius);
+        sys.start();
+        for (long n = 0; n < steps; ++n) sys.step();
+        const auto& p = sys.particles();
+        const double w_scale = std::max({std::abs(c.wx), std::abs(c.wz), c.v / radius});
+        for (int i = 0; i < 2; ++i) {
+            const double* s = lammps[i];
+            const double dx = (p.position[i] - sizetopo::Vec3(s[0], s[1], s[2])).norm() / radius;
+            const double dv = (p.velocity[i] - sizetopo::Vec3(s[3], s[4], s[5])).norm() / c.v;
+            const double dw = (p.angular_velocity[i] - sizetopo::Vec3(s[6], s[7], s[8])).norm() / w_scale;
+            EXPECT_LE(dx, 1e-9) << "position of sphere " << i << ", case v = " << c.v;
+            EXPECT_LE(dv, 1e-6) << "velocity of sphere " << i << ", case v = " << c.v;
+            EXPECT_LE(dw, 1e-6) << "angular velocity of sphere " << i << ", case v = " << c.v;
+            worst = std::max({worst, dv, dw});
+        }
+    }
+    std::printf("oblique collisions: largest relative velocity/spin difference from LAMMPS %.3g\n", worst);
 }
