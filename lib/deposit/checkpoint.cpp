@@ -1,0 +1,164 @@
+// Checkpoints of a deposition: everything that determines the future (state, contact
+// histories, RNG, step, insertion and rest bookkeeping), so a resumed run is bitwise identical.
+#include <cstring>
+
+#include "core/error.hpp"
+#include "deposit/deposition.hpp"
+#include "io/h5.hpp"
+#include "io/parameters.hpp"
+
+namespace sizetopo::deposit {
+
+namespace {
+const std::string C = "/checkpoint";
+const std::string format_name = "sizetopo-deposit-checkpoint";
+constexpr double format_version = 1;
+}  // namespace
+
+void Deposition::write_checkpoint(const std::string& path) const {
+    io::H5Out out;
+    out.group(C);
+    out.attr(C, "format", format_name);
+    out.attr(C, "format_version", format_version);
+    out.attr(C, "step", std::int64_t(step_));
+    out.attr(C, "inserted", std::int64_t(inserted_));
+    out.attr(C, "step_limit", std::int64_t(step_limit_));
+    out.attr(C, "continue_mode", std::int64_t(continue_mode_));
+    out.attr(C, "rest_passes", std::int64_t(rest_passes_));
+    out.attr(C, "rest_time", rest_time_);
+    out.attr(C, "last_insertion_time", last_insertion_time_);
+    out.attr(C, "elapsed_wall", elapsed_wall_);
+    out.attr(C, "box_lx", system_->box().lx);
+    out.attr(C, "box_ly", system_->box().ly);
+    io::ParameterSet record;
+    params_.record(record);
+    record.write(out, "/parameters");
+    // Scaled-unit state, bit for bit.
+    const auto& p = system_->particles();
+    out.write(C + "/radii", radii_);
+    out.write(C + "/position", p.position);
+    out.write(C + "/velocity", p.velocity);
+    out.write(C + "/angular_velocity", p.angular_velocity);
+    out.write(C + "/force", p.force);
+    out.write(C + "/torque", p.torque);
+    std::vector<std::int64_t> rng(4);
+    std::memcpy(rng.data(), insertion_rng_.state(), 4 * sizeof(std::uint64_t));
+    out.write(C + "/rng_state", rng);
+    const auto contacts = system_->stored_contacts();
+    std::vector<std::int64_t> pairs;
+    std::vector<Vec3> sliding, rolling;
+    std::vector<double> twist;
+    for (const auto& c : contacts) {
+        pairs.push_back(c.i);
+        pairs.push_back(c.j == std::uint32_t(-1) ? -1 : std::int64_t(c.j));
+        sliding.push_back(c.history.sliding);
+        rolling.push_back(c.history.rolling);
+        twist.push_back(c.history.twist);
+    }
+    out.write_table(C + "/contact_pairs", pairs, 2);
+    out.write(C + "/contact_sliding", sliding);
+    out.write(C + "/contact_rolling", rolling);
+    out.write(C + "/contact_twist", twist);
+    out.write(C + "/obs_time", obs_time_);
+    out.write(C + "/obs_kinetic", obs_kinetic_);
+    out.write(C + "/obs_inserted", obs_inserted_);
+    out.write(C + "/obs_contacts", obs_contacts_);
+    out.write(C + "/obs_bed", obs_bed_);
+    out.commit(path);
+}
+
+std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
+    const auto in = io::H5In::open(path);
+    if (in.attr_string(C, "format").value_or("") != format_name)
+        data_error(in.where(C), "not a deposit checkpoint (attribute 'format' is not '" + format_name + "')");
+    if (in.attr_double(C, "format_version").value_or(-1) != format_version)
+        data_error(in.where(C), "checkpoint format version " + std::to_string(in.attr_double(C, "format_version").value_or(-1)) +
+                                    " is not the supported " + std::to_string(format_version));
+    auto attr_int = [&](const char* name) {
+        const auto v = in.attr_double(C, name);
+        if (!v) data_error(in.where(C), std::string("attribute '") + name + "' is missing");
+        return std::int64_t(*v);
+    };
+    auto attr_num = [&](const char* name) {
+        const auto v = in.attr_double(C, name);
+        if (!v) data_error(in.where(C), std::string("attribute '") + name + "' is missing");
+        return *v;
+    };
+    std::unique_ptr<Deposition> d(new Deposition());
+    const Parameters p = Parameters::from_record(io::ParameterSet::read(in, "/parameters"), in.name());
+    try {
+        p.validate();
+    } catch (const Error& e) {
+        data_error(in.where("/parameters"), std::string("invalid parameters: ") + e.what());
+    }
+    d->radii_ = in.read_doubles(C + "/radii", {long(p.n)});
+    for (double r : d->radii_)
+        if (!(r > 0 && std::isfinite(r))) data_error(in.where(C + "/radii"), "radius not finite and positive");
+    d->setup(p);
+    const double lx = attr_num("box_lx"), ly = attr_num("box_ly");
+    if (lx != d->system_->box().lx || ly != d->system_->box().ly)
+        data_error(in.where(C), "box edges do not match the recorded footprint");
+    d->step_ = attr_int("step");
+    d->inserted_ = attr_int("inserted");
+    d->step_limit_ = attr_int("step_limit");
+    d->continue_mode_ = attr_int("continue_mode") != 0;
+    d->rest_passes_ = int(attr_int("rest_passes"));
+    d->rest_time_ = attr_num("rest_time");
+    d->last_insertion_time_ = attr_num("last_insertion_time");
+    d->elapsed_wall_ = attr_num("elapsed_wall");
+    if (d->step_ < 0 || d->inserted_ < 0 || d->inserted_ > p.n)
+        data_error(in.where(C), "step or inserted count out of range");
+    d->time_ = double(d->step_) * d->system_->dt();
+    const long m = long(d->inserted_);
+    const auto position = in.read_vec3(C + "/position", m);
+    const auto velocity = in.read_vec3(C + "/velocity", m);
+    const auto angular = in.read_vec3(C + "/angular_velocity", m);
+    const auto force = in.read_vec3(C + "/force", m);
+    const auto torque = in.read_vec3(C + "/torque", m);
+    for (long k = 0; k < m; ++k) {
+        if (!position[k].allFinite() || !velocity[k].allFinite() || !angular[k].allFinite() || !force[k].allFinite() ||
+            !torque[k].allFinite())
+            data_error(in.where(C), "state of particle " + std::to_string(k) + " is not finite");
+        d->system_->add_particle(position[k], velocity[k], angular[k], d->radii_[std::size_t(k)]);
+        auto& parts = d->system_->particles();
+        parts.position[std::size_t(k)] = position[k];  // bit for bit (add_particle wraps)
+        parts.force[std::size_t(k)] = force[k];
+        parts.torque[std::size_t(k)] = torque[k];
+    }
+    const auto rng = in.read_ints(C + "/rng_state", {4});
+    std::uint64_t state[4];
+    std::memcpy(state, rng.data(), sizeof state);
+    d->insertion_rng_.set_state(state);
+    const auto pairs = in.read_ints(C + "/contact_pairs", {-1, 2});
+    const long nc = long(pairs.size() / 2);
+    const auto sliding = in.read_vec3(C + "/contact_sliding", nc);
+    const auto rolling = in.read_vec3(C + "/contact_rolling", nc);
+    const auto twist = in.read_doubles(C + "/contact_twist", {nc});
+    std::vector<StoredContact> contacts;
+    for (long c = 0; c < nc; ++c) {
+        const auto i = pairs[2 * c], j = pairs[2 * c + 1];
+        if (i < 0 || i >= m || j < -1 || j >= m || (j >= 0 && j <= i))
+            data_error(in.where(C + "/contact_pairs"), "contact " + std::to_string(c) + " (" + std::to_string(i) + ", " +
+                                                           std::to_string(j) + ") is not a valid pair of 0.." + std::to_string(m - 1));
+        dem::ContactHistory h;
+        h.sliding = sliding[c];
+        h.rolling = rolling[c];
+        h.twist = twist[c];
+        h.touching = true;
+        contacts.push_back({std::uint32_t(i), j < 0 ? std::uint32_t(-1) : std::uint32_t(j), h});
+    }
+    try {
+        d->system_->restore_contacts(contacts);
+    } catch (const Error& e) {
+        data_error(in.where(C + "/contact_pairs"), e.what());
+    }
+    d->obs_time_ = in.read_doubles(C + "/obs_time", {-1});
+    const long no = long(d->obs_time_.size());
+    d->obs_kinetic_ = in.read_doubles(C + "/obs_kinetic", {no});
+    d->obs_inserted_ = in.read_doubles(C + "/obs_inserted", {no});
+    d->obs_contacts_ = in.read_doubles(C + "/obs_contacts", {no});
+    d->obs_bed_ = in.read_doubles(C + "/obs_bed", {no});
+    return d;
+}
+
+}  // namespace sizetopo::deposit

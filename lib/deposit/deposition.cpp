@@ -1,0 +1,329 @@
+// Deposition: setup in scaled units, the insertion schedule, the run loop, rest detection,
+// observables and the SI packing.
+#include "deposit/deposition.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/signals.hpp"
+#include "core/size_distribution.hpp"
+#include "dem/jkr.hpp"
+#include "io/provenance.hpp"
+
+namespace sizetopo::deposit {
+
+const char* to_string(StopReason r) {
+    switch (r) {
+        case StopReason::rest: return "rest";
+        case StopReason::steps: return "steps";
+        case StopReason::time_limit: return "time-limit";
+        case StopReason::wall_limit: return "wall-limit";
+        case StopReason::interrupted: return "interrupted";
+    }
+    return "?";
+}
+
+namespace {
+std::string fmt(double v, int precision = 4) {
+    std::ostringstream s;
+    s.precision(precision);
+    s << v;
+    return s.str();
+}
+}  // namespace
+
+void Deposition::setup(const Parameters& p) {
+    params_ = p;
+    units_ = dem::ScaledUnits::for_particles(p.r0, p.material);
+    const dem::Material particle = units_.scale(p.material);
+    dem::Material wall_si = p.material;
+    wall_si.youngs_modulus = p.wall_modulus;
+    dem::Material wall = std::isfinite(p.wall_modulus) ? units_.scale(wall_si) : dem::Material::rigid(p.material.poisson_ratio);
+    model_ = std::make_unique<dem::ContactModel>(p.contact, particle, wall);
+    const double r_min = *std::min_element(radii_.begin(), radii_.end());
+    const double m_min = dem::sphere_mass(r_min, particle.density);
+    const auto smallest_pair = model_->pair(r_min, m_min, r_min, m_min);
+    const double u0 = p.u0 / units_.velocity();
+    time_step_ = dem::default_time_step(*model_, smallest_pair, r_min, u0, p.dt / units_.time());
+    // Stability of velocity Verlet: a fifth of the shortest elastic (Rayleigh) or adhesive (τ_C)
+    // time scale of the smallest pair; the accuracy criterion of §2.6 is 4–6× tighter.
+    stability_bound_ = time_step_.rayleigh_time / 5.0;
+    if (time_step_.jkr_time > 0) stability_bound_ = std::min(stability_bound_, time_step_.jkr_time / 5.0);
+    if (time_step_.criterion == "user") {
+        if (time_step_.dt > stability_bound_ && !p.force_dt)
+            usage_error("--dt " + fmt(p.dt) + " s exceeds the stability bound " + fmt(stability_bound_ * units_.time()) +
+                        " s (min(T_R, tau_C)/5 of the smallest pair); use --force-dt to run anyway");
+        if (time_step_.dt > stability_bound_)
+            std::cerr << "deposit: warning: --dt " << fmt(p.dt) << " s exceeds the stability bound "
+                      << fmt(stability_bound_ * units_.time()) << " s (forced)\n";
+    }
+    const PeriodicBox box{p.footprint, p.footprint};
+    system_ = std::make_unique<System>(*model_, box, time_step_.dt, Vec3(0, 0, -p.gravity / units_.acceleration()),
+                                       p.skin, p.floor);
+    double volume = 0, mass = 0;
+    for (double r : radii_) {
+        volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+        mass += dem::sphere_mass(r, particle.density);
+    }
+    volume /= double(radii_.size());
+    mean_mass_ = mass / double(radii_.size());
+    // Feed: a volume flux φ_feed A U0 (dem-model.md §4.3) over the mean particle volume, or a
+    // count per second.
+    const double rate = p.feed_rate > 0 ? p.feed_rate * units_.time() : p.feed_fraction * box.lx * box.ly * u0 / volume;
+    insertion_interval_ = 1.0 / rate;
+}
+
+Deposition::Deposition(const Parameters& p) {
+    p.validate();
+    Rng size_rng(p.seed, 1);
+    SizeSampler sampler(p.sizes);
+    radii_.resize(std::size_t(p.n));
+    for (auto& r : radii_) r = sampler(size_rng);  // r/r_p0 is the scaled radius
+    setup(p);
+    insertion_rng_ = Rng(p.seed, 2);
+    step_limit_ = p.max_steps;
+    system_->start();
+}
+
+Deposition::Deposition(const io::Packing& packing, const Parameters& p, std::int64_t steps) {
+    Parameters q = p;
+    q.n = std::int64_t(packing.size());
+    q.footprint = packing.edges[0] / q.r0;
+    q.validate();
+    if (!packing.periodic[0] || !packing.periodic[1] || packing.periodic[2])
+        data_error(packing.source, "deposit needs a box periodic in x and y and open in z");
+    if (std::abs(packing.edges[0] - packing.edges[1]) > 1e-9 * packing.edges[0])
+        data_error(packing.source, "deposit needs a square footprint, got edges " + fmt(packing.edges[0]) + " x " + fmt(packing.edges[1]) + " m");
+    radii_.clear();
+    for (double r : packing.radius) radii_.push_back(r / q.r0);
+    setup(q);
+    continue_mode_ = true;
+    inserted_ = q.n;
+    step_limit_ = steps;
+    const double L = units_.length, V = units_.velocity();
+    for (std::size_t k = 0; k < packing.size(); ++k) {
+        if (packing.position[k].z() - packing.radius[k] < -0.5 * packing.radius[k] && q.floor)
+            data_error(packing.source, "particle " + std::to_string(k) + " lies more than half a radius below the floor z = 0");
+        system_->add_particle(packing.position[k] / L, packing.velocity[k] / V,
+                              packing.angular_velocity[k] * units_.time(), radii_[k]);
+    }
+    system_->start();
+}
+
+void Deposition::try_insert() {
+    const auto& p = system_->particles();
+    const auto& counts = system_->contact_count();
+    double top = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (counts[i] > 0) top = std::max(top, p.position[i].z() + p.radius[i]);
+    const double r = radii_[std::size_t(inserted_)];
+    const double z = top + params_.insertion_gap + r;
+    const auto& box = system_->box();
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        const Vec3 x(box.lx * insertion_rng_.uniform(), box.ly * insertion_rng_.uniform(), z);
+        bool free = true;
+        for (std::size_t i = 0; i < p.size() && free; ++i) {
+            const double reach = p.radius[i] + r;
+            if (std::abs(p.position[i].z() - z) < reach && box.separation(x, p.position[i]).squaredNorm() < reach * reach)
+                free = false;
+        }
+        if (!free) continue;
+        system_->add_particle(x, Vec3(0, 0, -params_.u0 / units_.velocity()), Vec3::Zero(), r);
+        ++inserted_;
+        last_insertion_time_ = time_;
+        return;
+    }
+    // No room this step (a crowded insertion plane): the schedule retries on the next step.
+}
+
+void Deposition::sample_and_check_rest() {
+    const auto& p = system_->particles();
+    const double kinetic = system_->kinetic_energy();
+    const double speed = system_->max_speed();
+    obs_time_.push_back(time_);
+    obs_kinetic_.push_back(kinetic);
+    obs_inserted_.push_back(double(inserted_));
+    obs_contacts_.push_back(double(system_->pair_contacts()));
+    obs_bed_.push_back(bed_top(p.position, p.radius, system_->box().lx, system_->box().ly));
+    if (continue_mode_ || rest_time_ >= 0) return;
+    // Rest (dem-model.md §4.5): everything inserted and landed (each sphere touches something),
+    // KE < ε_K N ½ m̄ U0² and max|v| < ε_v U0, for rest_checks consecutive checks.
+    bool landed = inserted_ == params_.n;
+    const auto& counts = system_->contact_count();
+    for (std::size_t i = 0; landed && i < counts.size(); ++i) landed = counts[i] > 0;
+    const double u0 = params_.u0 / units_.velocity();
+    const bool quiet = kinetic < params_.rest_kinetic * double(params_.n) * 0.5 * mean_mass_ * u0 * u0 &&
+                       speed < params_.rest_speed * u0;
+    rest_passes_ = landed && quiet ? rest_passes_ + 1 : 0;
+    if (rest_passes_ >= params_.rest_checks) rest_time_ = time_;
+}
+
+StopReason Deposition::run(const RunControl& control) {
+    using Clock = std::chrono::steady_clock;
+    const auto wall_start = Clock::now();
+    auto last_checkpoint = wall_start;
+    const double dt = system_->dt();
+    const bool counting_steps = continue_mode_;
+    Progress progress("deposit", counting_steps ? double(step_limit_) : double(params_.n), control.progress);
+    std::int64_t rate_step = step_;
+    auto rate_time = wall_start;
+    double steps_per_second = 0;
+    auto wall_seconds = [&] { return std::chrono::duration<double>(Clock::now() - wall_start).count(); };
+    auto checkpoint = [&] {
+        if (!control.checkpoint.empty()) write_checkpoint(control.checkpoint);
+    };
+    for (;;) {
+        if (continue_mode_ && step_ >= step_limit_) { stop_ = StopReason::steps; break; }
+        if (!continue_mode_ && rest_time_ >= 0) { stop_ = StopReason::rest; break; }
+        if (!continue_mode_ && step_ >= params_.max_steps) { stop_ = StopReason::steps; break; }
+        if (time_ * units_.time() >= params_.max_time) { stop_ = StopReason::time_limit; break; }
+        if (elapsed_wall_ + wall_seconds() >= params_.max_wall) { stop_ = StopReason::wall_limit; break; }
+        if ((control.cooperative_signals && signals::interrupted()) || step_ == control.stop_after_step) {
+            elapsed_wall_ += wall_seconds();
+            checkpoint();
+            stop_ = StopReason::interrupted;
+            return stop_;
+        }
+        while (!continue_mode_ && inserted_ < params_.n && time_ >= double(inserted_) * insertion_interval_) {
+            const auto before = inserted_;
+            try_insert();
+            if (inserted_ == before) break;
+        }
+        system_->step();
+        ++step_;
+        time_ = double(step_) * dt;
+        if (step_ % params_.check_every == 0) sample_and_check_rest();
+        if (!control.checkpoint.empty()) {
+            const bool by_steps = control.checkpoint_every > 0 && step_ % control.checkpoint_every == 0;
+            const bool by_wall = control.checkpoint_wall > 0 &&
+                                 std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= control.checkpoint_wall;
+            if (by_steps || by_wall) {
+                checkpoint();
+                last_checkpoint = Clock::now();
+            }
+        }
+        if ((step_ & 63) == 0 && progress.due()) {
+            const auto now = Clock::now();
+            const double span = std::chrono::duration<double>(now - rate_time).count();
+            if (span > 0) steps_per_second = double(step_ - rate_step) / span;
+            rate_step = step_;
+            rate_time = now;
+            const double kinetic = system_->kinetic_energy() * units_.energy();
+            progress.update(counting_steps ? double(step_) : double(inserted_),
+                            "inserted " + std::to_string(inserted_) + "/" + std::to_string(params_.n) + " t=" +
+                                fmt(time_si()) + " s KE=" + fmt(kinetic) + " J contacts=" +
+                                std::to_string(system_->pair_contacts()) + " steps/s=" + fmt(steps_per_second, 3));
+        }
+    }
+    elapsed_wall_ += wall_seconds();
+    progress.finish(std::string(to_string(stop_)) + " after " + std::to_string(step_) + " steps");
+    return stop_;
+}
+
+double Deposition::relaxation_time_si() const {
+    return rest_time_ >= 0 ? (rest_time_ - last_insertion_time_) * units_.time() : -1.0;
+}
+
+BulkMeasure Deposition::bulk() const {
+    const auto& p = system_->particles();
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    std::vector<double> overlap;
+    for (const auto& c : system_->report_contacts()) {
+        if (c.j == std::uint32_t(-1)) continue;
+        pairs.emplace_back(c.i, c.j);
+        overlap.push_back(c.result.overlap);
+    }
+    return measure_bulk(p.position, p.radius, system_->box().lx, system_->box().ly, pairs, overlap, params_.bulk_margin);
+}
+
+io::Packing Deposition::packing() const {
+    io::Packing out;
+    const auto& p = system_->particles();
+    const double L = units_.length;
+    double top = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+    out.edges = {system_->box().lx * L, system_->box().ly * L, std::max(top, 1e-300) * L};
+    out.periodic = {true, true, false};
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        out.position.push_back(p.position[i] * L);
+        out.radius.push_back(p.radius[i] * L);
+        out.velocity.push_back(p.velocity[i] * units_.velocity());
+        out.angular_velocity.push_back(p.angular_velocity[i] * units_.angular_velocity());
+        out.id.push_back(std::int64_t(i));
+    }
+    std::size_t floor_contacts = 0;
+    double max_overlap_ratio = 0;
+    for (const auto& c : system_->report_contacts()) {
+        if (c.j == std::uint32_t(-1)) { ++floor_contacts; continue; }
+        auto& k = out.contacts;
+        k.pairs.push_back({std::int64_t(c.i), std::int64_t(c.j)});
+        k.overlap.push_back(c.result.overlap * L);
+        k.contact_radius.push_back(c.result.contact_radius * L);
+        k.normal_force.push_back(c.result.normal_force * units_.force);
+        k.tangential_force.push_back(c.result.sliding_force * units_.force);
+        k.rolling_torque.push_back(c.result.rolling_torque * units_.torque());
+        const auto pc = model_->pair(p.radius[c.i], p.mass[c.i], p.radius[c.j], p.mass[c.j]);
+        if (pc.critical_overlap > 0)
+            max_overlap_ratio = std::max(max_overlap_ratio, c.result.overlap / (pc.critical_overlap * dem::jkr::overlap_ratio_zero_force));
+    }
+    params_.record(out.parameters);
+    auto& q = out.parameters;
+    if (continue_mode_) q.set("distribution", "from-packing");
+    q.set("dt_used", time_step_.dt * units_.time());
+    q.set("dt_criterion", time_step_.criterion);
+    q.set("rayleigh_time", time_step_.rayleigh_time * units_.time());
+    q.set("jkr_time", time_step_.jkr_time * units_.time());
+    q.set("dt_stability_bound", stability_bound_si());
+    q.set("mode", continue_mode_ ? "continue" : "deposit");
+    q.set("steps", double(step_));
+    q.set("simulated_time", time_si());
+    q.set("stop_reason", to_string(stop_));
+    q.set("at_rest", rest_time_ >= 0 ? "true" : "false");
+    q.set("relaxation_time", relaxation_time_si());
+    q.set("insertion_interval", insertion_interval_ * units_.time());
+    q.set("inserted", double(inserted_));
+    q.set("wall_time", elapsed_wall_);
+    const auto b = bulk();
+    q.set("bed_top", b.bed_top * L);
+    q.set("phi_bulk", b.phi);
+    q.set("z_bulk", b.z_mean);
+    q.set("necks_bulk", b.neck_mean);
+    q.set("bulk_particles", double(b.bulk_particles));
+    q.set("floor_contacts", double(floor_contacts));
+    q.set("max_overlap_over_delta0", max_overlap_ratio);
+    q.set("contact_model", dem::describe(params_.contact));
+    auto series = [&](const std::vector<double>& v, double unit) {
+        std::vector<double> s;
+        for (double x : v) s.push_back(x * unit);
+        return s;
+    };
+    out.observables["time"] = series(obs_time_, units_.time());
+    out.observables["kinetic_energy"] = series(obs_kinetic_, units_.energy());
+    out.observables["inserted"] = obs_inserted_;
+    out.observables["contacts"] = obs_contacts_;
+    out.observables["bed_height"] = series(obs_bed_, L);
+    return out;
+}
+
+std::string Deposition::summary() const {
+    const auto b = bulk();
+    std::ostringstream s;
+    s << "deposit: " << inserted_ << "/" << params_.n << " spheres, Ad = " << fmt(params_.ad) << " (r_p0 = "
+      << fmt(params_.r0) << " m, U0 = " << fmt(params_.u0) << " m/s), dt = " << fmt(time_step_.dt * units_.time())
+      << " s (" << time_step_.criterion << "); stopped by " << to_string(stop_) << " after " << step_ << " steps, "
+      << fmt(time_si()) << " s simulated";
+    if (rest_time_ >= 0) s << ", at rest " << fmt(relaxation_time_si()) << " s after the last insertion";
+    s << "; bulk z in [" << fmt(b.slab_low * units_.length) << ", " << fmt(b.slab_high * units_.length) << "] m: phi = "
+      << fmt(b.phi) << ", Z = " << fmt(b.z_mean) << " (+" << fmt(b.neck_mean) << " JKR necks) over "
+      << b.bulk_particles << " particles; " << system_->pair_contacts() << " contacts, "
+      << system_->floor_contacts() << " on the floor; wall time " << fmt(elapsed_wall_, 3) << " s ("
+      << fmt(elapsed_wall_ > 0 ? double(step_) / elapsed_wall_ : 0, 3) << " steps/s).";
+    return s.str();
+}
+
+}  // namespace sizetopo::deposit

@@ -1,0 +1,98 @@
+// The deposition driver: insertion onto a growing bed, stepping, rest detection, observables,
+// checkpoints, and conversion of the final state to a packing (SI).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/progress.hpp"
+#include "core/rng.hpp"
+#include "dem/time_step.hpp"
+#include "dem/units.hpp"
+#include "deposit/measure.hpp"
+#include "deposit/parameters.hpp"
+#include "deposit/system.hpp"
+#include "io/packing.hpp"
+
+namespace sizetopo::deposit {
+
+/// How a run is driven (not physics: never changes the result).
+struct RunControl {
+    ProgressMode progress = ProgressMode::none;
+    std::string checkpoint;           ///< path of the checkpoint file ("" : none)
+    std::int64_t checkpoint_every = 0;  ///< steps between checkpoints (0: never)
+    double checkpoint_wall = 0;       ///< wall seconds between checkpoints (0: never)
+    bool cooperative_signals = false; ///< poll signals::interrupted(), checkpoint and stop
+    /// Stop (as if interrupted, writing a checkpoint) after this step; for tests of resume.
+    std::int64_t stop_after_step = -1;
+};
+
+enum class StopReason { rest, steps, time_limit, wall_limit, interrupted };
+const char* to_string(StopReason);
+
+class Deposition {
+public:
+    /// A new deposition: draws the N radii (stream 1) and prepares the insertion (stream 2).
+    explicit Deposition(const Parameters& p);
+    /// Continues `packing` for `steps` steps without insertion (contacts re-form from positions;
+    /// stored JKR necks are not in packing.h5 and are lost). Parameters come from the packing's
+    /// record when it has one, else from `p` with r_p0 = the mean radius.
+    Deposition(const io::Packing& packing, const Parameters& p, std::int64_t steps);
+    /// Restores a checkpoint written by write_checkpoint (bad-data errors name the file).
+    static std::unique_ptr<Deposition> resume(const std::string& checkpoint_path);
+
+    /// Runs until rest, a limit, or an interruption. Returns why it stopped.
+    StopReason run(const RunControl& control);
+    /// Writes everything that determines the future, atomically.
+    void write_checkpoint(const std::string& path) const;
+
+    /// The final state in SI, with contacts, parameters and observables.
+    io::Packing packing() const;
+    /// The one-paragraph summary for stderr.
+    std::string summary() const;
+    BulkMeasure bulk() const;
+
+    const Parameters& parameters() const { return params_; }
+    const dem::TimeStep& time_step() const { return time_step_; }
+    const System& system() const { return *system_; }
+    const dem::ScaledUnits& units() const { return units_; }
+    std::int64_t step() const { return step_; }
+    double time_si() const { return time_ * units_.time(); }
+    std::int64_t inserted() const { return inserted_; }
+    bool at_rest() const { return rest_time_ >= 0; }
+    /// Simulated time from the last insertion to rest, s (−1 when not at rest).
+    double relaxation_time_si() const;
+    /// The stability bound on dt (min(T_R, τ_C)/5 of the smallest pair), s.
+    double stability_bound_si() const { return stability_bound_ * units_.time(); }
+
+private:
+    Deposition() = default;
+    void setup(const Parameters& p);
+    void try_insert();
+    void sample_and_check_rest();
+
+    Parameters params_;
+    dem::ScaledUnits units_;
+    std::unique_ptr<dem::ContactModel> model_;
+    std::unique_ptr<System> system_;
+    dem::TimeStep time_step_;
+    double stability_bound_ = 0;
+    std::vector<double> radii_;          ///< all N radii (scaled), drawn up front
+    Rng insertion_rng_;
+    double insertion_interval_ = 0;      ///< scaled time between insertions
+    double mean_mass_ = 0;               ///< scaled
+    std::int64_t inserted_ = 0;
+    std::int64_t step_ = 0;
+    std::int64_t step_limit_ = 0;        ///< absolute step at which a --steps run ends
+    bool continue_mode_ = false;         ///< --from: no insertion, stop after the steps
+    double time_ = 0;                    ///< scaled
+    double last_insertion_time_ = 0;
+    int rest_passes_ = 0;
+    double rest_time_ = -1;              ///< scaled time when rest was reached
+    double elapsed_wall_ = 0;            ///< wall seconds of previous segments (resume)
+    std::vector<double> obs_time_, obs_kinetic_, obs_inserted_, obs_contacts_, obs_bed_;
+    StopReason stop_ = StopReason::steps;
+};
+
+}  // namespace sizetopo::deposit

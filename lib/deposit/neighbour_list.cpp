@@ -1,0 +1,116 @@
+// Cell-list construction of the Verlet list, and the displacement test that triggers a rebuild.
+#include "deposit/neighbour_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace sizetopo::deposit {
+
+namespace {
+/// Cells along one periodic axis: at least `cutoff` wide; fewer than 3 cells would visit a
+/// neighbour cell twice through the wrap, so then the whole axis is one cell.
+int periodic_cells(double length, double cutoff) {
+    const int n = int(std::floor(length / cutoff));
+    return n >= 3 ? n : 1;
+}
+}  // namespace
+
+void VerletList::build(const PeriodicBox& box, const std::vector<Vec3>& position, const std::vector<double>& radius,
+                       double skin) {
+    const std::size_t n = position.size();
+    skin_ = skin;
+    ++builds_;
+    reference_ = position;
+    pairs_.clear();
+    if (n < 2) return;
+    double r_max = 0, z_min = position[0].z(), z_max = z_min;
+    for (std::size_t i = 0; i < n; ++i) {
+        r_max = std::max(r_max, radius[i]);
+        z_min = std::min(z_min, position[i].z());
+        z_max = std::max(z_max, position[i].z());
+    }
+    const double cutoff = 2.0 * r_max + skin;
+    if (cutoff > 0.5 * std::min(box.lx, box.ly))
+        usage_error("footprint too small for the minimum image: 2 r_max + skin = " + std::to_string(cutoff) +
+                    " r_p0 exceeds half the footprint edge; use a larger --footprint");
+    const int nx = periodic_cells(box.lx, cutoff), ny = periodic_cells(box.ly, cutoff);
+    const int nz = std::max(1, int(std::floor((z_max - z_min) / cutoff)) + 1);
+    const double cx = box.lx / nx, cy = box.ly / ny;
+    auto cell_of = [&](const Vec3& x, int& ix, int& iy, int& iz) {
+        ix = std::clamp(int(x.x() / cx), 0, nx - 1);
+        iy = std::clamp(int(x.y() / cy), 0, ny - 1);
+        iz = std::clamp(int((x.z() - z_min) / cutoff), 0, nz - 1);
+    };
+    // Counting sort of particles into cells (cell-major, particle index ascending within a cell).
+    const std::size_t n_cells = std::size_t(nx) * ny * nz;
+    std::vector<std::uint32_t> cell_start(n_cells + 1, 0), cell_particles(n), particle_cell(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        int ix, iy, iz;
+        cell_of(position[i], ix, iy, iz);
+        particle_cell[i] = std::uint32_t((std::size_t(iz) * ny + iy) * nx + ix);
+        ++cell_start[particle_cell[i] + 1];
+    }
+    for (std::size_t c = 0; c < n_cells; ++c) cell_start[c + 1] += cell_start[c];
+    {
+        std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) cell_particles[fill[particle_cell[i]]++] = std::uint32_t(i);
+    }
+    const int dx_range = nx >= 3 ? 1 : 0, dy_range = ny >= 3 ? 1 : 0;
+    // Each thread takes a contiguous block of i and keeps its pairs; blocks are joined in order,
+    // so the list is the same for any thread count.
+    const int n_threads = omp_get_max_threads();
+    std::vector<std::vector<Pair>> block_pairs(n_threads);
+#pragma omp parallel num_threads(n_threads)
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
+        auto& out = block_pairs[t];
+        std::vector<std::uint32_t> partners;
+        for (std::size_t i = begin; i < end; ++i) {
+            partners.clear();
+            int ix, iy, iz;
+            cell_of(position[i], ix, iy, iz);
+            for (int oz = -1; oz <= 1; ++oz) {
+                const int jz = iz + oz;
+                if (jz < 0 || jz >= nz) continue;
+                for (int oy = -dy_range; oy <= dy_range; ++oy) {
+                    const int jy = (iy + oy + ny) % ny;
+                    for (int ox = -dx_range; ox <= dx_range; ++ox) {
+                        const int jx = (ix + ox + nx) % nx;
+                        const std::size_t c = (std::size_t(jz) * ny + jy) * nx + jx;
+                        for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
+                            const std::uint32_t j = cell_particles[k];
+                            if (j <= i) continue;
+                            const double reach = radius[i] + radius[j] + skin;
+                            if (box.separation(position[i], position[j]).squaredNorm() < reach * reach)
+                                partners.push_back(j);
+                        }
+                    }
+                }
+            }
+            std::sort(partners.begin(), partners.end());
+            for (auto j : partners) out.push_back({std::uint32_t(i), j});
+        }
+    }
+    std::size_t total = 0;
+    for (auto& b : block_pairs) total += b.size();
+    pairs_.reserve(total);
+    for (auto& b : block_pairs) pairs_.insert(pairs_.end(), b.begin(), b.end());
+}
+
+bool VerletList::needs_rebuild(const PeriodicBox& box, const std::vector<Vec3>& position) const {
+    if (position.size() != reference_.size()) return true;
+    const double limit2 = 0.25 * skin_ * skin_;
+    const std::size_t n = position.size();
+    bool moved = false;
+#pragma omp parallel for reduction(|| : moved) schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+        if (box.separation(reference_[i], position[i]).squaredNorm() > limit2) moved = true;
+    return moved;
+}
+
+}  // namespace sizetopo::deposit

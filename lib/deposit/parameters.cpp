@@ -1,0 +1,172 @@
+// Parameters: Ad/r_p0/U0 resolution, validation, and the /parameters record (and its inverse).
+#include "deposit/parameters.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "io/parameters.hpp"
+#include "io/provenance.hpp"
+
+namespace sizetopo::deposit {
+
+namespace {
+std::string num(double v) { return io::format_double(v); }
+void require(bool ok, const std::string& message) {
+    if (!ok) usage_error(message);
+}
+}  // namespace
+
+void Parameters::resolve_adhesion(bool ad_given, bool r0_given, bool u0_given) {
+    const double gamma = material.surface_energy, rho = material.density;
+    if (!ad_given) {
+        ad = adhesion_number(gamma, rho, u0, r0);
+        return;
+    }
+    require(std::isfinite(ad) && ad > 0, "--ad must be > 0, got " + num(ad));
+    require(gamma > 0, "--ad needs a surface energy --gamma > 0");
+    if (r0_given && u0_given) {
+        const double implied = adhesion_number(gamma, rho, u0, r0);
+        if (std::abs(implied - ad) > 1e-6 * ad)
+            usage_error("inconsistent --ad " + num(ad) + ", --r0 " + num(r0) + " m and --u0 " + num(u0) +
+                        " m/s: γ/(ρ U0² r_p0) = " + num(implied) + "; give --ad with only one of --r0 and --u0");
+    } else if (u0_given) {
+        r0 = gamma / (rho * u0 * u0 * ad);  // r_p0 = γ/(ρ U0² Ad)
+    } else {
+        u0 = std::sqrt(gamma / (rho * r0 * ad));  // U0 = √(γ/(ρ r_p0 Ad)); r_p0 given or defaulted
+    }
+}
+
+void Parameters::validate() const {
+    require(n > 0, "--n must be > 0, got " + std::to_string(n));
+    require(n < (std::int64_t(1) << 31), "--n must be < 2^31, got " + std::to_string(n));
+    sizes.validate();
+    require(std::isfinite(r0) && r0 > 0, "--r0 must be > 0 m, got " + num(r0));
+    require(std::isfinite(u0) && u0 > 0, "--u0 must be > 0 m/s, got " + num(u0));
+    require(std::isfinite(material.youngs_modulus) && material.youngs_modulus > 0, "--E must be > 0 Pa, got " + num(material.youngs_modulus));
+    require(material.poisson_ratio > -1 && material.poisson_ratio < 0.5, "--nu must lie in (-1, 0.5), got " + num(material.poisson_ratio));
+    require(std::isfinite(material.surface_energy) && material.surface_energy >= 0, "--gamma must be >= 0 J/m^2, got " + num(material.surface_energy));
+    require(std::isfinite(material.density) && material.density > 0, "--rho must be > 0 kg/m^3, got " + num(material.density));
+    require(wall_modulus > 0, "--wall-E must be > 0 Pa (inf: rigid), got " + num(wall_modulus));
+    require(std::isfinite(footprint) && footprint > 0, "--footprint must be > 0 (units of r_p0), got " + num(footprint));
+    require(std::isfinite(gravity) && gravity >= 0, "--gravity must be >= 0 m/s^2, got " + num(gravity));
+    require(std::isfinite(dt) && dt >= 0, "--dt must be > 0 s (or 0 for the default), got " + num(dt));
+    require(std::isfinite(skin) && skin > 0, "--skin must be > 0 (units of r_p0), got " + num(skin));
+    require(std::isfinite(insertion_gap) && insertion_gap >= 0, "--insertion-gap must be >= 0 (units of r_p0), got " + num(insertion_gap));
+    require(std::isfinite(feed_fraction) && feed_fraction > 0 && feed_fraction < 0.5, "--feed-fraction must lie in (0, 0.5), got " + num(feed_fraction));
+    require(std::isfinite(feed_rate) && feed_rate >= 0, "--feed-rate must be >= 0 per s, got " + num(feed_rate));
+    require(check_every > 0, "--check-every must be > 0 steps");
+    require(rest_checks > 0, "--rest-checks must be > 0");
+    require(rest_kinetic > 0 && rest_speed > 0, "rest thresholds must be > 0");
+    require(max_time > 0 && max_wall > 0 && max_steps > 0, "time and step limits must be > 0");
+    require(bulk_margin >= 0, "--bulk-margin must be >= 0");
+    dem::ContactModel::validate(contact);
+}
+
+void Parameters::record(io::ParameterSet& out) const {
+    out.set("n", double(n));
+    out.set("distribution", to_string(sizes.kind));
+    out.set("sigma", sizes.sigma);
+    out.set("r_min_over_r0", sizes.r_min);
+    out.set("r_max_over_r0", sizes.r_max);
+    out.set("r0", r0);
+    out.set("u0", u0);
+    out.set("ad", ad);
+    out.set("E", material.youngs_modulus);
+    out.set("nu", material.poisson_ratio);
+    out.set("gamma", material.surface_energy);
+    out.set("rho", material.density);
+    out.set("wall_E", wall_modulus);
+    out.set("floor", floor ? "adhesive-wall" : "none");
+    out.set("normal", contact.normal);
+    out.set("damping", contact.damping);
+    out.set("sliding", contact.sliding);
+    out.set("twisting", contact.twisting);
+    out.set("rolling", contact.rolling);
+    out.set("rupture", dem::to_string(contact.rupture));
+    out.set("sliding_limit", dem::to_string(contact.sliding_limit));
+    out.set("rolling_velocity", dem::to_string(contact.rolling_velocity));
+    out.set("lever_arm", dem::to_string(contact.lever_arm));
+    out.set("twisting_prefactor", contact.twisting_prefactor);
+    out.set("mu", contact.friction);
+    out.set("alpha", contact.damping_alpha);
+    out.set("theta_crit", contact.critical_rolling_angle);
+    out.set("synchronized_history", contact.synchronized_history ? "true" : "false");
+    out.set("footprint_over_r0", footprint);
+    out.set("gravity", gravity);
+    out.set("dt", dt);
+    out.set("force_dt", force_dt ? "true" : "false");
+    out.set("skin_over_r0", skin);
+    out.set("insertion_gap_over_r0", insertion_gap);
+    out.set("feed_fraction", feed_fraction);
+    out.set("feed_rate", feed_rate);
+    out.set("check_every", double(check_every));
+    out.set("rest_checks", double(rest_checks));
+    out.set("rest_kinetic", rest_kinetic);
+    out.set("rest_speed", rest_speed);
+    out.set("max_time", max_time);
+    out.set("max_wall", max_wall);
+    out.set("max_steps", double(max_steps));
+    out.set("seed", std::to_string(seed));
+    out.set("bulk_margin_over_r0", bulk_margin);
+}
+
+Parameters Parameters::from_record(const io::ParameterSet& in, const std::string& where) {
+    Parameters p;
+    auto number = [&](const char* name, double fallback) -> double {
+        if (auto v = in.number(name)) return *v;
+        if (in.text(name)) data_error(where + ": /parameters", "attribute '" + std::string(name) + "' is not a number");
+        return fallback;
+    };
+    auto text = [&](const char* name, const std::string& fallback) -> std::string {
+        if (auto v = in.text(name)) return *v;
+        return fallback;
+    };
+    p.n = std::int64_t(number("n", double(p.n)));
+    p.sizes.kind = parse_size_kind(text("distribution", to_string(p.sizes.kind)));
+    p.sizes.sigma = number("sigma", p.sizes.sigma);
+    p.sizes.r_min = number("r_min_over_r0", p.sizes.r_min);
+    p.sizes.r_max = number("r_max_over_r0", p.sizes.r_max);
+    p.r0 = number("r0", p.r0);
+    p.u0 = number("u0", p.u0);
+    p.ad = number("ad", p.ad);
+    p.material.youngs_modulus = number("E", p.material.youngs_modulus);
+    p.material.poisson_ratio = number("nu", p.material.poisson_ratio);
+    p.material.surface_energy = number("gamma", p.material.surface_energy);
+    p.material.density = number("rho", p.material.density);
+    p.wall_modulus = number("wall_E", p.wall_modulus);
+    p.floor = text("floor", "adhesive-wall") != "none";
+    p.contact.normal = text("normal", p.contact.normal);
+    p.contact.damping = text("damping", p.contact.damping);
+    p.contact.sliding = text("sliding", p.contact.sliding);
+    p.contact.twisting = text("twisting", p.contact.twisting);
+    p.contact.rolling = text("rolling", p.contact.rolling);
+    p.contact.rupture = dem::parse_rupture(text("rupture", dem::to_string(p.contact.rupture)));
+    p.contact.sliding_limit = dem::parse_sliding_limit(text("sliding_limit", dem::to_string(p.contact.sliding_limit)));
+    p.contact.rolling_velocity = dem::parse_rolling_velocity(text("rolling_velocity", dem::to_string(p.contact.rolling_velocity)));
+    p.contact.lever_arm = dem::parse_lever_arm(text("lever_arm", dem::to_string(p.contact.lever_arm)));
+    p.contact.twisting_prefactor = number("twisting_prefactor", p.contact.twisting_prefactor);
+    p.contact.friction = number("mu", p.contact.friction);
+    p.contact.damping_alpha = number("alpha", p.contact.damping_alpha);
+    p.contact.critical_rolling_angle = number("theta_crit", p.contact.critical_rolling_angle);
+    p.contact.synchronized_history = text("synchronized_history", "false") == "true";
+    p.footprint = number("footprint_over_r0", p.footprint);
+    p.gravity = number("gravity", p.gravity);
+    p.dt = number("dt", p.dt);
+    p.force_dt = text("force_dt", "false") == "true";
+    p.skin = number("skin_over_r0", p.skin);
+    p.insertion_gap = number("insertion_gap_over_r0", p.insertion_gap);
+    p.feed_fraction = number("feed_fraction", p.feed_fraction);
+    p.feed_rate = number("feed_rate", p.feed_rate);
+    p.check_every = int(number("check_every", p.check_every));
+    p.rest_checks = int(number("rest_checks", p.rest_checks));
+    p.rest_kinetic = number("rest_kinetic", p.rest_kinetic);
+    p.rest_speed = number("rest_speed", p.rest_speed);
+    p.max_time = number("max_time", p.max_time);
+    p.max_wall = number("max_wall", p.max_wall);
+    p.max_steps = std::int64_t(number("max_steps", double(p.max_steps)));
+    p.seed = std::stoull(text("seed", "1"));
+    p.bulk_margin = number("bulk_margin_over_r0", p.bulk_margin);
+    return p;
+}
+
+}  // namespace sizetopo::deposit

@@ -1,0 +1,59 @@
+// Parameters of a deposition (SI at this interface), their defaults, validation and record.
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "core/size_distribution.hpp"
+#include "dem/contact_model.hpp"
+#include "dem/material.hpp"
+
+namespace sizetopo::io { class ParameterSet; }
+
+namespace sizetopo::deposit {
+
+/// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and dem-model.md §3.2/§4 proposals
+/// (E, ν, α, insertion gap, feed, rest thresholds).
+struct Parameters {
+    std::int64_t n = 5000;                 ///< spheres to insert
+    SizeDistribution sizes{};              ///< r/r_p0 distribution (kind, σ, truncation window)
+    double r0 = 10e-6;                     ///< mean radius r_p0, m
+    double u0 = 1.0;                       ///< insertion speed U0, m/s
+    double ad = 0;                         ///< adhesion number γ/(ρ U0² r_p0) (derived when not given)
+    dem::Material material{};              ///< E, ν, γ, ρ of the spheres
+    dem::ContactOptions contact{};         ///< the DEM core's model options (μ_f, α, θ_crit, ...)
+    double wall_modulus = std::numeric_limits<double>::infinity();  ///< floor E (inf: rigid)
+    bool floor = true;                     ///< an adhesive flat floor at z = 0
+    double footprint = 20;                 ///< Lx = Ly, in r_p0 (seed: 20 r_p0)
+    double gravity = 9.81;                 ///< m/s², along −z
+    double dt = 0;                         ///< s; 0: the DEM core's default criterion
+    bool force_dt = false;                 ///< accept a dt above the stability bound
+    double skin = 0.3;                     ///< Verlet skin, in r_p0
+    double insertion_gap = 20;             ///< insertion plane above the bed top, in r_p0 (§4.1)
+    double feed_fraction = 0.005;          ///< volume flux as a solid fraction φ_feed = Q V̄_p/(A U0) (§4.3)
+    double feed_rate = 0;                  ///< particles per second (overrides feed_fraction when > 0)
+    int check_every = 1000;                ///< steps between rest checks and observable samples
+    int rest_checks = 10;                  ///< consecutive passing checks that mean "at rest" (§4.5)
+    double rest_kinetic = 1e-8;            ///< KE < this × N ½ m̄ U0²
+    double rest_speed = 1e-4;              ///< max |v| < this × U0
+    double max_time = std::numeric_limits<double>::infinity();       ///< simulated seconds
+    double max_wall = std::numeric_limits<double>::infinity();       ///< wall-clock seconds
+    std::int64_t max_steps = 1000000000000000000;  ///< 1e18: unlimited
+    std::uint64_t seed = 1;
+    double bulk_margin = 5;                ///< bulk slab excludes this many r_p0 at floor and top (§4.6)
+
+    /// Ad, r0, u0: fills the one not given from the other two (Ad = γ/(ρ U0² r_p0), seed
+    /// Methodology); all three given must agree to 1e-6. Throws usage errors.
+    void resolve_adhesion(bool ad_given, bool r0_given, bool u0_given);
+    /// Range checks with one clear message each (usage errors).
+    void validate() const;
+    /// Every value, given or defaulted, as /parameters attributes.
+    void record(io::ParameterSet& out) const;
+    /// Rebuilds the parameters from a record (checkpoints, --from): the inverse of record().
+    static Parameters from_record(const io::ParameterSet& in, const std::string& where);
+};
+
+/// Adhesion number Ad = γ/(ρ U0² r_p0) (seed, Methodology; dem-model.md §3.1).
+inline double adhesion_number(double gamma, double rho, double u0, double r0) { return gamma / (rho * u0 * u0 * r0); }
+
+}  // namespace sizetopo::deposit

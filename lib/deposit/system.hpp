@@ -1,0 +1,102 @@
+// The many-body DEM system of a deposition: particles, the floor, a Verlet list whose contacts
+// keep their history across rebuilds, and a deterministic parallel force evaluation.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_model.hpp"
+#include "dem/integrator.hpp"
+#include "dem/particles.hpp"
+#include "deposit/neighbour_list.hpp"
+
+namespace sizetopo::deposit {
+
+/// One candidate pair of the Verlet list with what must survive between steps.
+struct PairContact {
+    std::uint32_t i, j;               ///< i < j
+    dem::PairCoefficients coefficients;
+    dem::ContactHistory history;
+};
+
+/// A touching contact's history, as stored in checkpoints (everything else is recomputed).
+struct StoredContact {
+    std::uint32_t i, j;  ///< i < j; j == UINT32_MAX means the floor
+    dem::ContactHistory history;
+};
+
+/// All quantities in the model's scaled units (dem/units.hpp).
+class System {
+public:
+    /// `skin` of the Verlet list; floor at z = 0 with the model's wall material (or none).
+    System(const dem::ContactModel& model, const PeriodicBox& box, double dt, const Vec3& gravity, double skin,
+           bool floor);
+
+    /// Appends a sphere (mass from the model's density). The list is rebuilt before the next force
+    /// evaluation.
+    std::size_t add_particle(const Vec3& x, const Vec3& v, const Vec3& w, double radius);
+
+    /// Evaluates the forces of the current state with Δt = 0 (no spring advances); call once
+    /// after the initial particles are placed (and after a restore).
+    void start();
+    /// One velocity-Verlet step: kick–drift, wrap, rebuild if needed, forces, kick.
+    void step();
+
+    /// Touching contacts (pairs and floor), for checkpoints; restore() puts them back (after the
+    /// particles are restored and before start()).
+    std::vector<StoredContact> stored_contacts() const;
+    void restore_contacts(const std::vector<StoredContact>& contacts);
+
+    /// Result of evaluating every contact at the current state without advancing any spring
+    /// (Δt = 0, on copies of the histories): for output.
+    struct ContactReport {
+        std::uint32_t i, j;  ///< j == UINT32_MAX: the floor
+        dem::ContactResult result;
+    };
+    std::vector<ContactReport> report_contacts() const;
+
+    dem::Particles& particles() { return particles_; }
+    const dem::Particles& particles() const { return particles_; }
+    const dem::ContactModel& model() const { return model_; }
+    const PeriodicBox& box() const { return box_; }
+    double dt() const { return integrator_.dt(); }
+    const Vec3& gravity() const { return integrator_.gravity(); }
+    const VerletList& list() const { return list_; }
+
+    /// Touching contacts (pairs with δ > −δ_rupture after formation, i.e. including necks) and
+    /// floor contacts, as of the last force evaluation.
+    std::size_t pair_contacts() const;
+    std::size_t floor_contacts() const;
+    /// Per particle: number of touching contacts (pairs and floor) at the last evaluation.
+    const std::vector<std::uint16_t>& contact_count() const { return contact_count_; }
+    /// Σ ½ m v² + ½ I Ω², summed in index order.
+    double kinetic_energy() const;
+    /// max_i |v_i|.
+    double max_speed() const;
+
+private:
+    void rebuild();
+    void compute_forces(double dt);
+
+    dem::ContactModel model_;
+    PeriodicBox box_;
+    dem::Integrator integrator_;
+    double skin_;
+    bool floor_;
+    dem::Wall floor_wall_;
+    dem::Particles particles_;
+    std::vector<dem::PairCoefficients> floor_coefficients_;
+    std::vector<dem::ContactHistory> floor_history_;
+    VerletList list_;
+    std::vector<PairContact> contacts_;
+    bool list_stale_ = true;
+    // Per-contact results of the last evaluation (contact-indexed, so summation is ordered).
+    std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
+    std::vector<std::uint8_t> pair_active_;
+    // Per particle: its contacts sorted by partner index (CSR); sign +1 when it is i.
+    std::vector<std::uint32_t> incident_start_, incident_contact_;
+    std::vector<std::uint8_t> incident_is_i_;
+    std::vector<std::uint16_t> contact_count_;
+    std::vector<Vec3> sync_v_, sync_w_;
+};
+
+}  // namespace sizetopo::deposit
