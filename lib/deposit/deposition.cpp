@@ -65,6 +65,7 @@ void Deposition::setup(const Parameters& p) {
     const PeriodicBox box{p.footprint, p.footprint};
     system_ = std::make_unique<System>(*model_, box, time_step_.dt, Vec3(0, 0, -p.gravity / units_.acceleration()),
                                        p.skin, p.floor);
+    system_->set_rolling_damping(p.rolling_damping);
     double volume = 0, mass = 0;
     for (double r : radii_) {
         volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;

@@ -46,6 +46,7 @@ void Parameters::validate() const {
     require(material.poisson_ratio > -1 && material.poisson_ratio < 0.5, "--nu must lie in (-1, 0.5), got " + num(material.poisson_ratio));
     require(std::isfinite(material.surface_energy) && material.surface_energy >= 0, "--gamma must be >= 0 J/m^2, got " + num(material.surface_energy));
     require(std::isfinite(material.density) && material.density > 0, "--rho must be > 0 kg/m^3, got " + num(material.density));
+    require(std::isfinite(rolling_damping) && rolling_damping >= 0, "--rolling-damping must be >= 0, got " + num(rolling_damping));
     require(wall_modulus > 0, "--wall-E must be > 0 Pa (inf: rigid), got " + num(wall_modulus));
     require(std::isfinite(footprint) && footprint > 0, "--footprint must be > 0 (units of r_p0), got " + num(footprint));
     require(std::isfinite(gravity) && gravity >= 0, "--gravity must be >= 0 m/s^2, got " + num(gravity));
@@ -75,6 +76,7 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("nu", material.poisson_ratio);
     out.set("gamma", material.surface_energy);
     out.set("rho", material.density);
+    out.set("rolling_damping", rolling_damping);
     out.set("wall_E", wall_modulus);
     out.set("floor", floor ? "adhesive-wall" : "none");
     out.set("normal", contact.normal);
@@ -133,6 +135,7 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.material.poisson_ratio = number("nu", p.material.poisson_ratio);
     p.material.surface_energy = number("gamma", p.material.surface_energy);
     p.material.density = number("rho", p.material.density);
+    p.rolling_damping = number("rolling_damping", p.rolling_damping);
     p.wall_modulus = number("wall_E", p.wall_modulus);
     p.floor = text("floor", "adhesive-wall") != "none";
     p.contact.normal = text("normal", p.contact.normal);

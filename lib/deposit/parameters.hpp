@@ -22,6 +22,7 @@ struct Parameters {
     double ad = 0;                         ///< adhesion number γ/(ρ U0² r_p0) (derived when not given)
     dem::Material material{};              ///< E, ν, γ, ρ of the spheres
     dem::ContactOptions contact{};         ///< the DEM core's model options (μ_f, α, θ_crit, ...)
+    double rolling_damping = 0.5;          ///< β of the rolling dashpot adapter (system.hpp); 0: the seed model, whose rolling modes never come to rest
     double wall_modulus = std::numeric_limits<double>::infinity();  ///< floor E (inf: rigid)
     bool floor = true;                     ///< an adhesive flat floor at z = 0
     double footprint = 20;                 ///< Lx = Ly, in r_p0 (seed: 20 r_p0)

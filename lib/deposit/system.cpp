@@ -94,7 +94,7 @@ void System::compute_forces(double dt) {
     const auto& w = sync ? sync_w_ : p.angular_velocity;
     const std::size_t m = contacts_.size(), n = p.size();
     // Pass 1, per contact: each writes only its own slot.
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (m > 2 * parallel_threshold)
     for (std::size_t c = 0; c < m; ++c) {
         auto& pc = contacts_[c];
         const auto r = model_.evaluate_pair(pc.coefficients, box_.separation(p.position[pc.i], p.position[pc.j]),
@@ -104,10 +104,17 @@ void System::compute_forces(double dt) {
             pair_force_[c] = r.force_i;
             pair_torque_i_[c] = r.torque_i;
             pair_torque_j_[c] = r.torque_j;
+            if (rolling_damping_ > 0) {
+                const Vec3 d = box_.separation(p.position[pc.i], p.position[pc.j]);
+                const Vec3 torque = rolling_damping_torque(pc.coefficients, d / d.norm(), r, v[pc.i] - v[pc.j],
+                                                           w[pc.i], w[pc.j], p.inertia[pc.i], p.inertia[pc.j]);
+                pair_torque_i_[c] += torque;
+                pair_torque_j_[c] -= torque;
+            }
         }
     }
     // Pass 2, per particle: its active contacts in partner order, then the floor.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
     for (std::size_t k = 0; k < n; ++k) {
         Vec3 f = Vec3::Zero(), t = Vec3::Zero();
         std::uint16_t count = 0;
@@ -130,12 +137,31 @@ void System::compute_forces(double dt) {
                 ++count;
                 f += r.force_i;
                 t += r.torque_i;
+                if (rolling_damping_ > 0)
+                    t += rolling_damping_torque(floor_coefficients_[k], -floor_wall_.normal, r, v[k], w[k],
+                                                Vec3::Zero(), p.inertia[k], 0.0);
             }
         }
         p.force[k] = f;
         p.torque[k] = t;
         contact_count_[k] = count;
     }
+}
+
+Vec3 System::rolling_damping_torque(const dem::PairCoefficients& pc, const Vec3& n, const dem::ContactResult& r,
+                                    const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j, double inertia_i,
+                                    double inertia_j) const {
+    if (!(pc.zero_load_radius > 0)) return Vec3::Zero();
+    // Rolling dashpot M_i = c n × v_L, the viscous partner of the rolling spring M_i = k_R n × ξ_L
+    // (as LAMMPS `rolling sds` γ_roll; not in the seed). c = β √(I* k_R/R), with k_R = 4F_C x^{3/2}
+    // (seed Eq. 1) and I* the effective moment of inertia, is β/2 of critical damping of the
+    // rolling mode I* θ'' = −k_R R θ.
+    const auto k = model_.kinematics(pc, n, r.overlap, v_rel, w_i, w_j);
+    const double x = r.contact_radius / pc.zero_load_radius;
+    const double k_roll = 4.0 * pc.pulloff_force * x * std::sqrt(x);
+    const double inertia = inertia_j > 0 ? inertia_i * inertia_j / (inertia_i + inertia_j) : inertia_i;
+    const double c = rolling_damping_ * std::sqrt(inertia * k_roll / pc.effective_radius);
+    return c * n.cross(k.rolling_velocity);
 }
 
 void System::start() {

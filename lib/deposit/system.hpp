@@ -38,6 +38,11 @@ public:
     /// Evaluates the forces of the current state with Δt = 0 (no spring advances); call once
     /// after the initial particles are placed (and after a restore).
     void start();
+    /// Loops over fewer items than this run on one thread (thread start-up costs more than the
+    /// work); results never depend on it. Tests set 0 to exercise the parallel paths.
+    static inline std::size_t parallel_threshold = 4096;
+    /// β of the rolling dashpot added to the DEM core's contact law (0: none, as in the seed).
+    void set_rolling_damping(double beta) { rolling_damping_ = beta; }
     /// One velocity-Verlet step: kick–drift, wrap, rebuild if needed, forces, kick.
     void step();
 
@@ -76,6 +81,9 @@ public:
 private:
     void rebuild();
     void compute_forces(double dt);
+    Vec3 rolling_damping_torque(const dem::PairCoefficients& pc, const Vec3& n, const dem::ContactResult& r,
+                                const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j, double inertia_i,
+                                double inertia_j) const;
 
     dem::ContactModel model_;
     PeriodicBox box_;
@@ -89,6 +97,7 @@ private:
     VerletList list_;
     std::vector<PairContact> contacts_;
     bool list_stale_ = true;
+    double rolling_damping_ = 0;
     // Per-contact results of the last evaluation (contact-indexed, so summation is ordered).
     std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
     std::vector<std::uint8_t> pair_active_;

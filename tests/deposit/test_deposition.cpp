@@ -1,0 +1,222 @@
+// Deposition: slab volumes, rest, determinism across thread counts, bitwise resume, and the
+// physics checks of issue 5 (N = 300, 10 r_p0 footprint, Ad = 12 against Ad = 0.015).
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "deposit/deposition.hpp"
+#include "deposit/measure.hpp"
+#include "dem/jkr.hpp"
+
+using namespace sizetopo;
+using namespace sizetopo::deposit;
+
+TEST(Measure, SphereSlabVolumeIsExact) {
+    const double pi = std::numbers::pi;
+    EXPECT_NEAR(sphere_slab_volume(0, 1, -5, 5), 4.0 / 3.0 * pi, 1e-14);
+    EXPECT_NEAR(sphere_slab_volume(0, 1, 0, 5), 2.0 / 3.0 * pi, 1e-14);
+    // Cap of height h: π h² (3r − h)/3.
+    const double h = 0.3;
+    EXPECT_NEAR(sphere_slab_volume(2, 1, 2.7, 9), pi * h * h * (3 - h) / 3, 1e-14);
+    EXPECT_EQ(sphere_slab_volume(0, 1, 2, 3), 0.0);
+}
+
+TEST(Measure, BulkOfASimpleCubicLatticeHasPhiPiOverSixAndZSix) {
+    std::vector<Vec3> x;
+    std::vector<double> r;
+    const int n = 6, layers = 14;
+    for (int k = 0; k < layers; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                x.emplace_back(2.0 * i + 1, 2.0 * j + 1, 2.0 * k + 1);
+                r.push_back(1.0);
+            }
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    std::vector<double> overlap;
+    auto index = [&](int i, int j, int k) { return std::uint32_t((k * n + j) * n + i); };
+    for (int k = 0; k < layers; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                pairs.push_back({index(i, j, k), index((i + 1) % n, j, k)});
+                pairs.push_back({index(i, j, k), index(i, (j + 1) % n, k)});
+                if (k + 1 < layers) pairs.push_back({index(i, j, k), index(i, j, k + 1)});
+            }
+    overlap.assign(pairs.size(), 0.0);
+    const auto m = measure_bulk(x, r, 2.0 * n, 2.0 * n, pairs, overlap, 4.0);
+    EXPECT_NEAR(m.bed_top, 2.0 * layers, 1e-12);
+    EXPECT_NEAR(m.phi, std::numbers::pi / 6, 1e-12);  // slab [4, 24] spans whole lattice periods
+    EXPECT_DOUBLE_EQ(m.z_mean, 6.0);
+    EXPECT_EQ(m.without_contact, 0);
+}
+
+namespace {
+/// A small adhesive deposition (Ad = 12 with r_p0 = 2 µm, U0 = 0.5 m/s) made cheap for CI: dense
+/// feed, small insertion gap, gravity 1000 m/s² so that the few rebounding spheres return within
+/// microseconds (mg/F_C stays 6e-3: adhesion still dominates).
+Parameters small_adhesive(std::int64_t n, double footprint) {
+    Parameters p;
+    p.n = n;
+    p.footprint = footprint;
+    p.ad = 12;
+    p.r0 = 2e-6;
+    p.resolve_adhesion(true, true, false);
+    p.feed_fraction = 0.2;
+    p.insertion_gap = 2;
+    p.gravity = 1000;
+    p.dt = 5e-9;
+    p.check_every = 500;
+    p.rest_checks = 5;
+    p.bulk_margin = 2;
+    return p;
+}
+
+bool same_state(const Deposition& a, const Deposition& b) {
+    const auto &pa = a.system().particles(), &pb = b.system().particles();
+    if (pa.size() != pb.size()) return false;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        if (pa.position[i] != pb.position[i] || pa.velocity[i] != pb.velocity[i] ||
+            pa.angular_velocity[i] != pb.angular_velocity[i])
+            return false;
+    return true;
+}
+}  // namespace
+
+TEST(Deposition, ComesToRestByTheStatedCriterion) {
+    // Thresholds 100× and 10× the defaults keep this under CI's budget; the default ones are met
+    // by the same bed later (the kinetic energy decays exponentially once the rolling modes are
+    // damped).
+    auto p = small_adhesive(20, 8);
+    p.rest_kinetic = 1e-6;
+    p.rest_speed = 1e-3;
+    p.max_steps = 400000;
+    Deposition d(p);
+    EXPECT_EQ(d.run(RunControl{}), StopReason::rest);
+    EXPECT_TRUE(d.at_rest());
+    // The criterion itself, re-evaluated on the final state.
+    const auto& s = d.system();
+    const double u0 = p.u0 / d.units().velocity();
+    double mean_mass = 0;
+    for (double m : s.particles().mass) mean_mass += m / double(p.n);
+    EXPECT_LT(s.kinetic_energy(), p.rest_kinetic * double(p.n) * 0.5 * mean_mass * u0 * u0);
+    EXPECT_LT(s.max_speed(), p.rest_speed * u0);
+    for (auto c : s.contact_count()) EXPECT_GT(c, 0);
+    EXPECT_GT(d.relaxation_time_si(), 0);
+}
+
+TEST(Deposition, BitwiseIdenticalForOneAndTwoThreads) {
+    const std::size_t saved = System::parallel_threshold;
+    System::parallel_threshold = 0;  // run every loop in parallel even at this size
+    auto p = small_adhesive(30, 8);
+    p.max_steps = 15000;
+    omp_set_num_threads(1);
+    Deposition one(p);
+    one.run(RunControl{});
+    omp_set_num_threads(2);
+    Deposition two(p);
+    two.run(RunControl{});
+    System::parallel_threshold = saved;
+    EXPECT_EQ(one.inserted(), 30);
+    EXPECT_GT(one.system().pair_contacts(), 5u);
+    EXPECT_TRUE(same_state(one, two));
+}
+
+TEST(Deposition, InterruptedThenResumedEndsBitwiseIdentical) {
+    auto p = small_adhesive(60, 8);
+    p.max_steps = 30000;
+    Deposition whole(p);
+    whole.run(RunControl{});
+    const std::string path = testing::TempDir() + "deposit_resume_test.ckpt.h5";
+    Deposition first(p);
+    RunControl stop;
+    stop.checkpoint = path;
+    stop.stop_after_step = 13579;  // mid-insertion, with contacts and airborne spheres
+    EXPECT_EQ(first.run(stop), StopReason::interrupted);
+    EXPECT_GT(first.system().pair_contacts(), 5u);
+    auto resumed = Deposition::resume(path);
+    EXPECT_EQ(resumed->step(), 13579);
+    resumed->run(RunControl{});
+    std::remove(path.c_str());
+    EXPECT_EQ(resumed->step(), whole.step());
+    EXPECT_TRUE(same_state(whole, *resumed));
+}
+
+TEST(Deposition, CorruptCheckpointIsABadDataError) {
+    const std::string path = testing::TempDir() + "deposit_not_a_checkpoint.h5";
+    io::Packing packing;  // a valid packing.h5 is still not a checkpoint
+    packing.edges = {1e-4, 1e-4, 1e-4};
+    packing.position = {Vec3(5e-5, 5e-5, 1e-5)};
+    packing.radius = {1e-5};
+    io::write_packing(packing, path, io::Provenance());
+    try {
+        Deposition::resume(path);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ExitCode::bad_data);
+        EXPECT_NE(std::string(e.what()).find("not a deposit checkpoint"), std::string::npos);
+    }
+    std::remove(path.c_str());
+    std::remove((path.substr(0, path.size() - 3) + ".xmf").c_str());
+}
+
+namespace {
+struct PhysicsResult {
+    BulkMeasure bulk;
+    double max_overlap_over_delta0 = 0;
+    bool finite = true, inside = true;
+};
+
+/// Runs for `simulated_time` s (insertion plus some settling; full rest is tested above on a
+/// smaller bed, to keep CI short).
+PhysicsResult run_physics(Parameters p, double simulated_time) {
+    p.max_time = simulated_time;
+    Deposition d(p);
+    d.run(RunControl{});
+    PhysicsResult out;
+    out.bulk = d.bulk();
+    const auto packing = d.packing();
+    for (std::size_t i = 0; i < packing.size(); ++i) {
+        out.finite &= packing.position[i].allFinite() && packing.velocity[i].allFinite();
+        const auto& x = packing.position[i];
+        out.inside &= x.x() >= 0 && x.x() < packing.edges[0] && x.y() >= 0 && x.y() < packing.edges[1] &&
+                      x.z() > 0 && x.z() <= packing.edges[2];
+    }
+    out.max_overlap_over_delta0 = *packing.parameters.number("max_overlap_over_delta0");
+    EXPECT_EQ(d.inserted(), p.n);
+    return out;
+}
+}  // namespace
+
+// Issue 5's CI physics check: loose adhesive packing at Ad = 12 against a dense one at
+// Ad = 0.015 (r_p0 = 100 µm, U0 = 2 m/s), N = 300 in a 10 r_p0 footprint.
+TEST(Deposition, PhysicsAdhesiveIsLooserThanNearlyNonAdhesive) {
+    auto adhesive = small_adhesive(300, 10);
+    const auto a = run_physics(adhesive, 6e-4);
+    Parameters dense = adhesive;
+    dense.r0 = 100e-6;
+    dense.u0 = 2.0;
+    dense.resolve_adhesion(false, true, true);
+    EXPECT_NEAR(dense.ad, 0.015, 1e-12);
+    dense.dt = 1e-7;  // T_R/27 of the 100 µm spheres; the snap-in is not resolved (nearly non-adhesive)
+    const auto b = run_physics(dense, 8e-3);
+    for (const auto* r : {&a, &b}) {
+        EXPECT_TRUE(r->finite);
+        EXPECT_TRUE(r->inside);
+        EXPECT_EQ(r->bulk.without_contact, 0) << "every bulk particle has a contact";
+        EXPECT_GT(r->bulk.bulk_particles, 100);
+    }
+    EXPECT_GE(a.bulk.z_mean, 2.0);
+    EXPECT_LT(a.bulk.phi, b.bulk.phi);
+    EXPECT_LT(a.bulk.z_mean, b.bulk.z_mean);
+    // At rest a contact sits near δ_0; "a few δ_0" at Ad = 12. The Ad = 0.015 bed carries
+    // mg = 14 F_C per sphere at g = 1000 m/s², so its Hertzian overlaps are larger (still < 1% r_p0).
+    EXPECT_LT(a.max_overlap_over_delta0, 5.0);
+    EXPECT_LT(b.max_overlap_over_delta0, 60.0);
+    std::printf("Ad=12: phi=%.4f Z=%.3f necks=%.3f n=%lld max overlap/delta0=%.2f\n", a.bulk.phi, a.bulk.z_mean,
+                a.bulk.neck_mean, (long long)a.bulk.bulk_particles, a.max_overlap_over_delta0);
+    std::printf("Ad=0.015: phi=%.4f Z=%.3f necks=%.3f n=%lld max overlap/delta0=%.2f\n", b.bulk.phi, b.bulk.z_mean,
+                b.bulk.neck_mean, (long long)b.bulk.bulk_particles, b.max_overlap_over_delta0);
+}

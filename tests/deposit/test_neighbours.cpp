@@ -1,0 +1,144 @@
+// Neighbour search and contact bookkeeping: the Verlet list against brute force, and the many-body
+// system against the DEM core's all-pairs FewBodySystem, bit for bit, across periodic wraps.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/rng.hpp"
+#include "dem/few_body.hpp"
+#include "dem/units.hpp"
+#include "deposit/neighbour_list.hpp"
+#include "deposit/system.hpp"
+
+using namespace sizetopo;
+using namespace sizetopo::deposit;
+
+namespace {
+dem::Material scaled_glass(const dem::ScaledUnits& u) {
+    dem::Material m;  // dem-model.md §6: E = 1e8, ν = 0.33, γ = 0.015, ρ = 2500
+    return u.scale(m);
+}
+}  // namespace
+
+TEST(VerletList, EqualsBruteForceWithMinimumImageAtSizeRatioTen) {
+    Rng rng(7, 1);
+    const PeriodicBox box{12.0, 9.0};
+    std::vector<Vec3> x;
+    std::vector<double> r;
+    for (int k = 0; k < 600; ++k) {
+        x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
+        r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());  // 0.2 … 2.0: ratio 10 (σ = 0.4)
+    }
+    const double skin = 0.3;
+    VerletList list;
+    list.build(box, x, r, skin);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> expected, got;
+    for (std::uint32_t i = 0; i < x.size(); ++i)
+        for (std::uint32_t j = i + 1; j < x.size(); ++j) {
+            const double reach = r[i] + r[j] + skin;
+            if (box.separation(x[i], x[j]).squaredNorm() < reach * reach) expected.insert({i, j});
+        }
+    for (const auto& p : list.pairs()) EXPECT_TRUE(got.insert({p.i, p.j}).second) << "duplicate pair";
+    EXPECT_EQ(got, expected);
+    EXPECT_GT(expected.size(), 100u);
+    for (std::size_t k = 1; k < list.pairs().size(); ++k) {
+        const auto &a = list.pairs()[k - 1], &b = list.pairs()[k];
+        EXPECT_TRUE(a.i < b.i || (a.i == b.i && a.j < b.j)) << "not sorted";
+    }
+    // Pairs that straddle the periodic boundary are found (the minimum image works).
+    int wrapped = 0;
+    for (const auto& p : list.pairs()) wrapped += std::abs(x[p.i].x() - x[p.j].x()) > 0.5 * box.lx;
+    EXPECT_GT(wrapped, 0);
+}
+
+TEST(VerletList, RebuildIsDueOnlyAfterHalfTheSkin) {
+    const PeriodicBox box{10, 10};
+    std::vector<Vec3> x{{1, 1, 1}, {5, 5, 5}};
+    std::vector<double> r{1, 1};
+    VerletList list;
+    list.build(box, x, r, 0.4);
+    x[0].x() += 0.19;
+    EXPECT_FALSE(list.needs_rebuild(box, x));
+    x[0].x() += 0.02;
+    EXPECT_TRUE(list.needs_rebuild(box, x));
+    // A wrap through the boundary is not a displacement.
+    x[0] = {9.999, 1, 1};
+    list.build(box, x, r, 0.4);
+    x[0] = {0.05, 1, 1};
+    EXPECT_FALSE(list.needs_rebuild(box, x));
+}
+
+// A cluster of 8 adhesive spheres thrown at each other and at the floor: the System (cell list,
+// Verlet list with a tiny skin so it is rebuilt often, contacts carried across rebuilds) must give
+// exactly the DEM core's all-pairs result, since both sum each particle's contacts in partner order.
+TEST(System, BitwiseEqualToTheCoreFewBodySystem) {
+    const auto units = dem::ScaledUnits::for_particles(10e-6, dem::Material{});
+    const dem::ContactModel model(dem::ContactOptions{}, scaled_glass(units));
+    const double dt = 0.002;
+    const Vec3 g(0, 0, -1e-3);
+    System system(model, PeriodicBox{40, 40}, dt, g, 0.05, true);
+    dem::FewBodySystem reference(model, dt, g);
+    reference.add_wall(dem::Wall{});
+    Rng rng(3, 9);
+    for (int k = 0; k < 8; ++k) {
+        // No initial overlaps; each sphere heads for the cluster's centre (20, 20, 1.5).
+        const Vec3 x(17 + 3.0 * (k % 3), 17 + 3.0 * ((k / 3) % 3), 1.5 + 2.9 * (k / 3));
+        const Vec3 v = 0.15 * (Vec3(20, 20, 1.5) - x).normalized() + 0.005 * Vec3(rng.uniform(), rng.uniform(), 0);
+        const Vec3 w(0.01 * rng.uniform(), 0, -0.01 * rng.uniform());
+        const double r = 0.7 + 0.1 * k;
+        system.add_particle(x, v, w, r);
+        reference.add_particle(x, v, w, r);
+    }
+    system.start();
+    reference.start();
+    std::size_t max_contacts = 0;
+    int first_difference = -1;
+    for (int s = 0; s < 10000; ++s) {
+        system.step();
+        reference.step();
+        max_contacts = std::max(max_contacts, system.pair_contacts());
+        if (first_difference < 0)
+            for (std::size_t i = 0; i < 8; ++i)
+                if (system.particles().velocity[i] != reference.particles().velocity[i]) first_difference = s;
+    }
+    EXPECT_EQ(first_difference, -1);
+    const auto& a = system.particles();
+    const auto& b = reference.particles();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a.position[i], b.position[i]) << "particle " << i;
+        EXPECT_EQ(a.velocity[i], b.velocity[i]) << "particle " << i;
+        EXPECT_EQ(a.angular_velocity[i], b.angular_velocity[i]) << "particle " << i;
+    }
+    EXPECT_GT(system.list().builds(), 10u);
+    EXPECT_GE(max_contacts, 3u);
+    EXPECT_GT(system.floor_contacts(), 0u);
+}
+
+// A bonded pair travelling across the periodic boundary (and so through many rebuilds and wraps)
+// behaves exactly like the same pair far from the boundary: the history survives the wrap.
+TEST(System, ContactHistorySurvivesPeriodicWraps) {
+    const auto units = dem::ScaledUnits::for_particles(10e-6, dem::Material{});
+    const dem::ContactModel model(dem::ContactOptions{}, scaled_glass(units));
+    const double dt = 0.002;
+    auto run = [&](double x0, std::size_t& bonded_steps) {
+        System s(model, PeriodicBox{8, 8}, dt, Vec3::Zero(), 0.05, false);
+        const double d0 = 2.0 - 0.0005;
+        s.add_particle({x0, 4, 4}, {0.05, 0.004, 0.001}, {0, 0.01, 0}, 1.0);
+        s.add_particle({x0 + d0 * 0.8, 4 + d0 * 0.6, 4}, {0.05, 0, -0.001}, {0, 0, 0.02}, 1.0);
+        s.start();
+        bonded_steps = 0;
+        for (int k = 0; k < 6000; ++k) {
+            s.step();
+            bonded_steps += s.pair_contacts();
+        }
+        const auto& p = s.particles();
+        return std::pair<Vec3, Vec3>(p.velocity[0] - p.velocity[1], p.angular_velocity[0] + p.angular_velocity[1]);
+    };
+    std::size_t bonded_far = 0, bonded_wrap = 0;
+    const auto far = run(1.0, bonded_far);     // travels 0.6 lengths: never wraps
+    const auto wrap = run(7.5, bonded_wrap);   // crosses x = 8 → 0
+    EXPECT_EQ(bonded_far, 6000u);
+    EXPECT_EQ(bonded_wrap, bonded_far);
+    EXPECT_LT((far.first - wrap.first).norm(), 1e-9 * far.first.norm() + 1e-15);
+    EXPECT_LT((far.second - wrap.second).norm(), 1e-9 * far.second.norm() + 1e-15);
+}

@@ -1,0 +1,153 @@
+// deposit: ballistic deposition of adhesive polydisperse microspheres into an xy-periodic box
+// onto a floor, until at rest; also continues stored packings (--from) and checkpoints (--resume).
+#include <iostream>
+
+#include "cli/app.hpp"
+#include "core/error.hpp"
+#include "core/signals.hpp"
+#include "deposit/deposition.hpp"
+#include "io/output_file.hpp"
+#include "io/packing.hpp"
+#include "io/provenance.hpp"
+
+using namespace sizetopo;
+
+int main(int argc, char** argv) {
+    cli::CommonOptions common;
+    deposit::Parameters p;
+    deposit::RunControl control;
+    std::string output, distribution = "mono", from, resume, rupture = "marshall", sliding_limit = "marshall",
+                rolling_velocity = "marshall", lever_arm = "contact-point";
+    std::int64_t steps = 0;
+    bool no_floor = false;
+    CLI::Option *ad_opt = nullptr, *r0_opt = nullptr, *u0_opt = nullptr, *steps_opt = nullptr;
+    const cli::ToolInfo info{
+        "deposit",
+        "Drops N adhesive (JKR, Marshall 2009) spheres with Gaussian or lognormal radii at speed U0 into a box "
+        "periodic in x and y onto an adhesive floor, under gravity, until everything is at rest, and writes "
+        "packing.h5 (H5MD) with positions, radii, velocities, the contact list with forces, every parameter, "
+        "provenance and observables, plus an XDMF sidecar. Give two of --ad, --r0, --u0 (Ad = gamma/(rho U0^2 r0)). "
+        "--from continues a stored packing for --steps steps; SIGINT/SIGTERM writes a checkpoint and exits 5; "
+        "--resume continues it bitwise identically.",
+        "  deposit --n 5000 --distribution gaussian --sigma 0.4 --r0 10e-6 --u0 1 -o packing.h5\n"
+        "  deposit --n 300 --footprint 10 --ad 12 --r0 2e-6 --feed-fraction 0.2 -o small.h5\n"
+        "  deposit --config run.toml -o packing.h5 --checkpoint run.ckpt.h5 --checkpoint-wall 600\n"
+        "  deposit --resume run.ckpt.h5 -o packing.h5\n"
+        "  deposit --from lammps.h5 --steps 100000 -o relaxed.h5"};
+    return cli::run_tool(argc, argv, info, cli::seed | cli::threads | cli::progress, common,
+        [&](CLI::App& app) {
+            app.add_option("-o,--output", output, "output packing.h5, or - for stdout")->required();
+            auto* g = "Particles and feed";
+            app.add_option("--n", p.n, "number of spheres (default 5000)")->group(g);
+            app.add_option("--distribution", distribution, "mono, gaussian or lognormal (default mono)")->group(g);
+            app.add_option("--sigma", p.sizes.sigma, "relative standard deviation of the radii (default 0)")->group(g);
+            app.add_option("--r-min", p.sizes.r_min, "truncation: smallest r/r0 (default 0)")->group(g);
+            app.add_option("--r-max", p.sizes.r_max, "truncation: largest r/r0 (default inf)")->group(g);
+            r0_opt = app.add_option("--r0", p.r0, "mean radius r_p0, m (default 10e-6)")->group(g);
+            u0_opt = app.add_option("--u0", p.u0, "insertion speed U0, m/s (default 1)")->group(g);
+            ad_opt = app.add_option("--ad", p.ad, "adhesion number gamma/(rho U0^2 r0); give with one of --r0, --u0")->group(g);
+            app.add_option("--footprint", p.footprint, "box edge Lx = Ly in units of r0 (default 20)")->group(g);
+            app.add_option("--insertion-gap", p.insertion_gap, "insertion plane above the bed top, units of r0 (default 20)")->group(g);
+            app.add_option("--feed-fraction", p.feed_fraction, "feed as a volume flux: solid fraction of the falling stream (default 0.005, dilute)")->group(g);
+            app.add_option("--feed-rate", p.feed_rate, "feed as a count per second (overrides --feed-fraction)")->group(g);
+            app.add_option("--gravity", p.gravity, "m/s^2 along -z (default 9.81)")->group(g);
+            app.add_flag("--no-floor", no_floor, "no floor wall (for --from runs of free clusters)")->group(g);
+            auto* m = "Material and contact model";
+            app.add_option("--E", p.material.youngs_modulus, "Young's modulus, Pa (default 1e8)")->group(m);
+            app.add_option("--nu", p.material.poisson_ratio, "Poisson ratio (default 0.33)")->group(m);
+            app.add_option("--gamma", p.material.surface_energy, "surface energy, J/m^2 (default 0.015)")->group(m);
+            app.add_option("--rho", p.material.density, "density, kg/m^3 (default 2500)")->group(m);
+            app.add_option("--mu", p.contact.friction, "sliding friction mu_f (default 0.3)")->group(m);
+            app.add_option("--alpha", p.contact.damping_alpha, "normal damping alpha of eta_N = alpha sqrt(m* k_N) (default 0.2)")->group(m);
+            app.add_option("--theta-crit", p.contact.critical_rolling_angle, "critical rolling angle (default 0.01)")->group(m);
+            app.add_option("--wall-E", p.wall_modulus, "floor Young's modulus, Pa (default inf: rigid)")->group(m);
+            app.add_option("--normal", p.contact.normal, "normal model: jkr | hertz")->group(m);
+            app.add_option("--damping", p.contact.damping, "damping model: marshall | none")->group(m);
+            app.add_option("--sliding", p.contact.sliding, "sliding model: mindlin | none")->group(m);
+            app.add_option("--twisting", p.contact.twisting, "twisting model: marshall | none")->group(m);
+            app.add_option("--rolling", p.contact.rolling, "rolling model: marshall | none")->group(m);
+            app.add_option("--rupture", rupture, "JKR rupture: marshall (-delta_C) | lammps (force minimum)")->group(m);
+            app.add_option("--sliding-limit", sliding_limit, "marshall | seed (the seed's printed Eq. 2)")->group(m);
+            app.add_option("--rolling-velocity", rolling_velocity, "marshall (Kuhn-Bagi) | wang (LAMMPS)")->group(m);
+            app.add_option("--lever-arm", lever_arm, "radius | contact-point")->group(m);
+            app.add_option("--twisting-prefactor", p.contact.twisting_prefactor, "M_t,crit = c a F_s,crit (default 3 pi/16; LAMMPS 2/3)")->group(m);
+            app.add_flag("--synchronized-history", p.contact.synchronized_history, "springs from full-step velocities")->group(m);
+            app.add_option("--rolling-damping", p.rolling_damping, "beta of a rolling dashpot, 1/4 critical at 0.5 (not in the seed: without it rolling modes never come to rest; default 0.5)")->group(m);
+            auto* n = "Numerics, rest and limits";
+            app.add_option("--dt", p.dt, "time step, s (default: min(T_R/20, tau_C/30, 0.05 delta_C/U0))")->group(n);
+            app.add_flag("--force-dt", p.force_dt, "run with a --dt above the stability bound")->group(n);
+            app.add_option("--skin", p.skin, "Verlet skin, units of r0 (default 0.3)")->group(n);
+            app.add_option("--check-every", p.check_every, "steps between rest checks and observable samples (default 1000)")->group(n);
+            app.add_option("--rest-checks", p.rest_checks, "consecutive passing checks meaning rest (default 10)")->group(n);
+            app.add_option("--rest-kinetic", p.rest_kinetic, "rest: KE < this x N 1/2 m U0^2 (default 1e-8)")->group(n);
+            app.add_option("--rest-speed", p.rest_speed, "rest: max|v| < this x U0 (default 1e-4)")->group(n);
+            app.add_option("--max-time", p.max_time, "limit on simulated time, s")->group(n);
+            app.add_option("--max-wall", p.max_wall, "limit on wall-clock time, s")->group(n);
+            app.add_option("--max-steps", p.max_steps, "limit on steps")->group(n);
+            app.add_option("--bulk-margin", p.bulk_margin, "bulk slab excludes this many r0 at floor and top (default 5)")->group(n);
+            auto* c = "Continue, checkpoint, resume";
+            app.add_option("--from", from, "continue this packing.h5 without insertion (needs --steps)")->group(c);
+            steps_opt = app.add_option("--steps", steps, "steps to run with --from")->group(c);
+            app.add_option("--checkpoint", control.checkpoint, "checkpoint file (default OUTPUT.ckpt.h5 when interrupted)")->group(c);
+            app.add_option("--checkpoint-every", control.checkpoint_every, "checkpoint every K steps")->group(c);
+            app.add_option("--checkpoint-wall", control.checkpoint_wall, "checkpoint every T wall seconds")->group(c);
+            app.add_option("--resume", resume, "continue a checkpoint (its parameters are used)")->group(c);
+            app.add_option("--stop-after-step", control.stop_after_step, "testing: act as if interrupted after step K")->group(c);
+        },
+        [&] {
+            p.seed = common.seed;
+            p.floor = !no_floor;
+            p.sizes.kind = parse_size_kind(distribution);
+            p.contact.rupture = dem::parse_rupture(rupture);
+            p.contact.sliding_limit = dem::parse_sliding_limit(sliding_limit);
+            p.contact.rolling_velocity = dem::parse_rolling_velocity(rolling_velocity);
+            p.contact.lever_arm = dem::parse_lever_arm(lever_arm);
+            if (!from.empty() && !resume.empty()) usage_error("--from and --resume exclude each other");
+            if (!from.empty() && steps_opt->count() == 0) usage_error("--from needs --steps K");
+            if (from.empty() && steps_opt->count() > 0) usage_error("--steps applies to --from only (use --max-steps)");
+            if (!from.empty() && !(steps > 0)) usage_error("--steps must be > 0, got " + std::to_string(steps));
+            io::check_writable(output);
+            if (control.checkpoint.empty() && output != "-") control.checkpoint = output + ".ckpt.h5";
+            if (!control.checkpoint.empty()) io::check_writable(control.checkpoint);
+            io::Provenance provenance;
+            std::unique_ptr<deposit::Deposition> run;
+            if (!resume.empty()) {
+                run = deposit::Deposition::resume(resume);
+                provenance.input(resume, "", {});
+            } else if (!from.empty()) {
+                const auto packing = io::read_packing(from);
+                if (r0_opt->count() == 0) {
+                    double mean = 0;
+                    for (double r : packing.radius) mean += r;
+                    p.r0 = mean / double(packing.size());
+                }
+                p.resolve_adhesion(ad_opt->count() > 0, true, u0_opt->count() > 0);
+                run = std::make_unique<deposit::Deposition>(packing, p, steps);
+                provenance.input(packing.source, packing.sha256, packing.provenance);
+            } else {
+                p.resolve_adhesion(ad_opt->count() > 0, r0_opt->count() > 0, u0_opt->count() > 0);
+                run = std::make_unique<deposit::Deposition>(p);
+            }
+            signals::set_cooperative(true);
+            control.cooperative_signals = true;
+            control.progress = common.progress_mode();
+            const auto stop = run->run(control);
+            if (stop == deposit::StopReason::interrupted) {
+                throw Error(ExitCode::interrupted, "interrupted at step " + std::to_string(run->step()) +
+                                                       (control.checkpoint.empty() ? "; no checkpoint (give --checkpoint)"
+                                                                                   : "; checkpoint " + control.checkpoint +
+                                                                                         " (continue with --resume " + control.checkpoint + ")"));
+            }
+            const auto packing = run->packing();
+            for (const auto& [name, value] : packing.parameters.items())
+                provenance.param(name, std::holds_alternative<double>(value) ? io::format_double(std::get<double>(value))
+                                                                             : std::get<std::string>(value));
+            io::write_packing(packing, output, provenance);
+            if (!common.quiet) {
+                std::cerr << run->summary() << "\n";
+                if (stop != deposit::StopReason::rest && stop != deposit::StopReason::steps)
+                    std::cerr << "deposit: warning: stopped by " << deposit::to_string(stop)
+                              << " before the rest criterion was met; the packing is not at rest\n";
+            }
+        });
+}
