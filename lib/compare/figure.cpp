@@ -68,7 +68,10 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
     return s + "\n";
 }
 
-void render(const Figure& f, const std::string& base) {
+bool render(const Figure& f, const std::string& base) {
+    bool any = false;
+    for (const auto& se : f.series) any |= !se.x.empty();
+    if (!any) return false;
     struct Target { std::string ext, terminal; };
     const Target targets[] = {{".png", "pngcairo size 1000,720 font 'sans,14'"}, {".svg", "svg size 1000,720 dynamic font 'sans,14'"}};
     for (const auto& t : targets) {
@@ -95,6 +98,7 @@ void render(const Figure& f, const std::string& base) {
         std::filesystem::rename(tmp, out);
         signals::unregister_temporary(tmp);
     }
+    return true;
 }
 
 bool looks_like_png(const std::string& path) {

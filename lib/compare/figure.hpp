@@ -40,9 +40,9 @@ struct Figure {
 
 /// The gnuplot script for `f` (data inline), with `terminal` e.g. "pngcairo size 1000,700".
 std::string gnuplot_script(const Figure& f, const std::string& terminal, const std::string& output);
-/// Renders BASE.png and BASE.svg (temporaries renamed on success). Throws an I/O error naming
-/// the file when gnuplot is missing or fails.
-void render(const Figure& f, const std::string& base);
+/// Renders BASE.png and BASE.svg (temporaries renamed on success); returns false, writing
+/// nothing, when no series has data. Throws an I/O error naming the file when gnuplot fails.
+bool render(const Figure& f, const std::string& base);
 /// True when the file starts like a PNG, or is an SVG document (used by tests and by compare).
 bool looks_like_png(const std::string& path);
 bool looks_like_svg(const std::string& path);

@@ -1,0 +1,50 @@
+// What `compare` reads: the DEM runs' local statistics (local.h5, pooled per case) and the model
+// runs (mc.h5), each labelled by its case (size distribution, sigma, Ad).
+#pragma once
+#include <string>
+#include <vector>
+#include "compare/distance.hpp"
+
+namespace sizetopo::io { class H5In; }
+
+namespace sizetopo::compare {
+
+/// A case of the study. Ad = 0 is the non-adhesive case.
+struct CaseKey {
+    std::string distribution;  ///< mono, gaussian, lognormal
+    double sigma = 0, ad = 0;
+    /// "gaussian_sigma0.4_ad12" (files) and "N σ=0.4 Ad=12" (legends, the paper's N/LN prefixes).
+    std::string id() const;
+    std::string legend() const;
+    bool operator<(const CaseKey& o) const;
+    bool operator==(const CaseKey& o) const;
+};
+
+/// One case's DEM statistics, pooled over its runs (seeds): bulk particles only.
+struct DemCase {
+    CaseKey key;
+    std::vector<std::string> sources;
+    std::vector<double> r, phi, z, nb, omega;  ///< per bulk particle; r = r_p / r_p0, omega in sr
+    std::vector<double> gaps;                  ///< d_s / r_p0 of non-contacting neighbours, d_s > 0
+};
+
+/// One model run (mc.h5).
+struct ModelCase {
+    CaseKey key;
+    bool ad_known = false;     ///< Ad found in the run's --row (else matched by distribution and sigma)
+    std::string source;
+    PiecewiseCdf phi, nb, z, omega;  ///< from the stored PDFs
+    std::vector<double> phi_edges, phi_density;
+    std::vector<double> profile_r, profile_phi, profile_z, profile_nb;
+    double phi_global = 0, z_mean = 0, nb_mean = 0;
+};
+
+/// Reads one local.h5 (bulk particles and gaps) and the case it belongs to (from its parameters
+/// or provenance). Bad-data errors name the file and dataset.
+DemCase read_dem_run(const io::H5In& in);
+/// Pools runs of the same case (input order does not matter: cases and sources are sorted).
+std::vector<DemCase> pool_by_case(std::vector<DemCase> runs);
+/// Reads mc.h5.
+ModelCase read_model(const io::H5In& in);
+
+}  // namespace sizetopo::compare
