@@ -84,40 +84,56 @@ Cell Granocentric::cell_with(CellStream& stream, CellScratch& s, DrawGap draw_ga
     Cell c;
     c.r_c = stream.size(rng);                                                 // (i) the centre
     const int m = p_.max_neighbours, z_min = p_.z_min;
-    const double omega_star = p_.omega_star, p_c = p_.p_c;
+    const double omega_star = p_.omega_star, p_c = p_.p_c, r_c = c.r_c;
     const bool pair_scaling = p_.gap_scaling == GapScaling::pair;
-    s.grow(64);
-    double* r_p = s.r_p.data();
-    double* d_s = s.d_s.data();
-    double* omega = s.omega.data();
-    std::size_t capacity = s.r_p.size();
+    constexpr std::size_t chunk = 8;
 
-    // Steps (i)-(v), lazily: draw potential neighbour j until the running sum reaches Omega*.
-    // k = #{j : cumsum_j < Omega*} is then the index j of the neighbour that crossed.
-    // A gap is drawn for every potential neighbour and zeroed for contacts: the contact test
-    // (probability p_c) is then a select, not a branch the CPU mispredicts 30% of the time.
+    // Steps (i)-(v): take potential neighbours until the running sum of Omega reaches Omega*.
+    // k = #{j : cumsum_j < Omega*} is then the index j of the neighbour that crossed. Omega is
+    // computed for a chunk of 8 at a time (a loop the compiler vectorises); only the neighbours
+    // up to the crossing one are consumed, the rest stay for the next cell.
     double running = 0;
-    int contacts_before = 0;  // contacts among neighbours 0..j-1
+    int contacts_before = 0, j = 0;  // contacts among neighbours 0..j-1
     bool crossing_is_contact = false, crossed = false;
-    int j = 0;
-    for (;; ++j) {
-        if (m > 0 && j == m) break;
-        if (std::size_t(j) == capacity) {
-            s.grow(capacity + 1);
-            r_p = s.r_p.data(); d_s = s.d_s.data(); omega = s.omega.data();
-            capacity = s.r_p.size();
+    while (!crossed && !(m > 0 && j >= m)) {
+        if (stream.filled - stream.next < chunk) {  // refill the neighbour sequence in batches
+            const std::size_t keep = stream.filled - stream.next;
+            for (std::size_t i = 0; i < keep; ++i) {
+                stream.radius[i] = stream.radius[stream.next + i];
+                stream.uniform[i] = stream.uniform[stream.next + i];
+                stream.gap[i] = stream.gap[stream.next + i];
+            }
+            stream.size.fill(rng, stream.radius + keep, CellStream::batch - keep);                           // (i)
+            for (std::size_t i = keep; i < CellStream::batch; ++i) stream.uniform[i] = rng.uniform();       // (ii)
+            for (std::size_t i = keep; i < CellStream::batch; ++i) stream.gap[i] = draw_gap(rng);           // (iii)
+            stream.next = 0;
+            stream.filled = CellStream::batch;
         }
-        const double rp = stream.size(rng);                                   // (i)
-        const double u = j < z_min ? 0.0 : rng.uniform();                     // (ii) forced for j < z_min
-        const bool contact = u <= p_c;
-        const double gap = draw_gap(rng);                                     // (iii) d_s = 0 for contacts
-        double ds = contact ? 0.0 : gap;
-        if (pair_scaling) ds *= 0.5 * (c.r_c + rp);
-        const double om = solid_angle(c.r_c, rp, ds);                         // (iv), Eq. 4
-        r_p[j] = rp; d_s[j] = ds; omega[j] = om;
-        running += om;
-        if (running >= omega_star) { crossed = true; crossing_is_contact = contact; break; }
-        contacts_before += contact;
+        s.grow(std::size_t(j) + chunk);
+        double* r_p = s.r_p.data() + j;
+        double* d_s = s.d_s.data() + j;
+        double* omega = s.omega.data() + j;
+        bool contact[chunk];
+        const double* radius = stream.radius + stream.next;
+        const double* uniform = stream.uniform + stream.next;
+        const double* gap = stream.gap + stream.next;
+        for (std::size_t t = 0; t < chunk; ++t) {
+            contact[t] = j + int(t) < z_min || uniform[t] <= p_c;                         // (ii)
+            double ds = contact[t] ? 0.0 : gap[t];                                         // (iii)
+            if (pair_scaling) ds *= 0.5 * (r_c + radius[t]);
+            r_p[t] = radius[t];
+            d_s[t] = ds;
+        }
+        solid_angles(r_c, r_p, d_s, omega, chunk);                                         // (iv), Eq. 4
+        std::size_t t = 0;
+        for (; t < chunk; ++t) {
+            if (m > 0 && j == m) break;
+            running += omega[t];
+            if (running >= omega_star) { crossed = true; crossing_is_contact = contact[t]; ++t; break; }
+            contacts_before += contact[t];
+            ++j;
+        }
+        stream.next += t;
     }
     c.n_b = j;
     c.z = contacts_before;
@@ -127,7 +143,7 @@ Cell Granocentric::cell_with(CellStream& stream, CellScratch& s, DrawGap draw_ga
         if (p_.include_next == IncludeNext::random) include = rng.uniform() < 0.5;
         if (include) { ++c.n_b; c.z += crossing_is_contact; }
     }
-    close_cell(c, r_p, d_s, omega);
+    close_cell(c, s.r_p.data(), s.d_s.data(), s.omega.data());
     return c;
 }
 
@@ -137,19 +153,16 @@ void Granocentric::close_cell(Cell& c, const double* r_p, const double* d_s, con
     for (int i = 0; i < n; ++i) omega_tot += omega[i];                      // (vi)
     c.omega_tot = omega_tot;
     c.valid = n >= 2;  // one cone of 4 pi (or none) always passes the asymptote (granocentric.md §2)
-    double v_c = 0;
+    double v_c = INFINITY;
     if (c.valid) {
-        const double scale = 4.0 * pi / omega_tot;
-        const double share = (4.0 * pi - omega_tot) / n;
-        for (int i = 0; i < n; ++i) {
-            // Omega_i + Delta Omega_i, with Delta Omega_i = (4 pi - Omega_tot) Omega_i / Omega_tot (paper step (vi))
-            double cone = omega[i];
-            if (p_.redistribution == Redistribution::proportional) cone *= scale;
-            else if (p_.redistribution == Redistribution::equal) cone += share;
-            v_c += capped_cone_volume(c.r_c, r_p[i], d_s[i], cone);          // (vii), Eqs. 5 and 7
-            if (!(cone > 0.0)) v_c = INFINITY;
-        }
-        c.valid = std::isfinite(v_c);
+        // Omega_i + Delta Omega_i = mul * Omega_i + add; proportional (the paper's step (vi)):
+        // Delta Omega_i = (4 pi - Omega_tot) Omega_i / Omega_tot, i.e. mul = 4 pi / Omega_tot.
+        double mul = 1.0, add = 0.0;
+        if (p_.redistribution == Redistribution::proportional) mul = 4.0 * pi / omega_tot;
+        else if (p_.redistribution == Redistribution::equal) add = (4.0 * pi - omega_tot) / n;
+        bool inside = true;
+        v_c = capped_cone_volumes(c.r_c, r_p, d_s, omega, n, mul, add, inside);  // (vii), Eqs. 5 and 7
+        c.valid = inside && std::isfinite(v_c);
     }
     c.v_c = c.valid ? v_c : INFINITY;
     c.phi_local = c.valid ? (4.0 / 3.0) * pi * c.r_c * c.r_c * c.r_c / v_c : 0.0;

@@ -64,12 +64,18 @@ struct CellScratch {
     void grow(std::size_t n);
 };
 
-/// One random stream of cells: the engine and the fast (ziggurat) size sampler.
+/// One random stream of cells: the engine, the fast (ziggurat) size sampler, and a buffer of
+/// pre-drawn potential neighbours. A potential neighbour's radius, contact uniform and gap do
+/// not depend on the centre (gaps are absolute), so they form one i.i.d. sequence that
+/// successive cells consume in order; drawing it in batches lets the CPU overlap the draws.
 struct CellStream {
     CellStream(const SizeDistribution& sizes, std::uint64_t seed, std::uint64_t stream)
         : rng(seed, stream), size(sizes) {}
     Rng rng;
     FastSizeSampler size;
+    static constexpr std::size_t batch = 256;
+    double radius[batch], uniform[batch], gap[batch];
+    std::size_t next = 0, filled = 0;  ///< the unconsumed neighbours are [next, filled)
 };
 
 /// The model, ready to draw cells. Thread-safe: cell() only reads the model.
@@ -79,10 +85,10 @@ public:
     const ModelParams& params() const { return p_; }
     const GapLaw& gap_law() const { return *gap_; }
 
-    /// One cell (the fast path). Draw order per cell, from `rng`: r_c; then for each potential
-    /// neighbour j = 0, 1, ...: r_p, a contact uniform (skipped for j < z_min), a gap (used only
-    /// when not in contact); neighbours are drawn only until the running sum of Omega passes
-    /// Omega*; finally one uniform for the Bernoulli(1/2) of step (v) (include_next = random).
+    /// One cell (the fast path): r_c from the stream; then potential neighbours j = 0, 1, ...
+    /// taken in order from the stream's neighbour sequence (radius; contact when j < z_min or
+    /// its uniform <= p_c; its gap used only when not in contact) until the running sum of
+    /// Omega passes Omega*; then one uniform for the Bernoulli(1/2) of step (v).
     Cell cell(CellStream& stream, CellScratch& scratch) const;
 
     /// Steps (vi)-(vii) for given neighbours: Omega_tot, the redistributed cones, V_c, phi_local,

@@ -1,5 +1,6 @@
 // Ziggurat tables and the slow branches (base-strip tail, wedges) of the ziggurat samplers.
 #include "model/ziggurat.hpp"
+#include <immintrin.h>
 #include <numbers>
 #include "core/error.hpp"
 
@@ -72,6 +73,34 @@ double sample_exponential_tail_or_wedge(Rng& rng, std::uint64_t bits) {
         }
         bits = rng();
     }
+}
+
+// glibc's libmvec (linked through libm.so's AS_NEEDED clause): exp of 4 doubles, AVX2 variant.
+extern "C" __m256d _ZGVdN4v_exp(__m256d x);
+
+namespace {
+__attribute__((target("avx2"))) void exp_in_place_avx2(double* x, std::size_t n) {
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) _mm256_storeu_pd(x + i, _ZGVdN4v_exp(_mm256_loadu_pd(x + i)));
+    for (; i < n; ++i) x[i] = std::exp(x[i]);
+}
+const bool cpu_has_avx2 = __builtin_cpu_supports("avx2");
+}  // namespace
+
+void exp_in_place(double* x, std::size_t n) {
+    if (cpu_has_avx2) { exp_in_place_avx2(x, n); return; }
+    for (std::size_t i = 0; i < n; ++i) x[i] = std::exp(x[i]);
+}
+
+void FastSizeSampler::fill(Rng& rng, double* out, std::size_t n) {
+    if (kind_ == SizeKind::mono) {
+        for (std::size_t i = 0; i < n; ++i) out[i] = 1.0;
+        return;
+    }
+    for (std::size_t i = 0; i < n; ++i) out[i] = mu_ + s_ * sample_normal_zig(rng);
+    if (kind_ == SizeKind::lognormal) exp_in_place(out, n);
+    for (std::size_t i = 0; i < n; ++i)
+        if (!(out[i] > r_min_ && out[i] < r_max_)) out[i] = (*this)(rng);  // truncation by rejection
 }
 
 FastSizeSampler::FastSizeSampler(const SizeDistribution& d) : kind_(d.kind), r_min_(d.r_min), r_max_(d.r_max) {

@@ -45,6 +45,10 @@ inline double sample_exponential_zig(Rng& rng) {
     return sample_exponential_tail_or_wedge(rng, bits);
 }
 
+/// x[i] = exp(x[i]) for i < n: glibc's libmvec 4-wide exp (< 4 ulp) where the CPU has AVX2,
+/// std::exp otherwise. Deterministic on a given machine.
+void exp_in_place(double* x, std::size_t n);
+
 /// Rayleigh with scale s: s sqrt(2 E), E ~ Exp(1) (same law as core's s sqrt(-2 ln U)).
 inline double sample_rayleigh_zig(Rng& rng, double scale) { return scale * std::sqrt(2.0 * sample_exponential_zig(rng)); }
 
@@ -61,6 +65,9 @@ public:
             if (r > r_min_ && r < r_max_) return r;
         }
     }
+    /// n radii into `out`, same law: the normals first, then one vectorised exp over the batch
+    /// (lognormal), then rejected entries redrawn one by one.
+    void fill(Rng& rng, double* out, std::size_t n);
 private:
     SizeKind kind_;
     double mu_ = 1, s_ = 0, r_min_ = 0, r_max_ = INFINITY;

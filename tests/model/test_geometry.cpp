@@ -139,3 +139,22 @@ TEST(Geometry, ConeHalfAngleIsEq5) {
     EXPECT_NEAR(cone_half_angle(4 * pi), pi, 1e-15);
     EXPECT_NEAR(cone_half_angle(2 * pi * (1 - std::cos(0.3))), 0.3, 1e-14);
 }
+
+TEST(Geometry, PairedKernelsEqualTheScalarFormulas) {
+    // solid_angles() is bit-identical to solid_angle(); capped_cone_volumes() sums
+    // capped_cone_volume() to rounding, and reports a cone past the asymptote.
+    Rng rng(4, 4);
+    double r_p[9], d_s[9], omega[9];
+    for (int i = 0; i < 9; ++i) { r_p[i] = 0.3 + 2 * rng.uniform(); d_s[i] = i % 3 ? 2 * rng.uniform() : 0.0; }
+    solid_angles(1.3, r_p, d_s, omega, 9);
+    double total = 0, expected = 0;
+    for (int i = 0; i < 9; ++i) { EXPECT_EQ(omega[i], solid_angle(1.3, r_p[i], d_s[i])); total += omega[i]; }
+    for (int i = 0; i < 9; ++i) expected += capped_cone_volume(1.3, r_p[i], d_s[i], omega[i] * 4 * pi / total);
+    bool inside = false;
+    EXPECT_NEAR(capped_cone_volumes(1.3, r_p, d_s, omega, 9, 4 * pi / total, 0.0, inside), expected, 1e-12 * expected);
+    EXPECT_TRUE(inside);
+    capped_cone_volumes(1.3, r_p, d_s, omega, 9, 4 * pi / omega[0], 0.0, inside);  // the first cone alone gets 4 pi
+    EXPECT_FALSE(inside);
+    capped_cone_volumes(1.3, r_p, d_s, omega, 9, 1.0, -10.0, inside);               // negative cones
+    EXPECT_FALSE(inside);
+}

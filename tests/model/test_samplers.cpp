@@ -134,3 +134,25 @@ TEST(GapLaws, BadSpecsAreRejected) {
     EXPECT_EQ(code([] { make_histogram_gap({-1, 1, 2}, {1, 1}, "h.csv"); }), 3);
     try { make_gap_law("rayleigh:-1"); } catch (const Error& e) { EXPECT_NE(std::string(e.what()).find("rayleigh"), std::string::npos); }
 }
+
+TEST(Ziggurat, BatchFillMatchesTheDistributionAndVectorExpIsAccurate) {
+    // exp_in_place (libmvec where AVX2 exists) within 4 ulp of std::exp
+    std::vector<double> x(1003), y;
+    Rng rng(13, 0);
+    for (auto& v : x) v = -5 + 10 * rng.uniform();
+    y = x;
+    exp_in_place(y.data(), y.size());
+    for (std::size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(y[i], std::exp(x[i]), 4 * std::exp(x[i]) * 2.3e-16) << x[i];
+    // fill() draws the same truncated law as operator()
+    for (SizeKind kind : {SizeKind::lognormal, SizeKind::gaussian}) {
+        SizeDistribution d;
+        d.kind = kind; d.sigma = 0.4; d.r_min = 0.5; d.r_max = 2.0;
+        FastSizeSampler fast(d);
+        std::vector<double> r(100000);
+        Rng g(14, 0);
+        for (std::size_t i = 0; i < r.size(); i += 250) fast.fill(g, r.data() + i, 250);
+        EXPECT_LT(ks_distance(r, [&](double v) { return d.cdf(v); }), ks_critical(r.size())) << d.describe();
+        EXPECT_GT(*std::min_element(r.begin(), r.end()), 0.5);
+        EXPECT_LT(*std::max_element(r.begin(), r.end()), 2.0);
+    }
+}
