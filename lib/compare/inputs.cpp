@@ -108,6 +108,8 @@ DemCase read_dem_run(const io::H5In& in) {
         const auto ds = required(in, {"/pairs/ds_over_r0"});
         const long k = long(ds.size());
         const auto contact = required(in, {"/pairs/in_contact"}, k);
+        // Neighbours below localstats' face-area threshold are not neighbours (all count without one).
+        const auto counted = in.exists("/pairs/counted") ? required(in, {"/pairs/counted"}, k) : std::vector<double>(size_t(k), 1.0);
         const std::string off = first_existing(in, {"/pairs/offsets", "/particles/pair_offsets", "/cells/neighbour_offsets"});
         std::vector<double> offsets;
         if (!off.empty()) offsets = required(in, {"/pairs/offsets", "/particles/pair_offsets", "/cells/neighbour_offsets"}, n + 1);
@@ -115,7 +117,7 @@ DemCase read_dem_run(const io::H5In& in) {
             if (!offsets.empty() && included[i] == 0) continue;
             const long a = offsets.empty() ? 0 : long(offsets[i]), b = offsets.empty() ? k : long(offsets[i + 1]);
             for (long j = a; j < b; ++j)
-                if (contact[j] == 0 && ds[j] > 0) c.gaps.push_back(ds[j]);
+                if (contact[j] == 0 && counted[j] != 0 && ds[j] > 0) c.gaps.push_back(ds[j]);
         }
     }
     return c;
