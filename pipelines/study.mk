@@ -29,7 +29,7 @@ UPDATE := scripts/update_if_changed.sh
 
 # --- per-run stages (pattern rules; the stem is ROOT/<dist>/sigma<S>/ad<A>/seed<K>) --------------
 %/deposit.args: FORCE
-	@$(STUDY_ARGS) deposit $* '$(STUDY_N)' '$(DEPOSIT_OPTS)' | $(UPDATE) $@
+	@$(STUDY_ARGS) deposit $* '$(STUDY_N)' '$(STUDY_DEPOSIT_OPTS) $(DEPOSIT_OPTS)' | $(UPDATE) $@
 %/tess.args: FORCE
 	@echo '$(TESS_OPTS)' | $(UPDATE) $@
 %/local.args: FORCE
@@ -42,7 +42,7 @@ UPDATE := scripts/update_if_changed.sh
 %/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args
 	$(RUN) $(LOCALSTATS) $*/packing.h5 $*/tess.h5 $$(cat $*/local.args) -o $*/local.h5 --profiles $*/profiles.csv
 
-# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS) -----------------------------------
+# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS[,DEPOSIT_OPTS]) ------------------------
 # sigma 0 is monodisperse whatever the distribution, so it is run once, as 'mono'.
 define study_cases
 $(sort $(foreach d,$(2),$(foreach s,$(3),$(foreach a,$(4),$(if $(filter 0,$(s)),mono,$(d))/sigma$(s)/ad$(a)))))
@@ -56,6 +56,7 @@ $(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
 .SECONDARY: $$(foreach r,$$($(1)_RUNS),$$(addprefix $$(r)/,deposit.args packing.h5 tess.args tess.h5 local.args profiles.csv))
 $(1)/%: STUDY_N := $(6)
 $(1)/%: STUDY_MC_CELLS := $(7)
+$(1)/%: STUDY_DEPOSIT_OPTS := $(8)
 
 $(1)/fit/params.csv $(1)/fit/laws.csv &: $$($(1)_LOCALS) $(1)/fit/fit.args
 	@mkdir -p $(1)/fit
@@ -107,8 +108,11 @@ TINY_DISTS ?= gaussian
 TINY_SIGMAS ?= 0.3
 TINY_ADS ?= 12 0.48
 TINY_SEEDS ?= 1
-TINY_N ?= 200
+TINY_N ?= 60
 TINY_MC_CELLS ?= 20000
-$(eval $(call study,$(TINY_ROOT),$(TINY_DISTS),$(TINY_SIGMAS),$(TINY_ADS),$(TINY_SEEDS),$(TINY_N),$(TINY_MC_CELLS)))
+# Small, fast grains under strong gravity and a step limit: the tiny study tests the pipeline's
+# mechanics in seconds, not the physics (tests/deposit and tests/tools/deposit.sh do that).
+TINY_DEPOSIT_OPTS ?= --footprint 8 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --check-every 500 --max-steps 150000 --threads 1
+$(eval $(call study,$(TINY_ROOT),$(TINY_DISTS),$(TINY_SIGMAS),$(TINY_ADS),$(TINY_SEEDS),$(TINY_N),$(TINY_MC_CELLS),$(TINY_DEPOSIT_OPTS)))
 .PHONY: tiny-study
 tiny-study: tools $(TINY_ROOT)/compare/report.md
