@@ -32,7 +32,7 @@ constexpr double two_pi = 2.0 * std::numbers::pi;
 constexpr double tie_tolerance = 1e-11;
 // Accept a Kronrod estimate when |K15 - G7| is below this fraction of ∫|integrand|; the K15
 // error itself is then orders of magnitude smaller.
-constexpr double quadrature_tolerance = 1e-10;
+constexpr double quadrature_tolerance = 1e-9;
 constexpr int max_bisection_depth = 12;
 // An arc whose midpoint is beaten by another site by more than this (relative) is spurious.
 constexpr double spurious_arc_tolerance = 1e-9;

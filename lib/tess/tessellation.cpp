@@ -30,6 +30,7 @@ struct SiteMeta {
     std::int64_t particle = -1;
     std::array<std::int32_t, 3> shift{0, 0, 0};
     double centre_distance = 0.0;  // |D| (scaled), spheres only
+    double closest = 0.0;          // closest approach of the site's face, 1 / (|a| + b)
 };
 
 /// Uniform grid over the (scaled, wrapped) centres.
@@ -60,6 +61,7 @@ struct Worker {
     CellSolver solver;
     std::vector<Site> gathered, used;
     std::vector<SiteMeta> gathered_meta, used_meta;
+    std::vector<double> h_max;  // per sampling direction
 };
 
 struct FaceOut {
@@ -81,7 +83,11 @@ public:
         : opt_(opt), where_(where), backend_(find_backend(opt.method)) {
         validate_and_scale(in);
         build_cell_list();
-        directions_ = sample_directions(128);
+        for (const Vec3& d : sample_directions(128)) {
+            dir_x_.push_back(d.x());
+            dir_y_.push_back(d.y());
+            dir_z_.push_back(d.z());
+        }
     }
 
     Result run() {
@@ -121,7 +127,7 @@ private:
     bool top_is_clip_ = false;
     double search_limit_ = 0.0;
     CellList grid_;
-    std::vector<Vec3> directions_;
+    std::vector<double> dir_x_, dir_y_, dir_z_;  // sampling directions
 
     void validate_and_scale(const Input& in) {
         const std::size_t n = in.positions.size();
@@ -237,7 +243,9 @@ private:
         s.a = a;
         s.b = b;
         w.gathered.push_back(s);
-        w.gathered_meta.push_back(SiteMeta{kind});
+        SiteMeta meta{kind};
+        meta.closest = s.closest_distance();
+        w.gathered_meta.push_back(meta);
     }
 
     /// Sites of cell i: infinity, walls, spheres with centre distance < cutoff.
@@ -299,34 +307,41 @@ private:
                             throw std::runtime_error(msg.str());
                         }
                         w.gathered.push_back(site);
-                        SiteMeta meta{SiteKind::sphere, j, shift, std::sqrt(d2)};
+                        SiteMeta meta{SiteKind::sphere, j, shift, std::sqrt(d2), site.closest_distance()};
                         w.gathered_meta.push_back(meta);
                     }
                 }
     }
 
     /// Farthest boundary distance over the sampled directions; infinite if one is uncovered.
-    double sampled_radius(const std::vector<Site>& sites) const {
-        double worst = 0.0;
-        for (const Vec3& dir : directions_) {
-            double h = 0.0;
-            for (const Site& s : sites) h = std::max(h, s.a.dot(dir) + s.b);
-            if (!(h > 0.0)) return std::numeric_limits<double>::infinity();
-            worst = std::max(worst, 1.0 / h);
+    /// Sites outer, directions inner (structure of arrays) so that the compiler vectorises it.
+    double sampled_radius(const std::vector<Site>& sites, Worker& w) const {
+        const std::size_t nd = dir_x_.size();
+        w.h_max.assign(nd, 0.0);
+        double* h = w.h_max.data();
+        const double *dx = dir_x_.data(), *dy = dir_y_.data(), *dz = dir_z_.data();
+        for (const Site& s : sites) {
+            const double ax = s.a.x(), ay = s.a.y(), az = s.a.z(), b = s.b;
+            for (std::size_t d = 0; d < nd; ++d) {
+                const double v = ax * dx[d] + ay * dy[d] + az * dz[d] + b;
+                h[d] = v > h[d] ? v : h[d];
+            }
         }
-        return worst;
+        double lowest = std::numeric_limits<double>::infinity();
+        for (std::size_t d = 0; d < nd; ++d) lowest = std::min(lowest, h[d]);
+        return lowest > 0.0 ? 1.0 / lowest : std::numeric_limits<double>::infinity();
     }
 
     void solve_cell(int i, Worker& w, CellOut& out) {
         const double r = rad_[static_cast<std::size_t>(i)];
         double cutoff = r + r_max_ + initial_margin;
         gather(i, cutoff, w);
-        double estimate = sampled_radius(w.gathered);
+        double estimate = sampled_radius(w.gathered, w);
         while (!std::isfinite(estimate)) {  // some sampled direction is not closed yet
             cutoff *= growth;
             if (cutoff > search_limit_) throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
             gather(i, cutoff, w);
-            estimate = sampled_radius(w.gathered);
+            estimate = sampled_radius(w.gathered, w);
         }
         double keep_radius = prune_factor * estimate;
         bool need_solve = true;
@@ -357,7 +372,7 @@ private:
                 gather(i, cutoff, w);
                 for (std::size_t k = 0; k < w.gathered.size(); ++k)
                     if (w.gathered_meta[k].kind == SiteKind::sphere && w.gathered_meta[k].centre_distance >= old_cutoff &&
-                        w.gathered[k].closest_distance() <= far) {
+                        w.gathered_meta[k].closest <= far) {
                         need_solve = true;
                         break;
                     }
@@ -367,7 +382,7 @@ private:
             // Every gathered site left out of the solve must stay beyond the farthest point.
             bool missing = false;
             for (std::size_t k = 1; k < w.gathered.size() && !missing; ++k)
-                missing = w.gathered[k].closest_distance() > keep_radius && w.gathered[k].closest_distance() <= far;
+                missing = w.gathered_meta[k].closest > keep_radius && w.gathered_meta[k].closest <= far;
             if (!missing) break;
             keep_radius = far * 1.05;
             need_solve = true;
@@ -380,7 +395,7 @@ private:
         w.used.clear();
         w.used_meta.clear();
         for (std::size_t k = 0; k < w.gathered.size(); ++k)
-            if (k == 0 || w.gathered[k].closest_distance() <= keep_radius) {
+            if (k == 0 || w.gathered_meta[k].closest <= keep_radius) {
                 w.used.push_back(w.gathered[k]);
                 w.used_meta.push_back(w.gathered_meta[k]);
             }
