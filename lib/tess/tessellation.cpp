@@ -62,6 +62,7 @@ struct Worker {
     std::vector<Site> gathered, used;
     std::vector<SiteMeta> gathered_meta, used_meta;
     std::vector<double> h_max;  // per sampling direction
+    std::vector<int> order;
 };
 
 struct FaceOut {
@@ -391,14 +392,22 @@ private:
     }
 
     /// The gathered sites whose closest point is within keep_radius (and the infinity site).
+    /// Nearest faces first: the triangulation is then built from the sites that matter, and the
+    /// far ones mostly arrive hidden.
     void select(Worker& w, double keep_radius) const {
-        w.used.clear();
-        w.used_meta.clear();
-        for (std::size_t k = 0; k < w.gathered.size(); ++k)
-            if (k == 0 || w.gathered_meta[k].closest <= keep_radius) {
-                w.used.push_back(w.gathered[k]);
-                w.used_meta.push_back(w.gathered_meta[k]);
-            }
+        w.order.clear();
+        for (std::size_t k = 1; k < w.gathered.size(); ++k)
+            if (w.gathered_meta[k].closest <= keep_radius) w.order.push_back(static_cast<int>(k));
+        std::sort(w.order.begin(), w.order.end(), [&](int x, int y) {
+            const double cx = w.gathered_meta[static_cast<std::size_t>(x)].closest, cy = w.gathered_meta[static_cast<std::size_t>(y)].closest;
+            return cx != cy ? cx < cy : x < y;
+        });
+        w.used.assign(1, w.gathered[0]);
+        w.used_meta.assign(1, w.gathered_meta[0]);
+        for (int k : w.order) {
+            w.used.push_back(w.gathered[static_cast<std::size_t>(k)]);
+            w.used_meta.push_back(w.gathered_meta[static_cast<std::size_t>(k)]);
+        }
     }
 
     void record(int i, const Worker& w, CellOut& out) const {
