@@ -1,0 +1,69 @@
+// Model parameters of the modified granocentric model from many runs' local statistics:
+// <Omega_tot>, the contact probability p_c (both readings) and the gap law, per run group.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+#include "fit/distribution_fit.hpp"
+
+namespace sizetopo::fit {
+
+/// What fitparams needs from one run's local.h5: the bulk particles' values and the gaps of
+/// their non-contacting neighbours.
+struct RunSample {
+    std::string source;        ///< file name, for messages
+    std::string identity;      ///< stable run identity (packing SHA-256 or file name), for ordering
+    double ad = 0;             ///< adhesion number; 0 = non-adhesive
+    double sigma = 0;
+    std::string distribution;
+    std::uint64_t seed = 0;
+    std::vector<double> omega_tot;     ///< per included particle, sr
+    std::vector<int> z_local;          ///< per included particle
+    std::vector<int> n_neighbours;     ///< per included particle
+    std::vector<double> gaps_over_r0;  ///< d_s / r_p0 of non-contacting neighbour pairs with d_s > 0 (contact peak removed)
+};
+
+/// How the standard error of a group mean is taken.
+enum class SpreadKind { automatic, particles, runs };
+SpreadKind parse_spread_kind(const std::string& s);
+
+/// Options of the group fit.
+struct GroupFitOptions {
+    int z_min = -1;            ///< forced contacts of the model; -1: 2 if Ad > 0 (ALP, paper step ii), 0 if non-adhesive
+    SpreadKind spread = SpreadKind::automatic;  ///< automatic: across runs when >= 2 runs, else across particles
+    double confidence = 0.95;  ///< of the gap-law intervals
+    std::string ds_law;        ///< empty: choose by smallest KS distance; else force this law
+};
+
+/// One group's parameters; every field is written to params.csv (docs/fitparams.md).
+struct GroupParams {
+    double ad = 0, sigma = 0;
+    std::string distribution;
+    int n_runs = 0;
+    std::size_t n_particles = 0;
+    double omega_tot_mean = 0;      ///< pooled over the group's particles
+    double omega_tot_sem = 0;       ///< the one chosen by `spread`
+    double omega_tot_sem_particles = 0;
+    double omega_tot_sem_runs = 0;  ///< NaN with one run
+    std::string sem_kind;           ///< "runs" or "particles"
+    double z_mean = 0, nb_mean = 0;
+    int z_min = 0;
+    double p_c_pooled = 0;          ///< sum Z / sum n_b
+    double p_c_bernoulli = 0;       ///< (<Z> - z_min) / (<n_b> - z_min)
+    double p_c = 0;                 ///< = p_c_bernoulli: the probability the model's step (ii) draws with
+    double p_c_sem = 0;
+    std::vector<DistributionFitResult> ds_fits;  ///< registry order
+    std::string ds_model;
+    double ds_scale = 0;            ///< the chosen law's parameter, units of r_p0
+    std::string key() const;        ///< "ad=12,sigma=0.4,distribution=lognormal", for granocentric-mc --row
+};
+
+/// Groups runs by (Ad, sigma, distribution), sorted by key; runs inside a group are ordered by
+/// (seed, identity), so the result does not depend on the order of the inputs. Throws a data error
+/// for a group without particles or gaps, and for spread=runs on a group with one run.
+std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitOptions& options);
+
+/// Formats a number the way the keys and CSVs do (shortest round-trip form, e.g. 12, 0.4, 1e-05).
+std::string format_number(double v);
+
+}  // namespace sizetopo::fit

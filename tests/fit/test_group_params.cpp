@@ -1,0 +1,104 @@
+// Group parameters: both p_c readings on hand-computed data, standard errors across runs and
+// particles, independence of input order, and clear rejection of one-run spreads and empty runs.
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "core/samplers.hpp"
+#include "fit/group_params.hpp"
+
+using namespace sizetopo;
+using namespace sizetopo::fit;
+
+namespace {
+RunSample make_run(std::uint64_t seed, double ad, double sigma, std::size_t n) {
+    RunSample r;
+    r.source = "run" + std::to_string(seed) + ".h5";
+    r.identity = r.source;
+    r.ad = ad;
+    r.sigma = sigma;
+    r.distribution = "lognormal";
+    r.seed = seed;
+    Rng rng(seed, 3);
+    for (std::size_t i = 0; i < n; ++i) {
+        r.omega_tot.push_back(2.2 * 3.14159 + 0.3 * (rng.uniform() - 0.5));
+        const int nb = 12 + int(rng.uniform() * 6);
+        r.n_neighbours.push_back(nb);
+        r.z_local.push_back(2 + int(rng.uniform() * 4));
+        r.gaps_over_r0.push_back(sample_rayleigh(rng, 1.28));
+        r.gaps_over_r0.push_back(sample_rayleigh(rng, 1.28));
+    }
+    return r;
+}
+}  // namespace
+
+TEST(GroupParams, ContactProbabilityReadings) {
+    RunSample r = make_run(1, 12, 0.4, 1);
+    r.omega_tot = {7.0, 7.0, 7.0};
+    r.z_local = {4, 6, 2};      // sum 12
+    r.n_neighbours = {14, 16, 12};  // sum 42
+    GroupFitOptions options;      // z_min auto: 2 for Ad > 0
+    const auto g = fit_groups({r}, options).at(0);
+    EXPECT_EQ(g.z_min, 2);
+    EXPECT_DOUBLE_EQ(g.p_c_pooled, 12.0 / 42.0);
+    EXPECT_DOUBLE_EQ(g.p_c_bernoulli, (12.0 - 6.0) / (42.0 - 6.0));
+    EXPECT_DOUBLE_EQ(g.p_c, g.p_c_bernoulli);
+    r.ad = 0;  // non-adhesive: no forced contacts, both readings agree
+    const auto h = fit_groups({r}, options).at(0);
+    EXPECT_EQ(h.z_min, 0);
+    EXPECT_DOUBLE_EQ(h.p_c_bernoulli, h.p_c_pooled);
+    EXPECT_EQ(h.key(), "ad=0,sigma=0.4,distribution=lognormal");
+}
+
+TEST(GroupParams, GroupsAndSpreads) {
+    std::vector<RunSample> runs{make_run(1, 12, 0.4, 500), make_run(2, 12, 0.4, 500), make_run(3, 12, 0.4, 500),
+                                make_run(4, 2.4, 0.4, 500)};
+    GroupFitOptions options;
+    const auto groups = fit_groups(runs, options);
+    ASSERT_EQ(groups.size(), 2u);
+    EXPECT_EQ(groups[0].ad, 2.4);  // sorted by key
+    EXPECT_EQ(groups[1].n_runs, 3);
+    EXPECT_EQ(groups[1].n_particles, 1500u);
+    EXPECT_EQ(groups[1].sem_kind, "runs");
+    EXPECT_EQ(groups[0].sem_kind, "particles");
+    EXPECT_TRUE(std::isnan(groups[0].omega_tot_sem_runs));
+    // Uniform(-0.15, 0.15) spread: sd 0.3/sqrt(12); sem over 1500 particles.
+    EXPECT_NEAR(groups[1].omega_tot_sem_particles, 0.3 / std::sqrt(12.0) / std::sqrt(1500.0), 2e-4);
+    EXPECT_EQ(groups[1].ds_model, "rayleigh");
+    EXPECT_LT(groups[1].ds_fits[0].ci_low, 1.28);
+    EXPECT_GT(groups[1].ds_fits[0].ci_high, 1.28);
+}
+
+TEST(GroupParams, SameResultWhateverTheInputOrder) {
+    std::vector<RunSample> runs{make_run(5, 12, 0.4, 300), make_run(6, 12, 0.4, 300), make_run(7, 0.48, 0.2, 300),
+                                make_run(8, 12, 0.4, 300)};
+    const auto a = fit_groups(runs, {});
+    std::reverse(runs.begin(), runs.end());
+    std::swap(runs[1], runs[2]);
+    const auto b = fit_groups(runs, {});
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].key(), b[i].key());
+        EXPECT_EQ(a[i].omega_tot_mean, b[i].omega_tot_mean);  // bitwise
+        EXPECT_EQ(a[i].omega_tot_sem, b[i].omega_tot_sem);
+        EXPECT_EQ(a[i].p_c, b[i].p_c);
+        EXPECT_EQ(a[i].ds_scale, b[i].ds_scale);
+        EXPECT_EQ(a[i].ds_fits[0].ks_distance, b[i].ds_fits[0].ks_distance);
+    }
+}
+
+TEST(GroupParams, RejectsOneRunSpreadAndEmptyRuns) {
+    GroupFitOptions options;
+    options.spread = SpreadKind::runs;
+    try {
+        fit_groups({make_run(1, 12, 0.4, 50)}, options);
+        FAIL() << "one-run spread accepted";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ExitCode::bad_data);
+        EXPECT_NE(std::string(e.what()).find("ad=12,sigma=0.4,distribution=lognormal"), std::string::npos);
+    }
+    RunSample empty = make_run(2, 12, 0.4, 0);
+    EXPECT_THROW(fit_groups({empty}, {}), Error);
+    EXPECT_THROW(parse_spread_kind("bootstrap"), Error);
+}
