@@ -63,7 +63,7 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
         GroupParams g;
         std::tie(g.ad, g.sigma, g.distribution) = key;
         g.n_runs = int(members.size());
-        g.z_min = options.z_min >= 0 ? options.z_min : (g.ad > 0 ? 2 : 0);
+        g.z_min = options.z_min >= 0 ? options.z_min : (g.ad > 0.48 ? 2 : 0);
         const std::string where = "group " + g.key();
 
         std::vector<double> omega_all, run_omega_means, run_p_c, gaps;

@@ -38,17 +38,17 @@ TEST(GroupParams, ContactProbabilityReadings) {
     r.omega_tot = {7.0, 7.0, 7.0};
     r.z_local = {4, 6, 2};      // sum 12
     r.n_neighbours = {14, 16, 12};  // sum 42
-    GroupFitOptions options;      // z_min auto: 2 for Ad > 0
+    GroupFitOptions options;      // z_min auto: 2 for Ad > 0.48
     const auto g = fit_groups({r}, options).at(0);
     EXPECT_EQ(g.z_min, 2);
     EXPECT_DOUBLE_EQ(g.p_c_pooled, 12.0 / 42.0);
     EXPECT_DOUBLE_EQ(g.p_c_bernoulli, (12.0 - 6.0) / (42.0 - 6.0));
     EXPECT_DOUBLE_EQ(g.p_c, g.p_c_bernoulli);
-    r.ad = 0;  // non-adhesive: no forced contacts, both readings agree
+    r.ad = 0.48;  // weakly adhesive and non-adhesive: no forced contacts, both readings agree
     const auto h = fit_groups({r}, options).at(0);
     EXPECT_EQ(h.z_min, 0);
     EXPECT_DOUBLE_EQ(h.p_c_bernoulli, h.p_c_pooled);
-    EXPECT_EQ(h.key(), "ad=0,sigma=0.4,distribution=lognormal");
+    EXPECT_EQ(h.key(), "ad=0.48,sigma=0.4,distribution=lognormal");
 }
 
 TEST(GroupParams, GroupsAndSpreads) {
