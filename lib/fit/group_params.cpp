@@ -98,6 +98,9 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
         if (!std::isfinite(g.p_c_bernoulli))
             data_error(where, "mean neighbour number " + format_number(g.nb_mean) + " does not exceed z_min = " +
                                   std::to_string(g.z_min) + ": p_c undefined");
+        if (g.p_c_bernoulli < 0)
+            data_error(where, "mean coordination number " + format_number(g.z_mean) + " is below z_min = " + std::to_string(g.z_min) +
+                                  ": the model's forced contacts alone exceed it (use --z-min 0)");
         g.p_c = g.p_c_bernoulli;
 
         bool by_runs = options.spread == SpreadKind::runs || (options.spread == SpreadKind::automatic && g.n_runs >= 2);

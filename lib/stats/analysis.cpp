@@ -45,9 +45,12 @@ LocalStats compute_local_stats(const CellComplex& cells, const LocalStatsOptions
         nb += s.values["n_neighbours"][i];
         omega += s.values["omega_tot"][i];
         phi += s.values["phi_local"][i];
-        for (auto k = cells.offsets[i]; k < cells.offsets[i + 1]; ++k)
-            if (s.pairs.counted[k] && !s.pairs.in_contact[k] && s.pairs.ds_over_r0[k] > 0)
+        for (auto k = cells.offsets[i]; k < cells.offsets[i + 1]; ++k) {
+            const auto j = std::size_t(cells.neighbours[k]);
+            const bool first_side = !s.bulk.included[j] || i < j;  // each pair once
+            if (first_side && s.pairs.counted[k] && !s.pairs.in_contact[k] && s.pairs.ds_over_r0[k] > 0)
                 s.bulk_gaps.push_back(s.pairs.ds_over_r0[k]);
+        }
     }
     const double n = double(s.bulk.n_included);
     s.global_phi = v_particles / v_cells;

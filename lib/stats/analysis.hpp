@@ -28,8 +28,8 @@ struct LocalStats {
     double mean_nb = 0, mean_omega_tot = 0, mean_phi_local = 0;
     /// The values of `name` over the bulk particles.
     std::vector<double> bulk_values(const std::string& name) const;
-    /// d_s / r_p0 of the bulk particles' non-contacting counted neighbours with d_s > 0
-    /// (directed pairs: the contact peak at 0 removed, as in Fig. 6).
+    /// d_s / r_p0 of the bulk particles' non-contacting counted neighbours with d_s > 0, each pair
+    /// once (the contact peak at 0 removed, as in Fig. 6).
     std::vector<double> bulk_gaps;
 };
 

@@ -49,6 +49,11 @@ TEST(GroupParams, ContactProbabilityReadings) {
     EXPECT_EQ(h.z_min, 0);
     EXPECT_DOUBLE_EQ(h.p_c_bernoulli, h.p_c_pooled);
     EXPECT_EQ(h.key(), "ad=0.48,sigma=0.4,distribution=lognormal");
+    r.ad = 12;
+    r.z_local = {1, 2, 2};  // <Z> = 5/3 < z_min = 2: the model cannot produce it
+    EXPECT_THROW(fit_groups({r}, options), Error);
+    options.z_min = 0;
+    EXPECT_DOUBLE_EQ(fit_groups({r}, options).at(0).p_c, 5.0 / 42.0);
 }
 
 TEST(GroupParams, GroupsAndSpreads) {

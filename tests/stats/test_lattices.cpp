@@ -2,6 +2,7 @@
 // the face-area threshold, and global bulk values.
 #include <gtest/gtest.h>
 #include <cmath>
+#include <set>
 #include "core/error.hpp"
 #include "lattices.hpp"
 #include "stats/analysis.hpp"
@@ -67,7 +68,13 @@ TEST(Lattices, SeparatedSpheresHaveGapsAndNoContacts) {
     expect_all_included(s, "n_neighbours", 6, 0);
     const double x = 1.0 / 2.5;
     expect_all_included(s, "omega_tot", 6 * 2 * pi * (1 - std::sqrt(1 - x * x)), 1e-11);
-    EXPECT_EQ(s.bulk_gaps.size(), 6 * s.bulk.n_included);
+    // Each pair with at least one bulk end, once.
+    std::set<std::pair<std::int64_t, std::int64_t>> pairs;
+    for (std::size_t i = 0; i < c.size(); ++i)
+        for (auto k = c.offsets[i]; k < c.offsets[i + 1]; ++k)
+            if (s.bulk.included[i] || s.bulk.included[c.neighbours[k]])
+                pairs.emplace(std::min<std::int64_t>(i, c.neighbours[k]), std::max<std::int64_t>(i, c.neighbours[k]));
+    EXPECT_EQ(s.bulk_gaps.size(), pairs.size());
     for (double g : s.bulk_gaps) EXPECT_NEAR(g, 0.5, 1e-14);
 }
 

@@ -1,0 +1,115 @@
+// fitparams: the modified granocentric model's parameters (<Omega_tot>, p_c, the d_s law) from many runs' local.h5, and their laws in Ad.
+#include <algorithm>
+#include <optional>
+#include <tuple>
+#include "cli/app.hpp"
+#include "core/error.hpp"
+#include "fit/params_output.hpp"
+#include "fit/run_input.hpp"
+#include "io/h5.hpp"
+#include "io/output_file.hpp"
+#include "io/provenance.hpp"
+
+using namespace sizetopo;
+
+int main(int argc, char** argv) {
+    cli::CommonOptions common;
+    std::vector<std::string> inputs;
+    std::string output, laws_path, runs_path, sem = "auto", z_min = "auto", nonadhesive = "1e-5";
+    bool unweighted = false, absolute_sigma = false;
+    fit::GroupFitOptions opt;
+    const cli::ToolInfo info{
+        "fitparams",
+        "Fits the modified granocentric model's parameters from localstats outputs: per group of runs with the same "
+        "(Ad, sigma, distribution), the mean total solid angle <Omega_tot> with its standard error (across runs when "
+        "there are several, else across particles), the contact probability p_c in both readings (pooled sum Z / sum n_b, "
+        "and the model's Bernoulli probability (<Z> - z_min)/(<n_b> - z_min), which is the p_c column), and the gap law "
+        "(maximum-likelihood Rayleigh scale and uniform upper bound with exact confidence intervals and KS distances; "
+        "the smaller KS distance is chosen). With --laws, fits a + b exp(c x) with x = Ad and x = log10 Ad to <Omega_tot> "
+        "and p_c by weighted Levenberg-Marquardt (paper Fig. 5b, 5d).",
+        "  fitparams runs/*/local.h5 -o params.csv\n"
+        "  fitparams runs/*/*/*/seed*/local.h5 -o params.csv --laws laws.csv --sem runs\n"
+        "  fitparams a.h5 b.h5 -o - --ds-law rayleigh --z-min 2\n"
+        "  granocentric-mc --params params.csv --row ad=12,sigma=0.4,distribution=lognormal ..."};
+    return cli::run_tool(argc, argv, info, 0, common,
+        [&](CLI::App& app) {
+            app.add_option("inputs", inputs, "local.h5 files written by localstats (one may be -)")->required();
+            app.add_option("-o,--output", output, "params.csv, one row per group (- for stdout)")->required();
+            app.add_option("--laws", laws_path, "laws.csv: exponential laws of <Omega_tot>(Ad) and p_c(Ad)");
+            app.add_option("--runs", runs_path, "per-run parameters, same columns plus source and seed");
+            app.add_option("--sem", sem, "standard error of group means: auto (runs if >= 2, else particles), particles, runs");
+            app.add_option("--z-min", z_min, "forced contacts of the model for the Bernoulli p_c: auto (2 if Ad > 0.48, else 0) or N");
+            app.add_option("--ds-law", opt.ds_law, "force the gap law (rayleigh or uniform) instead of the smaller KS distance");
+            app.add_option("--confidence", opt.confidence, "level of the gap-law intervals (default 0.95)")->check(CLI::Range(0.5, 0.9999));
+            app.add_option("--nonadhesive-ad", nonadhesive, "Ad at which non-adhesive runs (Ad = 0) enter the laws: a number (default 1e-5, the paper's) or omit");
+            app.add_flag("--unweighted", unweighted, "fit the laws with equal weights");
+            app.add_flag("--absolute-sigma", absolute_sigma, "treat the standard errors as absolute (no chi2/dof scaling of the law uncertainties)");
+        },
+        [&] {
+            if (std::count(inputs.begin(), inputs.end(), "-") > 1) usage_error("only one input can be - (stdin)");
+            if ((output == "-") + (laws_path == "-") + (runs_path == "-") > 1) usage_error("only one output can be - (stdout)");
+            for (const auto& t : {output, laws_path, runs_path}) if (!t.empty()) io::check_writable(t);
+            opt.spread = fit::parse_spread_kind(sem);
+            if (z_min != "auto") {
+                double v;
+                if (!io::parse_number(z_min, v) || v < 0 || v != int(v)) usage_error("--z-min must be auto or a non-negative integer, not '" + z_min + "'");
+                opt.z_min = int(v);
+            }
+            if (!opt.ds_law.empty()) fit::distribution_law(opt.ds_law);
+            fit::LawOptions law_opt;
+            law_opt.weighted = !unweighted;
+            law_opt.absolute_sigma = absolute_sigma;
+            if (nonadhesive == "omit") law_opt.include_nonadhesive = false;
+            else if (!io::parse_number(nonadhesive, law_opt.nonadhesive_ad) || !(law_opt.nonadhesive_ad > 0))
+                usage_error("--nonadhesive-ad must be a positive number or omit, not '" + nonadhesive + "'");
+
+            io::Provenance provenance;
+            provenance.param("sem", sem);
+            provenance.param("z_min", z_min);
+            provenance.param("ds_law", opt.ds_law.empty() ? "auto" : opt.ds_law);
+            provenance.param("confidence", opt.confidence);
+            provenance.param("nonadhesive_ad", nonadhesive);
+            provenance.param("weighted", unweighted ? "no" : "yes");
+            std::vector<fit::RunSample> runs;
+            for (const auto& path : inputs) {
+                const io::H5In in = io::H5In::open(path);
+                runs.push_back(fit::read_run_sample(in));
+            }
+            // Inputs enter the provenance in run order, not command-line order, so outputs do not depend on it.
+            std::vector<std::size_t> order(runs.size());
+            for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+            std::sort(order.begin(), order.end(), [&](auto a, auto b) {
+                return std::tie(runs[a].identity, runs[a].source) < std::tie(runs[b].identity, runs[b].source);
+            });
+            for (auto i : order) provenance.input(runs[i].source, runs[i].identity, {});
+
+            const auto groups = fit::fit_groups(runs, opt);
+            auto header = provenance.csv_metadata();
+            header.emplace_back("p_c_definition", "p_c = p_c_bernoulli = (<Z> - z_min)/(<n_b> - z_min), the model's per-neighbour contact probability; p_c_pooled = sum Z / sum n_b");
+            header.emplace_back("units", "omega in sr; ds_scale and ds_* in units of r_p0");
+            // Everything is computed before anything is written: a failing law fit leaves no partial outputs.
+            auto params = fit::params_csv(groups);
+            params.meta(header);
+            std::optional<io::CsvWriter> runs_csv, laws_csv;
+            if (!runs_path.empty()) {
+                std::vector<fit::GroupParams> per_run;
+                std::vector<std::vector<std::string>> extra;
+                fit::GroupFitOptions single = opt;
+                single.spread = fit::SpreadKind::particles;
+                for (auto i : order) {
+                    per_run.push_back(fit::fit_groups({runs[i]}, single).front());
+                    extra.push_back({runs[i].source, std::to_string(runs[i].seed)});
+                }
+                runs_csv = fit::params_csv(per_run, {"source", "seed"}, extra);
+                runs_csv->meta(header);
+            }
+            if (!laws_path.empty()) {
+                laws_csv = fit::laws_csv(fit::fit_laws(groups, law_opt));
+                laws_csv->meta(header);
+                laws_csv->meta("nonadhesive_ad", nonadhesive);
+            }
+            params.commit(output);
+            if (runs_csv) runs_csv->commit(runs_path);
+            if (laws_csv) laws_csv->commit(laws_path);
+        });
+}
