@@ -40,3 +40,9 @@ $(SAMPLE_OUT)/fcc_tess.h5 $(SAMPLE_OUT)/fcc_cells.csv &: $(SAMPLE_OUT)/fcc_latti
 $(SAMPLE_OUT)/tessellate.summary.csv: $(SAMPLE_OUT)/fcc_cells.csv
 	awk -F, '/^#/ || /^id/ {next} {n++; v += $$2; p += $$3; nb += $$4; if ($$5 == 0) inner++} \
 	  END {print "cells,interior_cells,mean_volume_m3,mean_phi_local,mean_n_neighbours"; printf "%d,%d,%.10g,%.10g,%.4f\n", n, inner, v/n, p/n, nb/n}' $< > $@
+
+# --- localstats: local statistics of the lattice's interior cells (fitparams needs deposited runs) --
+SAMPLE_STAGES += sample-localstats
+sample-localstats: $(SAMPLE_OUT)/fcc_local.h5
+$(SAMPLE_OUT)/fcc_local.h5 $(SAMPLE_OUT)/fcc_profiles.csv &: $(SAMPLE_OUT)/fcc_lattice.h5 $(SAMPLE_OUT)/fcc_tess.h5 $(BIN)/localstats
+	$(BIN)/localstats $(SAMPLE_OUT)/fcc_lattice.h5 $(SAMPLE_OUT)/fcc_tess.h5 -o $(SAMPLE_OUT)/fcc_local.h5 --margin 0 --profiles $(SAMPLE_OUT)/fcc_profiles.csv
