@@ -33,7 +33,7 @@ UPDATE := scripts/update_if_changed.sh
 %/tess.args: FORCE
 	@echo '$(TESS_OPTS)' | $(UPDATE) $@
 %/local.args: FORCE
-	@echo '$(LOCAL_OPTS)' | $(UPDATE) $@
+	@echo '$(STUDY_LOCAL_OPTS) $(LOCAL_OPTS)' | $(UPDATE) $@
 
 %/packing.h5: %/deposit.args
 	$(RUN) $(DEPOSIT) $$(cat $<) --quiet -o $@
@@ -42,7 +42,7 @@ UPDATE := scripts/update_if_changed.sh
 %/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args
 	$(RUN) $(LOCALSTATS) $*/packing.h5 $*/tess.h5 $$(cat $*/local.args) -o $*/local.h5 --profiles $*/profiles.csv
 
-# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS[,DEPOSIT_OPTS]) ------------------------
+# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS[,DEPOSIT_OPTS[,LOCAL_OPTS]]) ------------------------
 # sigma 0 is monodisperse whatever the distribution, so it is run once, as 'mono'.
 define study_cases
 $(sort $(foreach d,$(2),$(foreach s,$(3),$(foreach a,$(4),$(if $(filter 0,$(s)),mono,$(d))/sigma$(s)/ad$(a)))))
@@ -57,6 +57,7 @@ $(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
 $(1)/%: STUDY_N := $(6)
 $(1)/%: STUDY_MC_CELLS := $(7)
 $(1)/%: STUDY_DEPOSIT_OPTS := $(8)
+$(1)/%: STUDY_LOCAL_OPTS := $(9)
 
 $(1)/fit/params.csv $(1)/fit/laws.csv &: $$($(1)_LOCALS) $(1)/fit/fit.args
 	@mkdir -p $(1)/fit
@@ -71,7 +72,7 @@ $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
 $(1)/compare/report.md: $$($(1)_MC) $(1)/fit/params.csv $(1)/compare/compare.args
 	@mkdir -p $(1)/compare
-	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --params $(1)/fit/params.csv --laws $(1)/fit/laws.csv $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --report $$@
+	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --params $(1)/fit/params.csv --laws $(1)/fit/laws.csv --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --report $$@
 endef
 
 # --- the paper's study and a reduced one --------------------------------------------------------------
@@ -106,13 +107,14 @@ paper-small-runs: tools $($(SMALL_ROOT)_LOCALS)
 TINY_ROOT ?= out/tiny-study
 TINY_DISTS ?= gaussian
 TINY_SIGMAS ?= 0.3
-TINY_ADS ?= 12 0.48
+TINY_ADS ?= 12 2.4 0.48
 TINY_SEEDS ?= 1
 TINY_N ?= 60
 TINY_MC_CELLS ?= 20000
 # Small, fast grains under strong gravity and a step limit: the tiny study tests the pipeline's
 # mechanics in seconds, not the physics (tests/deposit and tests/tools/deposit.sh do that).
 TINY_DEPOSIT_OPTS ?= --footprint 8 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --check-every 500 --max-steps 150000 --threads 1
-$(eval $(call study,$(TINY_ROOT),$(TINY_DISTS),$(TINY_SIGMAS),$(TINY_ADS),$(TINY_SEEDS),$(TINY_N),$(TINY_MC_CELLS),$(TINY_DEPOSIT_OPTS)))
+TINY_LOCAL_OPTS ?= --margin 1
+$(eval $(call study,$(TINY_ROOT),$(TINY_DISTS),$(TINY_SIGMAS),$(TINY_ADS),$(TINY_SEEDS),$(TINY_N),$(TINY_MC_CELLS),$(TINY_DEPOSIT_OPTS),$(TINY_LOCAL_OPTS)))
 .PHONY: tiny-study
 tiny-study: tools $(TINY_ROOT)/compare/report.md

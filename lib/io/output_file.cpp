@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -47,6 +48,16 @@ void check_writable(const std::string& target) {
 void write_output(const std::string& target, std::string_view bytes) {
     if (target == "-") {
         write_all(STDOUT_FILENO, bytes, "stdout");
+        return;
+    }
+    // A device or FIFO (e.g. -o /dev/null) is written in place: renaming a temporary over it
+    // would replace the device node with a regular file.
+    struct stat st;
+    if (::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+        const int fd = ::open(target.c_str(), O_WRONLY);
+        if (fd < 0) io_error(target, std::string("cannot open: ") + std::strerror(errno));
+        write_all(fd, bytes, target);
+        ::close(fd);
         return;
     }
     check_writable(target);
