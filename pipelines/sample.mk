@@ -46,3 +46,11 @@ SAMPLE_STAGES += sample-localstats
 sample-localstats: $(SAMPLE_OUT)/fcc_local.h5
 $(SAMPLE_OUT)/fcc_local.h5 $(SAMPLE_OUT)/fcc_profiles.csv &: $(SAMPLE_OUT)/fcc_lattice.h5 $(SAMPLE_OUT)/fcc_tess.h5 $(BIN)/localstats
 	$(BIN)/localstats $(SAMPLE_OUT)/fcc_lattice.h5 $(SAMPLE_OUT)/fcc_tess.h5 -o $(SAMPLE_OUT)/fcc_local.h5 --margin 0 --profiles $(SAMPLE_OUT)/fcc_profiles.csv
+
+# --- the whole chain, live: deposit -> tessellate -> localstats -> fitparams -> granocentric-mc ->
+# compare on the tiny study (3 Ad values, N = 60 fast grains; pipelines/study.mk). Stored deposits
+# of a few thousand spheres will replace it as the sample's main input (issue 8).
+SAMPLE_STAGES += sample-study
+sample-study:
+	@$(MAKE) --no-print-directory -s tiny-study TINY_ROOT=$(SAMPLE_OUT)/study
+	@echo "study report: $(SAMPLE_OUT)/study/compare/report.md"

@@ -24,3 +24,7 @@ for f in "$dir"/*.summary.csv; do
   grep -v '^#' "$f" | head -1 | sed 's/[^,]*/---/g; s/,/ | /g; s/^/| /; s/$/ |/'
   grep -v '^#' "$f" | tail -n +2 | awk -F, '{ printf "|"; for (i = 1; i <= NF; i++) printf " %s |", ($i ~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ ? sprintf("%.4g", $i) : $i); print "" }'
 done
+if [ -f "$dir/study/compare/report.md" ]; then
+  echo; echo "## The whole chain (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
+  echo "See [study/compare/report.md](study/compare/report.md): agreement table, fitted parameters and the paper's figures for the tiny live study."
+fi
