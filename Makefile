@@ -112,6 +112,13 @@ bench: bench-dem
 bench-dem: $(BUILD)/bench/dem_contacts
 	OMP_NUM_THREADS=1 $(BUILD)/bench/dem_contacts --benchmark_min_time=0.5
 
+# bench-deposit (issue 5): deposit's particle-steps/s beside LAMMPS's on the same lattice, 1 and 2
+# cores, scaling N = 1000…50 000, peak memory (bench/deposit.cpp, bench/lammps/deposit_lattice.in).
+.PHONY: bench-deposit
+bench: bench-deposit
+bench-deposit: $(BUILD)/bench/deposit
+	$(BUILD)/bench/deposit --benchmark_min_time=0.5 --lammps-input=bench/lammps/deposit_lattice.in
+
 # --- granocentric-mc benchmark (issue 3): cells/s for 1e7 ad12 cells, lognormal sigma 0.4 ---------
 .PHONY: bench-model
 bench: bench-model

@@ -1,0 +1,154 @@
+// Benchmark of deposit's DEM loop against LAMMPS on the same state: particle-steps/s on 1 and 2
+// threads/ranks for a lattice of touching adhesive spheres, the ratio, scaling from N = 1000 to
+// 50 000, and peak memory. LAMMPS is skipped with a message when `lmp` is missing.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "dem/jkr.hpp"
+#include "dem/units.hpp"
+#include "deposit/system.hpp"
+
+using namespace sizetopo;
+
+namespace {
+constexpr double r_si = 10e-6, dt_si = 1e-8, skin_over_r = 0.3;  // issue 5's benchmark state
+
+/// Simple-cubic lattice of nx × nx × nz spheres of radius r_si at the zero-force overlap δ0 (so
+/// every sphere has 6 JKR contacts at rest; 4 at the open faces), periodic in x and y.
+struct Lattice {
+    int nx, nz;
+    double spacing;  ///< scaled
+    dem::ScaledUnits units;
+    dem::Material material;
+};
+
+Lattice lattice(int n_target) {
+    Lattice l;
+    l.units = dem::ScaledUnits::for_particles(r_si, dem::Material{});
+    l.material = l.units.scale(dem::Material{});
+    const dem::ContactModel model(dem::ContactOptions{}, l.material);
+    const double m = dem::sphere_mass(1.0, l.material.density);
+    const auto pc = model.pair(1.0, m, 1.0, m);
+    l.spacing = 2.0 - dem::jkr::overlap_ratio_zero_force * pc.critical_overlap;
+    l.nx = 10;
+    while (l.nx * l.nx * (l.nx / 2) < n_target && l.nx < 60) l.nx += 2;
+    l.nz = std::max(1, n_target / (l.nx * l.nx));
+    return l;
+}
+
+deposit::System make_system(const Lattice& l, const dem::ContactModel& model) {
+    const double box = l.nx * l.spacing;
+    deposit::System s(model, deposit::PeriodicBox{box, box}, dt_si / l.units.time(), Vec3::Zero(), skin_over_r, false);
+    for (int k = 0; k < l.nz; ++k)
+        for (int j = 0; j < l.nx; ++j)
+            for (int i = 0; i < l.nx; ++i)
+                s.add_particle(Vec3((i + 0.5) * l.spacing, (j + 0.5) * l.spacing, 1.0 + k * l.spacing), Vec3::Zero(),
+                               Vec3::Zero(), 1.0);
+    s.start();
+    return s;
+}
+
+std::map<std::pair<int, int>, double> ours;  // (N, threads) → particle-steps/s
+
+void BM_DepositSteps(benchmark::State& state) {
+    const int n_target = int(state.range(0)), threads = int(state.range(1));
+    omp_set_num_threads(threads);
+    const Lattice l = lattice(n_target);
+    const dem::ContactModel model(dem::ContactOptions{}, l.material);
+    auto s = make_system(l, model);
+    for (int k = 0; k < 20; ++k) s.step();  // warm-up: contacts formed, list built
+    std::int64_t particle_steps = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (auto _ : state) {
+        for (int k = 0; k < 50; ++k) s.step();
+        particle_steps += 50 * std::int64_t(s.particles().size());
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.counters["particle_steps_per_s"] = benchmark::Counter(double(particle_steps), benchmark::Counter::kIsRate);
+    state.counters["N"] = double(s.particles().size());
+    state.counters["contacts"] = double(s.pair_contacts());
+    ours[{int(s.particles().size()), threads}] = double(particle_steps) / seconds;
+}
+BENCHMARK(BM_DepositSteps)->Args({5000, 1})->Args({5000, 2})->Args({1000, 1})->Args({20000, 1})->Args({50000, 1})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Writes the lattice as a LAMMPS data file (atom_style sphere, SI) and returns N.
+int write_lammps_data(const Lattice& l, const std::string& path) {
+    const double L = l.units.length, box = l.nx * l.spacing * L;
+    std::ofstream f(path);
+    const int n = l.nx * l.nx * l.nz;
+    f << "sizetopo bench-deposit lattice\n\n" << n << " atoms\n1 atom types\n\n";
+    f.precision(17);
+    f << "0 " << box << " xlo xhi\n0 " << box << " ylo yhi\n0 " << (2.0 + l.nz * l.spacing) * L << " zlo zhi\n\nAtoms # sphere\n\n";
+    int id = 1;
+    for (int k = 0; k < l.nz; ++k)
+        for (int j = 0; j < l.nx; ++j)
+            for (int i = 0; i < l.nx; ++i)
+                f << id++ << " 1 " << 2 * r_si << " 2500 " << (i + 0.5) * l.spacing * L << " " << (j + 0.5) * l.spacing * L
+                  << " " << (1.0 + k * l.spacing) * L << "\n";
+    return n;
+}
+
+/// Runs lmp on `ranks` MPI ranks and returns particle-steps/s from its "Loop time" line (0 on failure).
+double run_lammps(const std::string& input, const std::string& data, int n, int ranks, int steps) {
+    const std::string log = data + ".log" + std::to_string(ranks);
+    const std::string cmd = (ranks > 1 ? "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " : std::string()) +
+                            "lmp -nocite -screen none -log " + log + " -in " + input + " -var data " + data +
+                            " -var dt " + std::to_string(dt_si) + " -var skin " + std::to_string(skin_over_r * r_si) +
+                            " -var steps " + std::to_string(steps) + " > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) return 0;
+    std::ifstream f(log);
+    std::string line;
+    while (std::getline(f, line))
+        if (line.rfind("Loop time of ", 0) == 0) {
+            const double seconds = std::atof(line.c_str() + 13);
+            return seconds > 0 ? double(n) * steps / seconds : 0;
+        }
+    return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string input = "bench/lammps/deposit_lattice.in";
+    for (int k = 1; k < argc; ++k)
+        if (std::string(argv[k]).rfind("--lammps-input=", 0) == 0) input = argv[k] + 15;
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    struct rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("\nbench-deposit: peak memory %.1f MB (whole run, up to N = 50 000)\n", usage.ru_maxrss / 1024.0);
+    std::printf("scaling (1 thread): ");
+    for (auto& [key, rate] : ours)
+        if (key.second == 1) std::printf("N=%d: %.3g  ", key.first, rate);
+    std::printf("particle-steps/s\n");
+    const Lattice l = lattice(5000);
+    const int n = l.nx * l.nx * l.nz;
+    const bool have_lmp = std::system("command -v lmp > /dev/null 2>&1") == 0;
+    std::printf("side by side, N = %d touching JKR spheres, dt = %g s, skin = %g r:\n", n, dt_si, skin_over_r);
+    for (int threads : {1, 2}) {
+        const double mine = ours.count({n, threads}) ? ours[{n, threads}] : 0;
+        if (!have_lmp) {
+            std::printf("  %d core(s): sizetopo %.3g particle-steps/s; LAMMPS skipped (lmp not found)\n", threads, mine);
+            continue;
+        }
+        const std::string data = "/tmp/sizetopo_bench_deposit_" + std::to_string(getpid()) + ".data";
+        write_lammps_data(l, data);
+        const double theirs = run_lammps(input, data, n, threads, 1000);
+        std::remove(data.c_str());
+        std::remove((data + ".log" + std::to_string(threads)).c_str());
+        if (theirs > 0)
+            std::printf("  %d core(s): sizetopo %.3g, LAMMPS %.3g particle-steps/s, ratio %.2f\n", threads, mine, theirs, mine / theirs);
+        else
+            std::printf("  %d core(s): sizetopo %.3g particle-steps/s; LAMMPS run failed (see %s)\n", threads, mine, input.c_str());
+    }
+    return 0;
+}
