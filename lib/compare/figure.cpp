@@ -14,10 +14,16 @@
 namespace sizetopo::compare {
 
 namespace {
-std::string quoted(const std::string& s) {
+std::string gp_quoted(const std::string& s) {
     std::string q = "\"";
     for (char c : s) { if (c == '"' || c == '\\') q += '\\'; q += c; }
     return q + "\"";
+}
+// A legend entry shown literally: '_' and '^' escaped from gnuplot's enhanced-text markup.
+std::string literal_title(const std::string& s) {
+    std::string t;
+    for (char c : s) { if (c == '_' || c == '^') t += "\\"; t += c; }
+    return gp_quoted(t);
 }
 std::string num(double v) { return std::isfinite(v) ? io::format_double(v) : "NaN"; }
 }  // namespace
@@ -25,10 +31,10 @@ std::string num(double v) { return std::isfinite(v) ? io::format_double(v) : "Na
 std::string gnuplot_script(const Figure& f, const std::string& terminal, const std::string& output) {
     std::string s;
     s += "set terminal " + terminal + "\n";
-    s += "set output " + quoted(output) + "\n";
+    s += "set output " + gp_quoted(output) + "\n";
     s += "set encoding utf8\nset datafile missing 'NaN'\n";
-    if (!f.title.empty()) s += "set title " + quoted(f.title) + "\n";
-    s += "set xlabel " + quoted(f.xlabel) + "\nset ylabel " + quoted(f.ylabel) + "\n";
+    if (!f.title.empty()) s += "set title " + gp_quoted(f.title) + "\n";
+    s += "set xlabel " + gp_quoted(f.xlabel) + "\nset ylabel " + gp_quoted(f.ylabel) + "\n";
     s += "set key " + f.key + " box opaque\nset grid\n";
     if (f.log_x) s += "set logscale x\nset format x '10^{%T}'\n";
     if (f.x_range) s += "set xrange [" + num(f.x_range->first) + ":" + num(f.x_range->second) + "]\n";
@@ -48,8 +54,8 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
         s += "EOD\n";
     }
     if (three_d) {
-        s += "set zlabel " + quoted(f.zlabel) + " rotate parallel\nset view equal xyz\nset view 65,30\nset palette rgbformulae 33,13,10\n";
-        s += "set cblabel " + quoted(f.colour_label) + "\nunset key\n";
+        s += "set zlabel " + gp_quoted(f.zlabel) + " rotate parallel\nset view equal xyz\nset view 65,30\nset palette rgbformulae 33,13,10\n";
+        s += "set cblabel " + gp_quoted(f.colour_label) + "\nunset key\n";
     }
     s += three_d ? "splot " : "plot ";
     for (size_t i = 0; i < f.series.size(); ++i) {
@@ -63,7 +69,7 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
             case SeriesStyle::steps: s += d + " using 1:2 with histeps lw 2 dt " + std::to_string(se.dash); break;
             case SeriesStyle::points3d: s += d + " using 1:2:3:5:4 with points pt 7 ps variable lc palette"; break;
         }
-        s += " title " + quoted(se.title);
+        s += " title " + literal_title(se.title);
     }
     return s + "\n";
 }
@@ -85,7 +91,7 @@ bool render(const Figure& f, const std::string& base) {
             std::ofstream script(script_path);
             script << gnuplot_script(f, t.terminal, tmp);
         }
-        const std::string cmd = "gnuplot " + quoted(script_path) + " 2>/dev/null";
+        const std::string cmd = "gnuplot " + gp_quoted(script_path) + " 2>/dev/null";
         const int rc = std::system(cmd.c_str());
         std::filesystem::remove(script_path);
         signals::unregister_temporary(script_path);

@@ -319,7 +319,8 @@ void run_compare(const CompareOptions& opt) {
                                 lx.push_back(ad);
                                 ly.push_back((a + b * std::exp(c * xx)) * p.scale);
                             }
-                            f.series.push_back(Series::of(form + " fit", SeriesStyle::lines, lx, ly));
+                            const std::string subset = l.has("subset") ? " (" + l.text(r, "subset") + ")" : "";
+                            f.series.push_back(Series::of(form + subset + " fit", SeriesStyle::lines, lx, ly));
                         }
                     }
                 }
