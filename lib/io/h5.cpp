@@ -245,18 +245,21 @@ std::vector<hsize_t> H5In::shape(const std::string& path) const {
     return dims;
 }
 
-std::vector<double> H5In::read_numeric(const std::string& path, const std::vector<long>& expected, bool want_float) const {
+std::vector<hsize_t> H5In::checked_shape(const std::string& path, const std::vector<long>& expected) const {
     const auto dims = shape(path);
     bool ok = dims.size() == expected.size();
     for (size_t i = 0; ok && i < dims.size(); ++i) ok = expected[i] < 0 || hsize_t(expected[i]) == dims[i];
     if (!ok) data_error(where(path), "expected shape " + expected_text(expected) + ", found " + dims_text(dims));
+    return dims;
+}
+
+std::vector<double> H5In::read_doubles(const std::string& path, const std::vector<long>& expected) const {
+    const auto dims = checked_shape(path, expected);
     Handle ds(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
     Handle type(H5Dget_type(ds.get()), H5Tclose);
     const H5T_class_t cls = H5Tget_class(type.get());
-    if (want_float && cls != H5T_FLOAT)
+    if (cls != H5T_FLOAT)
         data_error(where(path), "expected floating-point values, found " + std::string(cls == H5T_INTEGER ? "integers" : "another type"));
-    if (!want_float && cls != H5T_INTEGER)
-        data_error(where(path), "expected integers, found " + std::string(cls == H5T_FLOAT ? "floating-point values" : "another type"));
     size_t n = 1;
     for (auto d : dims) n *= d;
     std::vector<double> out(n);
@@ -265,15 +268,8 @@ std::vector<double> H5In::read_numeric(const std::string& path, const std::vecto
     return out;
 }
 
-std::vector<double> H5In::read_doubles(const std::string& path, const std::vector<long>& expected) const {
-    return read_numeric(path, expected, true);
-}
-
 std::vector<std::int64_t> H5In::read_ints(const std::string& path, const std::vector<long>& expected) const {
-    const auto dims = shape(path);
-    bool ok = dims.size() == expected.size();
-    for (size_t i = 0; ok && i < dims.size(); ++i) ok = expected[i] < 0 || hsize_t(expected[i]) == dims[i];
-    if (!ok) data_error(where(path), "expected shape " + expected_text(expected) + ", found " + dims_text(dims));
+    const auto dims = checked_shape(path, expected);
     Handle ds(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose);
     Handle type(H5Dget_type(ds.get()), H5Tclose);
     if (H5Tget_class(type.get()) != H5T_INTEGER) data_error(where(path), "expected integers, found another type");

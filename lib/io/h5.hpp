@@ -92,7 +92,8 @@ public:
     /// "file: dataset /x" for messages.
     std::string where(const std::string& path) const { return name_ + ": " + path; }
 private:
-    std::vector<double> read_numeric(const std::string& path, const std::vector<long>& expected, bool want_float) const;
+    /// The dataset's dims, or a bad-data error when they do not match `expected` (-1 = any).
+    std::vector<hsize_t> checked_shape(const std::string& path, const std::vector<long>& expected) const;
     std::string name_, sha256_, image_;
     Handle file_;
 };
