@@ -51,15 +51,6 @@ std::vector<double> required(const io::H5In& in, std::initializer_list<const cha
     return v;
 }
 
-// Looks a parameter up in /parameters, then in the provenance chain (newest first).
-std::string lookup(const io::H5In& in, const std::vector<io::ProvenanceRecord>& chain, const std::string& name) {
-    const io::ParameterSet ps = io::ParameterSet::read(in, "/parameters");
-    if (std::string v = ps.as_text(name); !v.empty()) return v;
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-        if (std::string v = it->get("param." + name); !v.empty()) return v;
-    return "";
-}
-
 double number_or(const std::string& text, double fallback) {
     double v;
     return io::parse_number(text, v) ? v : fallback;
@@ -81,14 +72,16 @@ std::string option_value(const std::string& command_line, const std::string& opt
 
 DemCase read_dem_run(const io::H5In& in) {
     const auto chain = io::read_provenance(in);
+    const io::ParameterSet params = io::ParameterSet::read(in, "/parameters");
+    const auto lookup = [&](const std::string& key) { return io::recorded_parameter(params, chain, key); };
     DemCase c;
     c.sources = {in.name()};
-    c.key.distribution = lookup(in, chain, "distribution");
+    c.key.distribution = lookup("distribution");
     if (c.key.distribution.empty()) data_error(in.name(), "no size distribution in /parameters or the provenance chain");
-    c.key.sigma = number_or(lookup(in, chain, "sigma"), NAN);
+    c.key.sigma = number_or(lookup("sigma"), NAN);
     if (std::isnan(c.key.sigma)) data_error(in.name(), "no sigma in /parameters or the provenance chain");
-    const double gamma = number_or(lookup(in, chain, "gamma"), NAN);
-    c.key.ad = gamma == 0.0 ? 0.0 : number_or(lookup(in, chain, "ad"), NAN);
+    const double gamma = number_or(lookup("gamma"), NAN);
+    c.key.ad = gamma == 0.0 ? 0.0 : number_or(lookup("ad"), NAN);
     if (std::isnan(c.key.ad)) data_error(in.name(), "no Ad in /parameters or the provenance chain");
 
     const auto r = required(in, {"/particles/r_over_r0"});

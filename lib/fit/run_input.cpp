@@ -12,16 +12,6 @@
 namespace sizetopo::fit {
 
 namespace {
-// A key from /parameters, else the newest provenance record that has param.KEY.
-std::string lookup(const io::ParameterSet& params, const std::vector<io::ProvenanceRecord>& chain, const std::string& key) {
-    const std::string direct = params.as_text(key);
-    if (!direct.empty()) return direct;
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-        const std::string v = it->get("param." + key);
-        if (!v.empty()) return v;
-    }
-    return "";
-}
 double number_or_error(const io::H5In& in, const std::string& text, const std::string& key) {
     double v;
     if (!io::parse_number(text, v) || !std::isfinite(v))
@@ -38,21 +28,21 @@ RunSample read_run_sample(const io::H5In& in) {
     const io::ParameterSet params = io::ParameterSet::read(in, "/parameters");
     const auto chain = io::read_provenance(in);
 
-    const std::string ad = lookup(params, chain, "ad");
+    const std::string ad = io::recorded_parameter(params, chain, "ad");
     if (ad.empty())
         data_error(in.where("/parameters"), "no adhesion number 'ad' (nor param.ad in the provenance), so the run cannot be grouped");
     run.ad = number_or_error(in, ad, "ad");
     if (run.ad < 0) data_error(in.where("/parameters ad"), "negative adhesion number " + ad);
-    const std::string sigma = lookup(params, chain, "sigma");
+    const std::string sigma = io::recorded_parameter(params, chain, "sigma");
     run.sigma = sigma.empty() ? 0.0 : number_or_error(in, sigma, "sigma");
-    run.distribution = lookup(params, chain, "distribution");
+    run.distribution = io::recorded_parameter(params, chain, "distribution");
     if (run.distribution.empty()) {
         if (run.sigma != 0) data_error(in.where("/parameters"), "no size 'distribution' for sigma = " + sigma);
         run.distribution = "mono";
     }
     std::transform(run.distribution.begin(), run.distribution.end(), run.distribution.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
-    const std::string seed = lookup(params, chain, "seed");
+    const std::string seed = io::recorded_parameter(params, chain, "seed");
     double seed_value = 0;
     if (!seed.empty() && io::parse_number(seed, seed_value) && seed_value >= 0) run.seed = std::uint64_t(seed_value);
     // The packing's SHA-256 (first input of the localstats record) identifies the run; else this file's.

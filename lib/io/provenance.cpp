@@ -10,6 +10,7 @@
 #include "core/version.hpp"
 #include "io/csv.hpp"
 #include "io/h5.hpp"
+#include "io/parameters.hpp"
 
 namespace sizetopo::io {
 
@@ -111,6 +112,13 @@ std::vector<ProvenanceRecord> read_provenance(const CsvTable& table) {
     std::vector<ProvenanceRecord> chain;
     for (auto& [i, r] : by_index) chain.push_back(r);
     return chain;
+}
+
+std::string recorded_parameter(const ParameterSet& params, const std::vector<ProvenanceRecord>& chain, const std::string& key) {
+    if (std::string v = params.as_text(key); !v.empty()) return v;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+        if (std::string v = it->get("param." + key); !v.empty()) return v;
+    return "";
 }
 
 }  // namespace sizetopo::io

@@ -9,6 +9,7 @@ namespace sizetopo::io {
 
 class H5In;
 class H5Out;
+class ParameterSet;
 struct CsvTable;
 
 /// One step of the chain: ordered key/value strings (tool, version, command_line, utc_time, host,
@@ -49,6 +50,9 @@ private:
 std::vector<ProvenanceRecord> read_provenance(const H5In& in);
 /// Reads the chain stored in a CSV's metadata lines.
 std::vector<ProvenanceRecord> read_provenance(const CsvTable& table);
+/// A parameter as text: from `params` (the file's /parameters) if there, else from the newest record
+/// of `chain` that has param.KEY; "" when neither has it.
+std::string recorded_parameter(const ParameterSet& params, const std::vector<ProvenanceRecord>& chain, const std::string& key);
 /// Formats a double so that it reads back to the same bits (shortest round-trip form).
 std::string format_double(double v);
 
