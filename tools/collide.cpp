@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
             app.add_option("--sliding-limit", sliding_limit, "sliding limit: marshall (μ|F_ne+2F_C|) or seed (printed Eq. 2)");
             app.add_option("--twisting-prefactor", setup.options.twisting_prefactor, "M_t,crit = c a F_s,crit (default 3π/16; LAMMPS 2/3)");
             app.add_option("--lever-arm", lever_arm, "lever arm: contact-point (r − δ/2), radius (r) or lammps (r in velocities, r − δ/2 in torques)");
+            app.add_option("--rolling-damping", setup.options.rolling_damping, "beta of a rolling dashpot c = beta sqrt(I* k_R/R) (default 0, the seed)");
             app.add_flag("--synchronized-history", setup.options.synchronized_history, "springs from full-step velocities");
             app.add_flag("--find-sticking-velocity", find_sticking, "bisect for the critical sticking speed");
             app.add_option("--tolerance", tolerance, "relative width of the sticking-speed bisection (default 1e-4)");

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
             ad_opt = app.add_option("--ad", p.ad, "adhesion number gamma/(rho U0^2 r0); give with one of --r0, --u0")->group(g);
             app.add_option("--footprint", p.footprint, "box edge Lx = Ly in units of r0 (default 20)")->group(g);
             app.add_option("--insertion-gap", p.insertion_gap, "insertion plane above the bed top, units of r0 (default 20)")->group(g);
+            app.add_option("--lid", p.lid_gap, "frictionless elastic lid this far above the insertion plane, units of r0; it rises with the bed (default 60: the seed's 80 r0 domain above the bed; inf: none)")->group(g);
             app.add_option("--feed-fraction", p.feed_fraction, "feed as a volume flux: solid fraction of the falling stream (default 0.005, dilute)")->group(g);
             app.add_option("--feed-rate", p.feed_rate, "feed as a count per second (overrides --feed-fraction)")->group(g);
             app.add_option("--gravity", p.gravity, "m/s^2 along -z (default 9.81)")->group(g);
@@ -72,7 +73,7 @@ int main(int argc, char** argv) {
             app.add_option("--lever-arm", lever_arm, "radius | contact-point")->group(m);
             app.add_option("--twisting-prefactor", p.contact.twisting_prefactor, "M_t,crit = c a F_s,crit (default 3 pi/16; LAMMPS 2/3)")->group(m);
             app.add_flag("--synchronized-history", p.contact.synchronized_history, "springs from full-step velocities")->group(m);
-            app.add_option("--rolling-damping", p.rolling_damping, "beta of a rolling dashpot, 1/4 critical at 0.5 (not in the seed: without it rolling modes never come to rest; default 0.5)")->group(m);
+            app.add_option("--rolling-damping", p.contact.rolling_damping, "beta of a rolling dashpot, 1/4 critical at 0.5 (not in the seed: without it rolling modes never come to rest; default 0.5)")->group(m);
             auto* n = "Numerics, rest and limits";
             app.add_option("--dt", p.dt, "time step, s (default: min(T_R/20, tau_C/30, 0.05 delta_C/U0))")->group(n);
             app.add_flag("--force-dt", p.force_dt, "run with a --dt above the stability bound")->group(n);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "dem/contact_kernel.hpp"
 #include "dem/jkr.hpp"
 
 namespace sizetopo::dem {
@@ -66,7 +67,7 @@ std::string describe(const ContactOptions& o) {
            " twisting_prefactor=" + fmt(o.twisting_prefactor) + " friction=" + fmt(o.friction) +
            " damping_alpha=" + fmt(o.damping_alpha) +
            " critical_rolling_angle=" + fmt(o.critical_rolling_angle) +
-           " synchronized_history=" + (o.synchronized_history ? "true" : "false");
+           " rolling_damping=" + fmt(o.rolling_damping) + " synchronized_history=" + (o.synchronized_history ? "true" : "false");
 }
 
 void ContactModel::validate(const ContactOptions& o) {
@@ -89,6 +90,8 @@ void ContactModel::validate(const ContactOptions& o) {
         usage_error("critical rolling angle must be > 0, got " + fmt(o.critical_rolling_angle));
     if (!(o.twisting_prefactor > 0.0) || !std::isfinite(o.twisting_prefactor))
         usage_error("twisting prefactor must be > 0, got " + fmt(o.twisting_prefactor));
+    if (!(o.rolling_damping >= 0.0) || !std::isfinite(o.rolling_damping))
+        usage_error("rolling damping must be >= 0, got " + fmt(o.rolling_damping));
 }
 
 ContactModel::ContactModel(const ContactOptions& options, const Material& particle, const Material& wall)
@@ -106,17 +109,16 @@ ContactModel::ContactModel(const ContactOptions& options, const Material& partic
     check_material(wall, "wall", true);
     if (!(particle.density > 0.0) || !std::isfinite(particle.density))
         usage_error("particle density must be > 0, got " + fmt(particle.density));
-    normal_ = find_entry(normal_models(), options.normal, "normal");
-    damping_ = find_entry(damping_models(), options.damping, "damping");
-    sliding_ = find_entry(sliding_models(), options.sliding, "sliding");
-    twisting_ = find_entry(twisting_models(), options.twisting, "twisting");
-    rolling_ = find_entry(rolling_models(), options.rolling, "rolling");
-    if (normal_->cohesive && !(particle.surface_energy > 0.0))
-        usage_error(std::string("normal model '") + normal_->keyword + "' needs a surface energy > 0; use --normal hertz");
+    cohesive_ = find_entry(normal_models(), options.normal, "normal")->cohesive;
+    step_kernel_ = select_kernel(options, false);
+    report_kernel_ = select_kernel(options, true);
+    if (cohesive_ && !(particle.surface_energy > 0.0))
+        usage_error("normal model '" + options.normal + "' needs a surface energy > 0; use --normal hertz");
     coeffs_.friction = options.friction;
     coeffs_.damping_alpha = options.damping_alpha;
     coeffs_.critical_rolling_angle = options.critical_rolling_angle;
     coeffs_.twisting_prefactor = options.twisting_prefactor;
+    coeffs_.rolling_damping = options.rolling_damping;
     coeffs_.seed_limit_weight = options.sliding_limit == SlidingLimit::seed ? 3.0 : 0.0;
     coeffs_.kuhn_bagi_weight = options.rolling_velocity == RollingVelocity::marshall ? 1.0 : 0.0;
     coeffs_.lever_shift_velocity = options.lever_arm == LeverArm::contact_point ? 0.5 : 0.0;
@@ -129,7 +131,7 @@ PairCoefficients ContactModel::make_pair(double r_eff, double m_eff, double e_ef
     p.effective_mass = m_eff;
     p.effective_modulus = e_eff;
     p.effective_shear_modulus = g_eff;
-    if (normal_->cohesive) {
+    if (cohesive_) {
         const double gamma = particle_.surface_energy;
         p.pulloff_force = 3.0 * std::numbers::pi * gamma * r_eff;                                // F_C, §1.1
         p.zero_load_radius = std::cbrt(9.0 * std::numbers::pi * gamma * r_eff * r_eff / e_eff);  // a0, §1.1
@@ -146,6 +148,8 @@ PairCoefficients ContactModel::pair(double radius_i, double mass_i, double radiu
                        effective_modulus(particle_, particle_), effective_shear_modulus(particle_, particle_));
     p.radius_i = radius_i;
     p.radius_j = radius_j;
+    const double inertia_i = 0.4 * mass_i * radius_i * radius_i, inertia_j = 0.4 * mass_j * radius_j * radius_j;
+    p.effective_inertia = inertia_i * inertia_j / (inertia_i + inertia_j);  // I = (2/5) m r², reference §2.5
     p.size_asymmetry = (radius_j - radius_i) / (radius_i + radius_j);
     return p;
 }
@@ -154,6 +158,7 @@ PairCoefficients ContactModel::wall(double radius_i, double mass_i) const {
     auto p = make_pair(radius_i, mass_i, effective_modulus(particle_, wall_), effective_shear_modulus(particle_, wall_));
     p.radius_i = radius_i;
     p.radius_j = 0.0;
+    p.effective_inertia = 0.4 * mass_i * radius_i * radius_i;
     p.size_asymmetry = 1.0;  // limit r_j → ∞ of (r_j − r_i)/(r_i + r_j)
     p.wall = true;
     return p;
@@ -161,91 +166,30 @@ PairCoefficients ContactModel::wall(double radius_i, double mass_i) const {
 
 ContactKinematics ContactModel::kinematics(const PairCoefficients& pc, const Vec3& n, double overlap,
                                            const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j) const {
-    ContactKinematics k;
-    // Lever arms: r, or the distance to the contact plane (half the overlap from each centre;
-    // for a wall the plane is the wall itself).
-    const double wall_factor = pc.wall ? 2.0 : 1.0;
-    const double velocity_lever_i = pc.radius_i - wall_factor * coeffs_.lever_shift_velocity * overlap;
-    const double velocity_lever_j = pc.radius_j - coeffs_.lever_shift_velocity * overlap;
-    k.lever_i = pc.radius_i - wall_factor * coeffs_.lever_shift_torque * overlap;
-    k.lever_j = pc.radius_j - coeffs_.lever_shift_torque * overlap;
-    // v_c = (v_i − v_j) + (l_i Ω_i + l_j Ω_j) × n (reference §2.1).
-    const Vec3 contact_velocity = v_rel + (velocity_lever_i * w_i + velocity_lever_j * w_j).cross(n);
-    k.normal_velocity = v_rel.dot(n);
-    k.slip_velocity = contact_velocity - contact_velocity.dot(n) * n;
-    const Vec3 w_rel = w_i - w_j;
-    k.twist_rate = w_rel.dot(n);
-    // v_L = −R(Ω_i − Ω_j) × n + ½((r_j − r_i)/(r_i + r_j)) v_s (Kuhn & Bagi 2004 via Marshall
-    // 2009; the second term is dropped for Wang et al. 2015). Reference §2.1.
-    k.rolling_velocity = -pc.effective_radius * w_rel.cross(n) +
-                         (0.5 * coeffs_.kuhn_bagi_weight * pc.size_asymmetry) * k.slip_velocity;
-    return k;
-}
-
-ContactResult ContactModel::evaluate(const PairCoefficients& pc, const Vec3& n, double overlap, const Vec3& v_rel,
-                                     const Vec3& w_i, const Vec3& w_j, ContactHistory& history, double dt) const {
-    ContactResult r;
-    NormalState normal;
-    if (!normal_->evaluate(pc, overlap, history, normal)) {
-        r.overlap = overlap;
-        return r;
-    }
-    const ContactKinematics k = kinematics(pc, n, overlap, v_rel, w_i, w_j);
-    const double eta = damping_->coefficient(coeffs_, pc, normal);
-    const double normal_force = normal.elastic_force + eta * k.normal_velocity;  // seed Eq. 1
-    SlidingState sliding;
-    sliding_->evaluate(coeffs_, pc, normal, eta, n, k.slip_velocity, dt, history.sliding, sliding);
-    double twist_energy = 0.0, roll_energy = 0.0;
-    const double twist_torque =
-        twisting_->evaluate(coeffs_, normal, sliding, k.twist_rate, dt, history.twist, twist_energy);
-    const Vec3 roll_torque =
-        rolling_->evaluate(coeffs_, pc, normal, n, k.rolling_velocity, dt, history.rolling, roll_energy);
-
-    // Assembly (reference §2.5): force on i is −F_n n + F_s; sliding torques r_i n×F_s and
-    // r_j n×F_s; twisting ±M_t n; rolling ±M_r.
-    r.active = true;
-    r.force_i = -normal_force * n + sliding.force;
-    const Vec3 n_cross_fs = n.cross(sliding.force);
-    r.torque_i = k.lever_i * n_cross_fs + twist_torque * n + roll_torque;
-    r.torque_j = k.lever_j * n_cross_fs - twist_torque * n - roll_torque;
-    r.overlap = overlap;
-    r.contact_radius = normal.contact_radius;
-    r.normal_force = normal_force;
-    r.elastic_normal_force = normal.elastic_force;
-    r.sliding_force = sliding.force.norm();
-    r.twisting_torque = twist_torque;
-    r.rolling_torque = roll_torque.norm();
-    r.normal_energy = normal.energy;
-    r.spring_energy = sliding.energy + twist_energy + roll_energy;
-    return r;
+    return contact_kinematics(coeffs_, pc, n, overlap, v_rel, w_i, w_j);
 }
 
 ContactResult ContactModel::evaluate_pair(const PairCoefficients& pc, const Vec3& separation, const Vec3& v_i,
                                           const Vec3& w_i, const Vec3& v_j, const Vec3& w_j,
                                           ContactHistory& history, double dt) const {
+    ContactResult r;
     const double distance = separation.norm();
-    const double overlap = pc.radius_i + pc.radius_j - distance;
+    r.overlap = pc.radius_i + pc.radius_j - distance;
     // Far apart and not bonded: nothing to compute (also avoids n = 0/0 for coincident centres).
-    if (!history.touching && overlap < 0.0) {
-        ContactResult r;
-        r.overlap = overlap;
-        return r;
-    }
-    const Vec3 n = separation / distance;
-    return evaluate(pc, n, overlap, v_i - v_j, w_i, w_j, history, dt);
+    if (!history.touching && r.overlap < 0.0) return r;
+    report_kernel_(coeffs_, pc, separation / distance, r.overlap, v_i - v_j, w_i, w_j, history, dt, r);
+    return r;
 }
 
 ContactResult ContactModel::evaluate_wall(const PairCoefficients& pc, const Wall& wall, const Vec3& x_i,
                                           const Vec3& v_i, const Vec3& w_i, ContactHistory& history,
                                           double dt) const {
-    const double overlap = pc.radius_i - (x_i - wall.point).dot(wall.normal);
-    if (!history.touching && overlap < 0.0) {
-        ContactResult r;
-        r.overlap = overlap;
-        return r;
-    }
-    const Vec3 n = -wall.normal;  // from the particle towards the wall
-    return evaluate(pc, n, overlap, v_i - wall.velocity, w_i, Vec3::Zero(), history, dt);
+    ContactResult r;
+    r.overlap = pc.radius_i - (x_i - wall.point).dot(wall.normal);
+    if (!history.touching && r.overlap < 0.0) return r;
+    // n points from the particle towards the wall.
+    report_kernel_(coeffs_, pc, -wall.normal, r.overlap, v_i - wall.velocity, w_i, Vec3::Zero(), history, dt, r);
+    return r;
 }
 
 }  // namespace sizetopo::dem

@@ -1,5 +1,6 @@
 // The adhesive contact model: sub-models in fixed slots, pair coefficients, history, evaluation.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <string>
@@ -42,6 +43,9 @@ struct ContactOptions {
     double damping_alpha = 0.2;            ///< α of η_N = α√(m* k_N) (reference §3.2)
     double critical_rolling_angle = 0.01;  ///< θ_crit (seed: 0.6–1.0 %, Sumer & Sitti 2008)
     bool synchronized_history = false;     ///< springs from full-step velocities (reference §2.6)
+    /// β of a rolling dashpot beside the rolling spring, c = β√(I* k_R/R) (0: none, as in the
+    /// seed; contact_rolling.hpp says why a deposition needs one).
+    double rolling_damping = 0.0;
 };
 
 /// One line "key=value ..." naming every option, for provenance and CSV headers.
@@ -61,6 +65,7 @@ struct ContactHistory {
     Vec3 sliding = Vec3::Zero();  ///< ξ_s, accumulated tangential displacement
     Vec3 rolling = Vec3::Zero();  ///< ξ_L, accumulated rolling displacement
     double twist = 0.0;           ///< θ_t, accumulated twist angle
+    double jkr_root = 0.0;        ///< √(a/a0) at the last evaluation: the JKR solver's warm start (0: none)
     bool touching = false;        ///< the contact has formed and not yet ruptured (JKR neck)
 };
 
@@ -70,6 +75,7 @@ struct PairCoefficients {
     double radius_i = 0, radius_j = 0;  ///< r_i, r_j (r_j unused for a wall)
     double effective_radius = 0;        ///< R = r_i r_j/(r_i + r_j); r_i for a wall
     double effective_mass = 0;          ///< m* = m_i m_j/(m_i + m_j); m_i for a wall
+    double effective_inertia = 0;       ///< I* = I_i I_j/(I_i + I_j), I = (2/5) m r²; I_i for a wall
     double effective_modulus = 0;       ///< E*
     double effective_shear_modulus = 0; ///< G*
     double pulloff_force = 0;           ///< F_C = 3πγR (0 without adhesion)
@@ -87,13 +93,17 @@ struct Wall {
     Vec3 velocity = Vec3::Zero();
 };
 
-/// What one contact evaluation produced. Force/torques are on i (and the torque on j); the force
-/// on j is −force_i.
-struct ContactResult {
+/// What a time step needs from one contact evaluation: force and torques on i, the torque on j;
+/// the force on j is −force_i.
+struct ContactForces {
     bool active = false;           ///< in contact (including a tensile JKR neck)
     Vec3 force_i = Vec3::Zero();
     Vec3 torque_i = Vec3::Zero();
     Vec3 torque_j = Vec3::Zero();
+};
+
+/// Everything one contact evaluation can report (for output, tests and energy balances).
+struct ContactResult : ContactForces {
     double overlap = 0;            ///< δ
     double contact_radius = 0;     ///< a
     double normal_force = 0;       ///< F_n = F_ne + η_N v_R·n, positive repulsive
@@ -126,43 +136,41 @@ struct SlidingState {
 
 /// Scalar coefficients shared by every contact of a model (resolved from the options once).
 struct ModelCoefficients {
-    double friction, damping_alpha, critical_rolling_angle, twisting_prefactor;
+    double friction, damping_alpha, critical_rolling_angle, twisting_prefactor, rolling_damping;
     double seed_limit_weight;      ///< 3 for the seed's Eq. 2, 0 for Marshall (see sliding)
     double kuhn_bagi_weight;       ///< 1 Marshall, 0 Wang
     double lever_shift_velocity;   ///< l = r − shift·δ in the contact-point velocity: 0 or ½
     double lever_shift_torque;     ///< the same in the sliding torques
 };
 
-/// Slot entries: a sub-model is a class whose static members fill one of these (contact_registry).
+/// What validation needs to know of each sub-model (the registry, contact_registry.cpp, lists
+/// the sub-model classes; their static members fill these).
 struct NormalEntry {
     const char* keyword;
     bool cohesive;  ///< has F_C > 0 and tensile necks beyond δ = 0
-    bool (*evaluate)(const PairCoefficients&, double overlap, ContactHistory&, NormalState&);
 };
-struct DampingEntry {
-    const char* keyword;
-    double (*coefficient)(const ModelCoefficients&, const PairCoefficients&, const NormalState&);
-};
+struct DampingEntry { const char* keyword; };
 struct SlidingEntry {
     const char* keyword;
     bool has_stiffness;
-    void (*evaluate)(const ModelCoefficients&, const PairCoefficients&, const NormalState&,
-                     double eta, const Vec3& n, const Vec3& slip_velocity, double dt, Vec3& xi,
-                     SlidingState&);
 };
 struct TwistingEntry {
     const char* keyword;
     bool needs_sliding_stiffness;
-    double (*evaluate)(const ModelCoefficients&, const NormalState&, const SlidingState&,
-                       double twist_rate, double dt, double& theta, double& energy);
 };
 struct RollingEntry {
     const char* keyword;
     bool needs_cohesion;
-    Vec3 (*evaluate)(const ModelCoefficients&, const PairCoefficients&, const NormalState&,
-                     const Vec3& n, const Vec3& rolling_velocity, double dt, Vec3& xi,
-                     double& energy);
 };
+
+/// One contact evaluation with the sub-models of a ContactOptions compiled into one function:
+/// n is the unit normal from i to j (or into the wall), v_rel = v_i − v_j. Returns whether the
+/// contact is active; when built for reports, `out` is a ContactResult and is filled whole.
+using ContactKernel = bool (*)(const ModelCoefficients& c, const PairCoefficients& pc, const Vec3& n,
+                               double overlap, const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j,
+                               ContactHistory& history, double dt, ContactForces& out);
+/// The kernel for the slots named in `options` (keywords already validated).
+ContactKernel select_kernel(const ContactOptions& options, bool report);
 
 /// The registries (one line per sub-model, in contact_registry.cpp).
 const std::vector<NormalEntry>& normal_models();
@@ -197,7 +205,7 @@ public:
     PairCoefficients wall(double radius_i, double mass_i) const;
 
     /// Contact of i with j; `separation` = x_j − x_i (minimum image), v/w velocities and angular
-    /// velocities. Updates the history; returns forces and torques.
+    /// velocities. Updates the history; returns forces, torques and everything else reported.
     ContactResult evaluate_pair(const PairCoefficients& pc, const Vec3& separation, const Vec3& v_i,
                                 const Vec3& w_i, const Vec3& v_j, const Vec3& w_j,
                                 ContactHistory& history, double dt) const;
@@ -206,6 +214,26 @@ public:
                                 const Vec3& v_i, const Vec3& w_i, ContactHistory& history,
                                 double dt) const;
 
+    /// The time step's path: as evaluate_pair, with only forces and torques computed (no energies
+    /// or reports) and no square root for a pair that is neither bonded nor overlapping.
+    bool pair_forces(const PairCoefficients& pc, const Vec3& separation, const Vec3& v_i, const Vec3& w_i,
+                     const Vec3& v_j, const Vec3& w_j, ContactHistory& history, double dt,
+                     ContactForces& out) const {
+        const double reach = pc.radius_i + pc.radius_j, distance2 = separation.squaredNorm();
+        if (!history.touching && distance2 > reach * reach) return out.active = false;
+        const double distance = std::sqrt(distance2);
+        return step_kernel_(coeffs_, pc, separation / distance, reach - distance, v_i - v_j, w_i, w_j, history, dt,
+                            out);
+    }
+    /// The same for a particle and a flat wall.
+    bool wall_forces(const PairCoefficients& pc, const Wall& wall, const Vec3& x_i, const Vec3& v_i,
+                     const Vec3& w_i, ContactHistory& history, double dt, ContactForces& out) const {
+        const double overlap = pc.radius_i - (x_i - wall.point).dot(wall.normal);
+        if (!history.touching && overlap < 0.0) return out.active = false;
+        return step_kernel_(coeffs_, pc, -wall.normal, overlap, v_i - wall.velocity, w_i, Vec3::Zero(), history, dt,
+                            out);
+    }
+
     ContactKinematics kinematics(const PairCoefficients& pc, const Vec3& n, double overlap,
                                  const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j) const;
 
@@ -213,22 +241,17 @@ public:
     const Material& particle_material() const { return particle_; }
     const Material& wall_material() const { return wall_; }
     const ModelCoefficients& coefficients() const { return coeffs_; }
-    bool cohesive() const { return normal_->cohesive; }
+    bool cohesive() const { return cohesive_; }
 
 private:
     PairCoefficients make_pair(double r_eff, double m_eff, double e_eff, double g_eff) const;
-    ContactResult evaluate(const PairCoefficients& pc, const Vec3& n, double overlap,
-                           const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j,
-                           ContactHistory& history, double dt) const;
 
     ContactOptions options_;
     Material particle_, wall_;
     ModelCoefficients coeffs_{};
-    const NormalEntry* normal_;
-    const DampingEntry* damping_;
-    const SlidingEntry* sliding_;
-    const TwistingEntry* twisting_;
-    const RollingEntry* rolling_;
+    bool cohesive_ = false;
+    ContactKernel step_kernel_ = nullptr;    ///< forces only
+    ContactKernel report_kernel_ = nullptr;  ///< fills a whole ContactResult
 };
 
 }  // namespace sizetopo::dem

@@ -45,8 +45,11 @@ struct NormalJKR {
             h = ContactHistory{};
             return false;
         }
-        const double x = jkr::contact_radius_ratio(overlap / p.critical_overlap);
-        const double x2 = x * x, x15 = x * std::sqrt(x);
+        // √(a/a0) from the last step's value: a few Newton steps instead of the closed form's cube
+        // root (jkr.hpp); stored with the history, so a resumed run continues bit for bit.
+        const double root = jkr::contact_radius_root(overlap / p.critical_overlap, h.jkr_root);
+        h.jkr_root = root;
+        const double x = root * root, x2 = x * x, x15 = x * root;
         s.overlap = overlap;
         s.radius_ratio = x;
         s.radius_ratio_15 = x15;

@@ -10,7 +10,13 @@ namespace sizetopo::dem {
 /// k_R = 4F_C x^{3/2} (torque per rolling displacement), ξ_L += v_L Δt after the tangent-plane
 /// projection, M_r,i = k_R n × ξ_L, capped at M_r,crit = k_R θ_crit R, i.e. |ξ_L| ≤ θ_crit R
 /// (seed Eqs. 1, 3 — the seed's minus sign is a direction; Marshall 2009; Dominik & Tielens
-/// 1995; reference §2.4). No rolling dashpot, as in the seed.
+/// 1995; reference §2.4).
+/// Optional dashpot (not in the seed), the viscous partner of the spring as LAMMPS `rolling sds`
+/// γ_roll: M_i += c n × v_L with c = β√(I* k_R/R), i.e. β/2 of critical damping of the rolling
+/// mode I* θ'' = −k_R R θ. Without it the rolling modes of a deposited adhesive network oscillate
+/// without loss and a bed never comes to rest (measured: the kinetic energy of a 30-sphere bed
+/// stays at 1e-4 of the injected energy for 0.5 ms with β = 0 and decays exponentially with
+/// β = 0.5). The dashpot is not capped; the cap bounds the spring.
 struct RollingMarshall {
     static constexpr const char* keyword = "marshall";
     static constexpr bool needs_cohesion = true;
@@ -25,6 +31,10 @@ struct RollingMarshall {
         // Work of the torque pair is −M·(Ω_i − Ω_j) = (k_R/R) ξ·v_L, so the stored energy is
         // ½(k_R/R)|ξ_L|².
         energy = 0.5 * stiffness / p.effective_radius * xi.squaredNorm();
+        if (c.rolling_damping > 0.0) {
+            const double damping = c.rolling_damping * std::sqrt(p.effective_inertia * stiffness / p.effective_radius);
+            return n.cross(stiffness * xi + damping * rolling_velocity);
+        }
         return stiffness * n.cross(xi);
     }
 };

@@ -3,9 +3,15 @@
 
 namespace sizetopo::dem {
 
+// Each particle is updated on its own, so threads cannot change the result; small systems stay
+// on one thread (starting threads costs more than the work).
+constexpr std::size_t parallel_size = 4096;
+
 void Integrator::first_half(Particles& p) const {
     const double half = 0.5 * dt_;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n > parallel_size)
+    for (std::size_t i = 0; i < n; ++i) {
         if (p.fixed[i]) continue;
         p.velocity[i] += half * (p.force[i] / p.mass[i] + gravity_);
         p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
@@ -15,7 +21,9 @@ void Integrator::first_half(Particles& p) const {
 
 void Integrator::second_half(Particles& p) const {
     const double half = 0.5 * dt_;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n > parallel_size)
+    for (std::size_t i = 0; i < n; ++i) {
         if (p.fixed[i]) continue;
         p.velocity[i] += half * (p.force[i] / p.mass[i] + gravity_);
         p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];

@@ -21,6 +21,31 @@ inline double force_ratio(double x) { return 4.0 * (x * x * x - x * std::sqrt(x)
 /// Closed form of the depressed quartic z⁴ − 4z − 3D = 0 with x = 6^{−2/3}z² (Ferrari; reference
 /// §1.4): no iteration, no cancellation, exact at the turning point D = −1.
 double contact_radius_ratio(double D);
+/// √x of the same root, by the closed form (x = z²·6^{−2/3}, so √x = z·6^{−1/3}).
+double contact_radius_root(double D);
+
+/// √x at overlap D by Newton's method on y = √x, where the overlap law is the polynomial
+/// g(y) = 6^{1/3}(2y⁴ − (4/3)y) = D, started from `guess` (the previous time step's √x). g is
+/// convex and increasing on the stable branch y > 6^{−1/3}, so Newton converges monotonically
+/// after at most one overshoot to the right, to machine precision in 1–3 steps for the change
+/// of D in one time step. Without a guess (0), near the turning point y = 6^{−1/3} (D = −1, where
+/// g' = 0; guess or result below 0.6, i.e. D < −0.98) or if 4 steps do not converge, it uses the
+/// closed form. Stopping at |Δy| < 1e-8 y leaves an error ≤ (g''/2g')Δy² < 1e-15 y.
+inline double contact_radius_root(double D, double guess) {
+    if (guess > 0.6) {
+        double y = guess;
+        for (int k = 0; k < 4; ++k) {
+            const double y3 = y * y * y;
+            const double step = (cbrt6 * (2.0 * y3 * y - (4.0 / 3.0) * y) - D) / (cbrt6 * (8.0 * y3 - 4.0 / 3.0));
+            y -= step;
+            if (std::abs(step) < 1e-8 * y) {
+                if (y > 0.6) return y;
+                break;
+            }
+        }
+    }
+    return contact_radius_root(D);
+}
 
 /// Elastic energy W(x)/(F_C δ_C) = ∫F_ne dδ = 4·6^{1/3}[(4/5)x⁵ − (4/3)x^{7/2} + x²/3] (our
 /// integration of §1.2's parametric law; dW/dδ = F_ne). Defined up to a constant.

@@ -65,7 +65,6 @@ void Deposition::setup(const Parameters& p) {
     const PeriodicBox box{p.footprint, p.footprint};
     system_ = std::make_unique<System>(*model_, box, time_step_.dt, Vec3(0, 0, -p.gravity / units_.acceleration()),
                                        p.skin, p.floor);
-    system_->set_rolling_damping(p.rolling_damping);
     double volume = 0, mass = 0;
     for (double r : radii_) {
         volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -124,6 +123,9 @@ void Deposition::try_insert() {
         if (counts[i] > 0) top = std::max(top, p.position[i].z() + p.radius[i]);
     const double r = radii_[std::size_t(inserted_)];
     const double z = top + params_.insertion_gap + r;
+    // The lid rises with the bed, never falls (a sphere is never pushed down by it).
+    const double lid = top + params_.insertion_gap + params_.lid_gap;
+    if (std::isfinite(lid) && !(lid <= system_->lid() && std::isfinite(system_->lid()))) system_->set_lid(lid);
     const auto& box = system_->box();
     for (int attempt = 0; attempt < 100; ++attempt) {
         const Vec3 x(box.lx * insertion_rng_.uniform(), box.ly * insertion_rng_.uniform(), z);

@@ -12,11 +12,13 @@ namespace sizetopo::deposit {
 struct PeriodicBox {
     double lx = 1, ly = 1;
 
-    /// x_j − x_i under the minimum-image convention in x and y.
+    /// x_j − x_i under the minimum-image convention in x and y, for positions less than 1.5 edges
+    /// apart along x and y (always true of wrapped positions): one compare per axis instead of a
+    /// division and a rounding, in the innermost loop of every step.
     Vec3 separation(const Vec3& xi, const Vec3& xj) const {
         Vec3 d = xj - xi;
-        d.x() -= lx * std::nearbyint(d.x() / lx);
-        d.y() -= ly * std::nearbyint(d.y() / ly);
+        if (d.x() > 0.5 * lx) d.x() -= lx; else if (d.x() < -0.5 * lx) d.x() += lx;
+        if (d.y() > 0.5 * ly) d.y() -= ly; else if (d.y() < -0.5 * ly) d.y() += ly;
         return d;
     }
     /// Maps x and y into [0, lx) × [0, ly). Done every step, so positions never depend on when

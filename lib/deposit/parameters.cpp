@@ -46,13 +46,14 @@ void Parameters::validate() const {
     require(material.poisson_ratio > -1 && material.poisson_ratio < 0.5, "--nu must lie in (-1, 0.5), got " + num(material.poisson_ratio));
     require(std::isfinite(material.surface_energy) && material.surface_energy >= 0, "--gamma must be >= 0 J/m^2, got " + num(material.surface_energy));
     require(std::isfinite(material.density) && material.density > 0, "--rho must be > 0 kg/m^3, got " + num(material.density));
-    require(std::isfinite(rolling_damping) && rolling_damping >= 0, "--rolling-damping must be >= 0, got " + num(rolling_damping));
+    require(std::isfinite(contact.rolling_damping) && contact.rolling_damping >= 0, "--rolling-damping must be >= 0, got " + num(contact.rolling_damping));
     require(wall_modulus > 0, "--wall-E must be > 0 Pa (inf: rigid), got " + num(wall_modulus));
     require(std::isfinite(footprint) && footprint > 0, "--footprint must be > 0 (units of r_p0), got " + num(footprint));
     require(std::isfinite(gravity) && gravity >= 0, "--gravity must be >= 0 m/s^2, got " + num(gravity));
     require(std::isfinite(dt) && dt >= 0, "--dt must be > 0 s (or 0 for the default), got " + num(dt));
     require(std::isfinite(skin) && skin > 0, "--skin must be > 0 (units of r_p0), got " + num(skin));
     require(std::isfinite(insertion_gap) && insertion_gap >= 0, "--insertion-gap must be >= 0 (units of r_p0), got " + num(insertion_gap));
+    require(lid_gap >= 2, "--lid must be >= 2 (units of r_p0 above the insertion plane) or inf, got " + num(lid_gap));
     require(std::isfinite(feed_fraction) && feed_fraction > 0 && feed_fraction < 0.5, "--feed-fraction must lie in (0, 0.5), got " + num(feed_fraction));
     require(std::isfinite(feed_rate) && feed_rate >= 0, "--feed-rate must be >= 0 per s, got " + num(feed_rate));
     require(check_every > 0, "--check-every must be > 0 steps");
@@ -76,7 +77,7 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("nu", material.poisson_ratio);
     out.set("gamma", material.surface_energy);
     out.set("rho", material.density);
-    out.set("rolling_damping", rolling_damping);
+    out.set("rolling_damping", contact.rolling_damping);
     out.set("wall_E", wall_modulus);
     out.set("floor", floor ? "adhesive-wall" : "none");
     out.set("normal", contact.normal);
@@ -99,6 +100,7 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("force_dt", force_dt ? "true" : "false");
     out.set("skin_over_r0", skin);
     out.set("insertion_gap_over_r0", insertion_gap);
+    out.set("lid_gap_over_r0", lid_gap);
     out.set("feed_fraction", feed_fraction);
     out.set("feed_rate", feed_rate);
     out.set("check_every", double(check_every));
@@ -135,7 +137,7 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.material.poisson_ratio = number("nu", p.material.poisson_ratio);
     p.material.surface_energy = number("gamma", p.material.surface_energy);
     p.material.density = number("rho", p.material.density);
-    p.rolling_damping = number("rolling_damping", p.rolling_damping);
+    p.contact.rolling_damping = number("rolling_damping", p.contact.rolling_damping);
     p.wall_modulus = number("wall_E", p.wall_modulus);
     p.floor = text("floor", "adhesive-wall") != "none";
     p.contact.normal = text("normal", p.contact.normal);
@@ -158,6 +160,7 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.force_dt = text("force_dt", "false") == "true";
     p.skin = number("skin_over_r0", p.skin);
     p.insertion_gap = number("insertion_gap_over_r0", p.insertion_gap);
+    p.lid_gap = number("lid_gap_over_r0", p.lid_gap);
     p.feed_fraction = number("feed_fraction", p.feed_fraction);
     p.feed_rate = number("feed_rate", p.feed_rate);
     p.check_every = int(number("check_every", p.check_every));

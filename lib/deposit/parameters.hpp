@@ -12,6 +12,14 @@ namespace sizetopo::io { class ParameterSet; }
 
 namespace sizetopo::deposit {
 
+/// The DEM core's defaults plus a rolling dashpot β = 0.5, a quarter of critical (not in the
+/// seed; contact_rolling.hpp: without one a deposited bed never comes to rest).
+inline dem::ContactOptions deposition_contact_options() {
+    dem::ContactOptions o;
+    o.rolling_damping = 0.5;
+    return o;
+}
+
 /// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and dem-model.md §3.2/§4 proposals
 /// (E, ν, α, insertion gap, feed, rest thresholds).
 struct Parameters {
@@ -21,8 +29,7 @@ struct Parameters {
     double u0 = 1.0;                       ///< insertion speed U0, m/s
     double ad = 0;                         ///< adhesion number γ/(ρ U0² r_p0) (derived when not given)
     dem::Material material{};              ///< E, ν, γ, ρ of the spheres
-    dem::ContactOptions contact{};         ///< the DEM core's model options (μ_f, α, θ_crit, ...)
-    double rolling_damping = 0.5;          ///< β of the rolling dashpot adapter (system.hpp); 0: the seed model, whose rolling modes never come to rest
+    dem::ContactOptions contact = deposition_contact_options();  ///< the DEM core's model options (μ_f, α, θ_crit, β_roll, ...)
     double wall_modulus = std::numeric_limits<double>::infinity();  ///< floor E (inf: rigid)
     bool floor = true;                     ///< an adhesive flat floor at z = 0
     double footprint = 20;                 ///< Lx = Ly, in r_p0 (seed: 20 r_p0)
@@ -31,6 +38,7 @@ struct Parameters {
     bool force_dt = false;                 ///< accept a dt above the stability bound
     double skin = 0.3;                     ///< Verlet skin, in r_p0
     double insertion_gap = 20;             ///< insertion plane above the bed top, in r_p0 (§4.1)
+    double lid_gap = 60;                   ///< elastic lid above the insertion plane, in r_p0 (inf: none)
     double feed_fraction = 0.005;          ///< volume flux as a solid fraction φ_feed = Q V̄_p/(A U0) (§4.3)
     double feed_rate = 0;                  ///< particles per second (overrides feed_fraction when > 0)
     int check_every = 1000;                ///< steps between rest checks and observable samples

@@ -97,20 +97,13 @@ void System::compute_forces(double dt) {
 #pragma omp parallel for schedule(dynamic, 256) if (m > 2 * parallel_threshold)
     for (std::size_t c = 0; c < m; ++c) {
         auto& pc = contacts_[c];
-        const auto r = model_.evaluate_pair(pc.coefficients, box_.separation(p.position[pc.i], p.position[pc.j]),
-                                            v[pc.i], w[pc.i], v[pc.j], w[pc.j], pc.history, dt);
-        pair_active_[c] = r.active;
+        dem::ContactForces r;
+        pair_active_[c] = model_.pair_forces(pc.coefficients, box_.separation(p.position[pc.i], p.position[pc.j]),
+                                             v[pc.i], w[pc.i], v[pc.j], w[pc.j], pc.history, dt, r);
         if (r.active) {
             pair_force_[c] = r.force_i;
             pair_torque_i_[c] = r.torque_i;
             pair_torque_j_[c] = r.torque_j;
-            if (rolling_damping_ > 0) {
-                const Vec3 d = box_.separation(p.position[pc.i], p.position[pc.j]);
-                const Vec3 torque = rolling_damping_torque(pc.coefficients, d / d.norm(), r, v[pc.i] - v[pc.j],
-                                                           w[pc.i], w[pc.j], p.inertia[pc.i], p.inertia[pc.j]);
-                pair_torque_i_[c] += torque;
-                pair_torque_j_[c] -= torque;
-            }
         }
     }
     // Pass 2, per particle: its active contacts in partner order, then the floor.
@@ -130,38 +123,17 @@ void System::compute_forces(double dt) {
                 t += pair_torque_j_[c];
             }
         }
-        if (floor_) {
-            const auto r = model_.evaluate_wall(floor_coefficients_[k], floor_wall_, p.position[k], v[k], w[k],
-                                                floor_history_[k], dt);
-            if (r.active) {
-                ++count;
-                f += r.force_i;
-                t += r.torque_i;
-                if (rolling_damping_ > 0)
-                    t += rolling_damping_torque(floor_coefficients_[k], -floor_wall_.normal, r, v[k], w[k],
-                                                Vec3::Zero(), p.inertia[k], 0.0);
-            }
+        dem::ContactForces r;
+        if (floor_ && model_.wall_forces(floor_coefficients_[k], floor_wall_, p.position[k], v[k], w[k],
+                                         floor_history_[k], dt, r)) {
+            ++count;
+            f += r.force_i;
+            t += r.torque_i;
         }
         p.force[k] = f;
         p.torque[k] = t;
         contact_count_[k] = count;
     }
-}
-
-Vec3 System::rolling_damping_torque(const dem::PairCoefficients& pc, const Vec3& n, const dem::ContactResult& r,
-                                    const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j, double inertia_i,
-                                    double inertia_j) const {
-    if (!(pc.zero_load_radius > 0)) return Vec3::Zero();
-    // Rolling dashpot M_i = c n × v_L, the viscous partner of the rolling spring M_i = k_R n × ξ_L
-    // (as LAMMPS `rolling sds` γ_roll; not in the seed). c = β √(I* k_R/R), with k_R = 4F_C x^{3/2}
-    // (seed Eq. 1) and I* the effective moment of inertia, is β/2 of critical damping of the
-    // rolling mode I* θ'' = −k_R R θ.
-    const auto k = model_.kinematics(pc, n, r.overlap, v_rel, w_i, w_j);
-    const double x = r.contact_radius / pc.zero_load_radius;
-    const double k_roll = 4.0 * pc.pulloff_force * x * std::sqrt(x);
-    const double inertia = inertia_j > 0 ? inertia_i * inertia_j / (inertia_i + inertia_j) : inertia_i;
-    const double c = rolling_damping_ * std::sqrt(inertia * k_roll / pc.effective_radius);
-    return c * n.cross(k.rolling_velocity);
 }
 
 void System::start() {
@@ -171,7 +143,18 @@ void System::start() {
 
 void System::step() {
     integrator_.first_half(particles_);
-    for (auto& x : particles_.position) box_.wrap(x);
+    auto& x = particles_.position;
+    const std::size_t n = x.size();
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
+    for (std::size_t k = 0; k < n; ++k) {
+        box_.wrap(x[k]);
+        // The lid: mirror image of the drift across the plane, with v_z reversed (elastic).
+        const double above = x[k].z() + particles_.radius[k] - lid_;
+        if (above > 0.0 && particles_.velocity[k].z() > 0.0) {
+            x[k].z() -= 2.0 * above;
+            particles_.velocity[k].z() = -particles_.velocity[k].z();
+        }
+    }
     if (list_stale_ || list_.needs_rebuild(box_, particles_.position)) rebuild();
     compute_forces(integrator_.dt());
     integrator_.second_half(particles_);

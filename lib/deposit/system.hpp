@@ -2,6 +2,7 @@
 // keep their history across rebuilds, and a deterministic parallel force evaluation.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "dem/contact_model.hpp"
@@ -41,9 +42,13 @@ public:
     /// Loops over fewer items than this run on one thread (thread start-up costs more than the
     /// work); results never depend on it. Tests set 0 to exercise the parallel paths.
     static inline std::size_t parallel_threshold = 4096;
-    /// β of the rolling dashpot added to the DEM core's contact law (0: none, as in the seed).
-    void set_rolling_damping(double beta) { rolling_damping_ = beta; }
-    /// One velocity-Verlet step: kick–drift, wrap, rebuild if needed, forces, kick.
+    /// A frictionless elastic lid at height z (scaled; infinity: none): a sphere whose top passes
+    /// it has its vertical velocity and position mirrored (specular reflection). It bounds the
+    /// flight of rebounding spheres, which would otherwise keep the whole bed integrating for
+    /// their ~√(2h/g) of flight (tens of ms at U0 = 1 m/s; seed's domain: 80 r_p0 tall).
+    void set_lid(double z) { lid_ = z; }
+    double lid() const { return lid_; }
+    /// One velocity-Verlet step: kick–drift, wrap, lid, rebuild if needed, forces, kick.
     void step();
 
     /// Touching contacts (pairs and floor), for checkpoints; restore() puts them back (after the
@@ -81,9 +86,6 @@ public:
 private:
     void rebuild();
     void compute_forces(double dt);
-    Vec3 rolling_damping_torque(const dem::PairCoefficients& pc, const Vec3& n, const dem::ContactResult& r,
-                                const Vec3& v_rel, const Vec3& w_i, const Vec3& w_j, double inertia_i,
-                                double inertia_j) const;
 
     dem::ContactModel model_;
     PeriodicBox box_;
@@ -97,7 +99,7 @@ private:
     VerletList list_;
     std::vector<PairContact> contacts_;
     bool list_stale_ = true;
-    double rolling_damping_ = 0;
+    double lid_ = std::numeric_limits<double>::infinity();
     // Per-contact results of the last evaluation (contact-indexed, so summation is ordered).
     std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
     std::vector<std::uint8_t> pair_active_;

@@ -188,6 +188,33 @@ TEST(Rolling, SlopeCapAndElasticUnloading) {
     }
 }
 
+// Rolling dashpot (option, not in the seed): at the start of a roll, before the spring has
+// stretched, the torque is the dashpot's c|v_L| with c = β√(I* k_R/R), k_R = 4F_C x^{3/2}; at
+// rest the contact's rolling torque is zero, and β = 0 gives exactly the spring alone.
+TEST(Rolling, DashpotIsBetaSqrtInertiaStiffnessOverR) {
+    auto options = undamped();
+    options.rolling_damping = 0.5;
+    const ContactModel damped(options, glass_like()), spring_only(undamped(), glass_like());
+    const auto pc = damped.pair(radius, mass(), radius, mass());
+    const double inertia = 0.4 * mass() * radius * radius;
+    EXPECT_NEAR(pc.effective_inertia, 0.5 * inertia, 1e-12 * inertia);
+    const Vec3 sep = at_overlap(jkr::overlap_ratio_zero_force * pc.critical_overlap);
+    const double W = 100.0, dt = 1e-12;
+    const Vec3 wi(0, 0, W), wj(0, 0, -W);
+    ContactHistory h1, h2;
+    const auto a = damped.evaluate_pair(pc, sep, zero, wi, zero, wj, h1, dt);
+    const auto b = spring_only.evaluate_pair(pc, sep, zero, wi, zero, wj, h2, dt);
+    const double x15 = 1.0;  // x = 1 at the zero-force overlap
+    const double c = 0.5 * std::sqrt(pc.effective_inertia * 4 * pc.pulloff_force * x15 / pc.effective_radius);
+    const double v_roll = 2 * pc.effective_radius * W;
+    EXPECT_NEAR(a.rolling_torque - b.rolling_torque, c * v_roll, 1e-6 * c * v_roll);
+    EXPECT_GT(a.rolling_torque, 100 * b.rolling_torque);  // the spring has barely stretched
+    EXPECT_LT(a.torque_i.z(), 0.0);                          // opposes the roll
+    ContactHistory h3;
+    const auto still = damped.evaluate_pair(pc, sep, zero, zero, zero, zero, h3, dt);
+    EXPECT_EQ(still.rolling_torque, 0.0);
+}
+
 // Twisting (§6 e): counter-rotate about n: M_t = k_Q(2Ω)t with k_Q = 8.5077e−12 N·m, cap
 // (3π/16) a0 F_s,crit = 1.43360e−13 N·m; LAMMPS's prefactor 2/3 gives 1.62250e−13 N·m.
 TEST(Twisting, SlopeAndCapForBothPrefactors) {

@@ -142,3 +142,25 @@ TEST(System, ContactHistorySurvivesPeriodicWraps) {
     EXPECT_LT((far.first - wrap.first).norm(), 1e-9 * far.first.norm() + 1e-15);
     EXPECT_LT((far.second - wrap.second).norm(), 1e-9 * far.second.norm() + 1e-15);
 }
+
+// The lid is a frictionless elastic ceiling: a sphere rising into it comes back down with the
+// same speed, mirrored about the plane, and one moving down through the plane is left alone.
+TEST(System, LidReflectsRisingSpheresElastically) {
+    const auto units = dem::ScaledUnits::for_particles(10e-6, dem::Material{});
+    const dem::ContactModel model(dem::ContactOptions{}, scaled_glass(units));
+    System s(model, PeriodicBox{10, 10}, 0.01, Vec3::Zero(), 0.3, false);
+    s.add_particle({5, 5, 8.0}, {0.1, 0, 1.0}, Vec3::Zero(), 1.0);
+    s.set_lid(10.0);
+    s.start();
+    double highest = 0;
+    for (int k = 0; k < 400; ++k) {
+        s.step();
+        highest = std::max(highest, s.particles().position[0].z() + 1.0);
+    }
+    const auto& p = s.particles();
+    EXPECT_LE(highest, 10.0);
+    EXPECT_DOUBLE_EQ(p.velocity[0].z(), -1.0);
+    EXPECT_DOUBLE_EQ(p.velocity[0].x(), 0.1);
+    // 4 time units of flight at |v_z| = 1 from z = 8: up 1 to the lid, then down 3 to z = 6.
+    EXPECT_NEAR(p.position[0].z(), 6.0, 1e-9);
+}
