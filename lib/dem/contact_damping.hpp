@@ -12,7 +12,7 @@ namespace sizetopo::dem {
 struct DampingMarshall {
     static constexpr const char* keyword = "marshall";
     static double coefficient(const ModelCoefficients& c, const PairCoefficients& p, const NormalState& s) {
-        return c.damping_alpha * std::sqrt(p.effective_mass * s.stiffness);
+        return c.damping_alpha * p.sqrt_effective_mass * s.sqrt_stiffness;
     }
 };
 

@@ -129,6 +129,7 @@ PairCoefficients ContactModel::make_pair(double r_eff, double m_eff, double e_ef
     PairCoefficients p;
     p.effective_radius = r_eff;
     p.effective_mass = m_eff;
+    p.sqrt_effective_mass = std::sqrt(m_eff);
     p.effective_modulus = e_eff;
     p.effective_shear_modulus = g_eff;
     if (cohesive_) {
@@ -136,6 +137,8 @@ PairCoefficients ContactModel::make_pair(double r_eff, double m_eff, double e_ef
         p.pulloff_force = 3.0 * std::numbers::pi * gamma * r_eff;                                // F_C, §1.1
         p.zero_load_radius = std::cbrt(9.0 * std::numbers::pi * gamma * r_eff * r_eff / e_eff);  // a0, §1.1
         p.critical_overlap = p.zero_load_radius * p.zero_load_radius / (2.0 * std::cbrt(6.0) * r_eff);
+        p.inverse_critical_overlap = 1.0 / p.critical_overlap;
+        p.sqrt_zero_load_stiffness = std::sqrt(4.0 / 3.0 * e_eff * p.zero_load_radius);
         p.rupture_overlap = options_.rupture == Rupture::marshall
                                 ? p.critical_overlap
                                 : -jkr::overlap_ratio_force_minimum * p.critical_overlap;
@@ -150,6 +153,7 @@ PairCoefficients ContactModel::pair(double radius_i, double mass_i, double radiu
     p.radius_j = radius_j;
     const double inertia_i = 0.4 * mass_i * radius_i * radius_i, inertia_j = 0.4 * mass_j * radius_j * radius_j;
     p.effective_inertia = inertia_i * inertia_j / (inertia_i + inertia_j);  // I = (2/5) m r², reference §2.5
+    p.sqrt_rolling_inertia = 2.0 * std::sqrt(p.effective_inertia * p.pulloff_force / p.effective_radius);
     p.size_asymmetry = (radius_j - radius_i) / (radius_i + radius_j);
     return p;
 }
@@ -159,6 +163,7 @@ PairCoefficients ContactModel::wall(double radius_i, double mass_i) const {
     p.radius_i = radius_i;
     p.radius_j = 0.0;
     p.effective_inertia = 0.4 * mass_i * radius_i * radius_i;
+    p.sqrt_rolling_inertia = 2.0 * std::sqrt(p.effective_inertia * p.pulloff_force / p.effective_radius);
     p.size_asymmetry = 1.0;  // limit r_j → ∞ of (r_j − r_i)/(r_i + r_j)
     p.wall = true;
     return p;
@@ -177,7 +182,7 @@ ContactResult ContactModel::evaluate_pair(const PairCoefficients& pc, const Vec3
     r.overlap = pc.radius_i + pc.radius_j - distance;
     // Far apart and not bonded: nothing to compute (also avoids n = 0/0 for coincident centres).
     if (!history.touching && r.overlap < 0.0) return r;
-    report_kernel_(coeffs_, pc, separation / distance, r.overlap, v_i - v_j, w_i, w_j, history, dt, r);
+    report_kernel_(coeffs_, pc, separation * (1.0 / distance), r.overlap, v_i - v_j, w_i, w_j, history, dt, r);
     return r;
 }
 

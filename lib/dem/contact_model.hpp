@@ -65,7 +65,7 @@ struct ContactHistory {
     Vec3 sliding = Vec3::Zero();  ///< ξ_s, accumulated tangential displacement
     Vec3 rolling = Vec3::Zero();  ///< ξ_L, accumulated rolling displacement
     double twist = 0.0;           ///< θ_t, accumulated twist angle
-    double jkr_root = 0.0;        ///< √(a/a0) at the last evaluation: the JKR solver's warm start (0: none)
+    double jkr_guess = 0.0;       ///< (a/a0)^{1/4} at the last evaluation: the JKR solver's warm start (0: none)
     bool touching = false;        ///< the contact has formed and not yet ruptured (JKR neck)
 };
 
@@ -76,11 +76,15 @@ struct PairCoefficients {
     double effective_radius = 0;        ///< R = r_i r_j/(r_i + r_j); r_i for a wall
     double effective_mass = 0;          ///< m* = m_i m_j/(m_i + m_j); m_i for a wall
     double effective_inertia = 0;       ///< I* = I_i I_j/(I_i + I_j), I = (2/5) m r²; I_i for a wall
+    double sqrt_effective_mass = 0;     ///< √m*
+    double sqrt_zero_load_stiffness = 0;  ///< √((4/3)E* a0): √k_N = this × x^{1/2}
+    double sqrt_rolling_inertia = 0;    ///< 2√(I* F_C/R): √(I* k_R/R) = this × x^{3/4}
     double effective_modulus = 0;       ///< E*
     double effective_shear_modulus = 0; ///< G*
     double pulloff_force = 0;           ///< F_C = 3πγR (0 without adhesion)
     double zero_load_radius = 0;        ///< a0 = (9πγR²/E*)^{1/3}
     double critical_overlap = 0;        ///< δ_C = a0²/(2·6^{1/3}R)
+    double inverse_critical_overlap = 0;  ///< 1/δ_C: D = δ/δ_C by a product
     double rupture_overlap = 0;         ///< the contact breaks when δ < −rupture_overlap
     double size_asymmetry = 0;          ///< (r_j − r_i)/(r_i + r_j); 1 for a wall (Kuhn–Bagi term)
     bool wall = false;
@@ -120,9 +124,11 @@ struct NormalState {
     double overlap = 0;
     double radius_ratio = 0;     ///< x = a/a0 (0 without adhesion)
     double radius_ratio_15 = 0;  ///< x^{3/2}, shared by the force, sliding limit and rolling stiffness
+    double radius_ratio_34 = 0;  ///< x^{3/4}, for the rolling dashpot
     double contact_radius = 0;   ///< a
     double elastic_force = 0;    ///< F_ne
     double stiffness = 0;        ///< k_N = (4/3)E*a
+    double sqrt_stiffness = 0;   ///< √k_N, for the dashpot
     double energy = 0;
 };
 /// Output of the sliding slot, read by twisting.
@@ -222,7 +228,7 @@ public:
         const double reach = pc.radius_i + pc.radius_j, distance2 = separation.squaredNorm();
         if (!history.touching && distance2 > reach * reach) return out.active = false;
         const double distance = std::sqrt(distance2);
-        return step_kernel_(coeffs_, pc, separation / distance, reach - distance, v_i - v_j, w_i, w_j, history, dt,
+        return step_kernel_(coeffs_, pc, separation * (1.0 / distance), reach - distance, v_i - v_j, w_i, w_j, history, dt,
                             out);
     }
     /// The same for a particle and a flat wall.

@@ -22,6 +22,7 @@ struct NormalHertz {
         s.radius_ratio_15 = 0.0;
         s.contact_radius = std::sqrt(p.effective_radius * overlap);
         s.stiffness = 4.0 / 3.0 * p.effective_modulus * s.contact_radius;  // k_N (reference §1.5)
+        s.sqrt_stiffness = std::sqrt(s.stiffness);
         s.elastic_force = s.stiffness * overlap;
         s.energy = 0.4 * s.elastic_force * overlap;  // ∫F dδ = (2/5) F δ
         return true;
@@ -45,17 +46,19 @@ struct NormalJKR {
             h = ContactHistory{};
             return false;
         }
-        // √(a/a0) from the last step's value: a few Newton steps instead of the closed form's cube
-        // root (jkr.hpp); stored with the history, so a resumed run continues bit for bit.
-        const double root = jkr::contact_radius_root(overlap / p.critical_overlap, h.jkr_root);
-        h.jkr_root = root;
-        const double x = root * root, x2 = x * x, x15 = x * root;
+        // (a/a0)^{1/4} from the last step's value: a few Newton steps instead of the closed form's
+        // cube root (jkr.hpp); stored with the history, so a resumed run continues bit for bit.
+        const double q = jkr::contact_radius_quarter(overlap * p.inverse_critical_overlap, h.jkr_guess);
+        h.jkr_guess = q;
+        const double root = q * q, x = root * root, x2 = x * x, x15 = x * root;
         s.overlap = overlap;
         s.radius_ratio = x;
         s.radius_ratio_15 = x15;
+        s.radius_ratio_34 = root * q;
         s.contact_radius = x * p.zero_load_radius;
         s.elastic_force = 4.0 * p.pulloff_force * (x2 * x - x15);  // jkr::force_ratio
         s.stiffness = 4.0 / 3.0 * p.effective_modulus * s.contact_radius;  // k_N (reference §1.5)
+        s.sqrt_stiffness = p.sqrt_zero_load_stiffness * root;               // √k_N = √((4/3)E* a0) x^{1/2}
         // jkr::energy_ratio(x) − jkr::energy_ratio(x_touch), with x^{7/2} = x² x^{3/2}.
         s.energy = p.pulloff_force * p.critical_overlap *
                    (4.0 * jkr::cbrt6 * (0.8 * x2 * x2 * x - (4.0 / 3.0) * x2 * x15 + x2 / 3.0) - energy_at_touch());

@@ -32,7 +32,7 @@ struct RollingMarshall {
         // ½(k_R/R)|ξ_L|².
         energy = 0.5 * stiffness / p.effective_radius * xi.squaredNorm();
         if (c.rolling_damping > 0.0) {
-            const double damping = c.rolling_damping * std::sqrt(p.effective_inertia * stiffness / p.effective_radius);
+            const double damping = c.rolling_damping * p.sqrt_rolling_inertia * s.radius_ratio_34;
             return n.cross(stiffness * xi + damping * rolling_velocity);
         }
         return stiffness * n.cross(xi);

@@ -9,6 +9,8 @@ namespace sizetopo::dem::jkr {
 
 /// 6^{1/3}, the constant of the normalised overlap law.
 inline const double cbrt6 = std::cbrt(6.0);
+/// 6^{−1/3} as a literal, so that multiplying by it folds into the code (tests check it).
+constexpr double inverse_cbrt6 = 0.55032120814910444;
 
 /// Overlap δ/δ_C of a contact of radius x = a/a0: 6^{1/3}(2x² − (4/3)x^{1/2})
 /// (seed Eq. 1 with JKR 1971; reference §1.2).
@@ -24,27 +26,29 @@ double contact_radius_ratio(double D);
 /// √x of the same root, by the closed form (x = z²·6^{−2/3}, so √x = z·6^{−1/3}).
 double contact_radius_root(double D);
 
-/// √x at overlap D by Newton's method on y = √x, where the overlap law is the polynomial
-/// g(y) = 6^{1/3}(2y⁴ − (4/3)y) = D, started from `guess` (the previous time step's √x). g is
-/// convex and increasing on the stable branch y > 6^{−1/3}, so Newton converges monotonically
-/// after at most one overshoot to the right, to machine precision in 1–3 steps for the change
-/// of D in one time step. Without a guess (0), near the turning point y = 6^{−1/3} (D = −1, where
-/// g' = 0; guess or result below 0.6, i.e. D < −0.98) or if 4 steps do not converge, it uses the
-/// closed form. Stopping at |Δy| < 1e-8 y leaves an error ≤ (g''/2g')Δy² < 1e-15 y.
-inline double contact_radius_root(double D, double guess) {
-    if (guess > 0.6) {
-        double y = guess;
+/// q = x^{1/4} at overlap D by Newton's method on q, for which the overlap law is the polynomial
+/// g(q) = 6^{1/3}(2q⁸ − (4/3)q²) = D, started from `guess` (the previous time step's q). Every
+/// power the contact law needs (x = q⁴, x^{3/2} = q⁶, and the x^{1/2}, x^{3/4} of the dashpots)
+/// is then a product, with no root taken. g is convex and increasing on the stable branch
+/// q > 6^{−1/6} = 0.742, so Newton converges monotonically after at most one overshoot to the
+/// right, to machine precision in 1–3 steps for the change of D in one time step. Without a
+/// guess (0), near the turning point (D = −1, where g' = 0; guess or result below 0.77, i.e.
+/// D < −0.98) or if 4 steps do not converge, it uses the closed form. Stopping at
+/// |Δq| < 1e-8 q leaves an error ≤ (g''/2g')Δq² < 1e-15 q.
+inline double contact_radius_quarter(double D, double guess) {
+    if (guess > 0.77) {
+        double q = guess;
         for (int k = 0; k < 4; ++k) {
-            const double y3 = y * y * y;
-            const double step = (cbrt6 * (2.0 * y3 * y - (4.0 / 3.0) * y) - D) / (cbrt6 * (8.0 * y3 - 4.0 / 3.0));
-            y -= step;
-            if (std::abs(step) < 1e-8 * y) {
-                if (y > 0.6) return y;
+            const double q2 = q * q, q6 = q2 * q2 * q2;
+            const double step = (2.0 * q6 * q2 - (4.0 / 3.0) * q2 - D * inverse_cbrt6) / (16.0 * q6 * q - (8.0 / 3.0) * q);
+            q -= step;
+            if (std::abs(step) < 1e-8 * q) {
+                if (q > 0.77) return q;
                 break;
             }
         }
     }
-    return contact_radius_root(D);
+    return std::sqrt(contact_radius_root(D));
 }
 
 /// Elastic energy W(x)/(F_C δ_C) = ∫F_ne dδ = 4·6^{1/3}[(4/5)x⁵ − (4/3)x^{7/2} + x²/3] (our

@@ -48,20 +48,20 @@ void Deposition::write_checkpoint(const std::string& path) const {
     const auto contacts = system_->stored_contacts();
     std::vector<std::int64_t> pairs;
     std::vector<Vec3> sliding, rolling;
-    std::vector<double> twist, jkr_root;
+    std::vector<double> twist, jkr_guess;
     for (const auto& c : contacts) {
         pairs.push_back(c.i);
         pairs.push_back(c.j == std::uint32_t(-1) ? -1 : std::int64_t(c.j));
         sliding.push_back(c.history.sliding);
         rolling.push_back(c.history.rolling);
         twist.push_back(c.history.twist);
-        jkr_root.push_back(c.history.jkr_root);
+        jkr_guess.push_back(c.history.jkr_guess);
     }
     out.write_table(C + "/contact_pairs", pairs, 2);
     out.write(C + "/contact_sliding", sliding);
     out.write(C + "/contact_rolling", rolling);
     out.write(C + "/contact_twist", twist);
-    out.write(C + "/contact_jkr_root", jkr_root);
+    out.write(C + "/contact_jkr_guess", jkr_guess);
     out.write(C + "/obs_time", obs_time_);
     out.write(C + "/obs_kinetic", obs_kinetic_);
     out.write(C + "/obs_inserted", obs_inserted_);
@@ -138,7 +138,7 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
     const auto sliding = in.read_vec3(C + "/contact_sliding", nc);
     const auto rolling = in.read_vec3(C + "/contact_rolling", nc);
     const auto twist = in.read_doubles(C + "/contact_twist", {nc});
-    const auto jkr_root = in.read_doubles(C + "/contact_jkr_root", {nc});
+    const auto jkr_guess = in.read_doubles(C + "/contact_jkr_guess", {nc});
     std::vector<StoredContact> contacts;
     for (long c = 0; c < nc; ++c) {
         const auto i = pairs[2 * c], j = pairs[2 * c + 1];
@@ -149,7 +149,7 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
         h.sliding = sliding[c];
         h.rolling = rolling[c];
         h.twist = twist[c];
-        h.jkr_root = jkr_root[c];
+        h.jkr_guess = jkr_guess[c];
         h.touching = true;
         contacts.push_back({std::uint32_t(i), j < 0 ? std::uint32_t(-1) : std::uint32_t(j), h});
     }

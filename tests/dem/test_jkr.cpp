@@ -101,26 +101,31 @@ TEST(JkrPair, CharacteristicQuantitiesOfTheReferenceCase) {
     EXPECT_NEAR(wall.critical_overlap, 1.438e-8, 1e-3 * 1.438e-8);
 }
 
-// The time step's solver: Newton on √x warm-started from the previous step agrees with the
+// The time step's solver: Newton on (a/a0)^{1/4} warm-started from the previous step agrees with the
 // closed form to rounding along loading and unloading paths with steps as large as a time step
 // allows (|ΔD| ≤ 0.05, the 0.05 δ_C/U0 criterion), right down to the turning point D = −1.
 TEST(JkrWarmStart, NewtonFromThePreviousStepEqualsTheClosedForm) {
     double worst = 0.0;
     for (double step : {1e-5, 1e-3, 0.02, 0.05}) {
-        double root = 0.0;  // no warm start at first touch
+        double q = 0.0;  // no warm start at first touch
         std::vector<double> path;
         for (double D = 0.0; D < 3.0; D += step) path.push_back(D);
         for (double D = 3.0; D > -1.0; D -= step) path.push_back(D);
         path.push_back(-1.0);
         for (double D : path) {
-            root = jkr::contact_radius_root(D, root);
-            const double exact = std::sqrt(jkr::contact_radius_ratio(D));
-            worst = std::max(worst, std::abs(root - exact) / exact);
-            ASSERT_NEAR(root, exact, 4e-15 * exact) << "D = " << D << ", step " << step;
+            q = jkr::contact_radius_quarter(D, q);
+            const double exact = std::sqrt(std::sqrt(jkr::contact_radius_ratio(D)));
+            worst = std::max(worst, std::abs(q - exact) / exact);
+            ASSERT_NEAR(q, exact, 4e-15 * exact) << "D = " << D << ", step " << step;
         }
     }
     EXPECT_LT(worst, 4e-15);
     // A wild guess (a contact re-formed far from its last state) still lands on the stable branch.
-    EXPECT_NEAR(jkr::contact_radius_root(0.5, 5.0), std::sqrt(jkr::contact_radius_ratio(0.5)), 1e-14);
-    EXPECT_NEAR(jkr::contact_radius_root(50.0, 0.61), std::sqrt(jkr::contact_radius_ratio(50.0)), 1e-13);
+    EXPECT_NEAR(jkr::contact_radius_quarter(0.5, 5.0), std::sqrt(std::sqrt(jkr::contact_radius_ratio(0.5))), 1e-14);
+    EXPECT_NEAR(jkr::contact_radius_quarter(50.0, 0.78), std::sqrt(std::sqrt(jkr::contact_radius_ratio(50.0))), 1e-13);
+}
+
+TEST(JkrWarmStart, InverseCubeRootOfSixLiteralIsExact) {
+    EXPECT_NEAR(jkr::inverse_cbrt6, 1.0 / std::cbrt(6.0), 2e-16);
+    EXPECT_NEAR(jkr::inverse_cbrt6 * jkr::inverse_cbrt6 * jkr::inverse_cbrt6 * 6.0, 1.0, 4e-16);
 }
