@@ -139,4 +139,6 @@ clean:
 	rm -rf build build-debug
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
--include pipelines/*.mk
+# study.mk first: it defines the `study` macro the other fragments call.
+include pipelines/study.mk
+-include $(filter-out pipelines/study.mk,$(wildcard pipelines/*.mk))

@@ -24,7 +24,11 @@ for f in "$dir"/*.summary.csv; do
   grep -v '^#' "$f" | head -1 | sed 's/[^,]*/---/g; s/,/ | /g; s/^/| /; s/$/ |/'
   grep -v '^#' "$f" | tail -n +2 | awk -F, '{ printf "|"; for (i = 1; i <= NF; i++) printf " %s |", ($i ~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ ? sprintf("%.4g", $i) : $i); print "" }'
 done
+if [ -f "$dir/stored/compare/report.md" ]; then
+  echo; echo "## The stored deposits (tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
+  echo "See [stored/compare/report.md](stored/compare/report.md): four packings of 2000 spheres made by \`deposit\` (data/sample/deposits; Gaussian σ = 0.1 and 0.3, Ad = 12 and 2.4), their fitted model parameters, the agreement table and the paper's figures."
+fi
 if [ -f "$dir/study/compare/report.md" ]; then
-  echo; echo "## The whole chain (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
+  echo; echo "## The whole chain, live (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
   echo "See [study/compare/report.md](study/compare/report.md): agreement table, fitted parameters and the paper's figures for the tiny live study."
 fi
