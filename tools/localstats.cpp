@@ -72,10 +72,10 @@ int main(int argc, char** argv) {
             }
 
             const io::Packing packing = io::read_packing(packing_path);
-            const io::H5In tess = io::H5In::open(tess_path);
+            const io::Tessellation tess = io::read_tessellation(tess_path);
             stats::CellInputInfo input_info;
             const stats::CellComplex cells = stats::read_cells(packing, tess, input_opt, input_info);
-            const stats::LocalStats result = stats::compute_local_stats(cells, opt, tess.name());
+            const stats::LocalStats result = stats::compute_local_stats(cells, opt, tess.source);
             stats::check_columns(filter, result);
 
             io::ParameterSet own;  // this tool's effective settings
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
                 provenance.param(name, std::holds_alternative<double>(value) ? io::format_double(std::get<double>(value)) : std::get<std::string>(value));
             }
             provenance.input(packing.source, packing.sha256, packing.provenance);
-            provenance.input(tess);
+            provenance.input(tess.source, tess.sha256, tess.provenance);
 
             auto header = provenance.csv_metadata();
             for (const char* key : {"ad", "sigma", "distribution", "seed", "r0", "contact", "margin_over_r0", "area_threshold"})

@@ -108,7 +108,7 @@ bool VerletList::needs_rebuild(const PeriodicBox& box, const std::vector<Vec3>& 
     const double limit2 = 0.25 * skin_ * skin_;
     const std::size_t n = position.size();
     bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static) if (n > 2 * System::parallel_threshold)
+#pragma omp parallel for reduction(|| : moved) schedule(static) if (n > System::parallel_threshold)
     for (std::size_t i = 0; i < n; ++i)
         if (box.separation(reference_[i], position[i]).squaredNorm() > limit2) moved = true;
     return moved;

@@ -2,48 +2,23 @@
 #include "stats/tess_input.hpp"
 #include <cmath>
 #include "core/error.hpp"
-#include "io/provenance.hpp"
 
 namespace sizetopo::stats {
 
-namespace {
-// The SHA-256 values of the inputs named by the last tessellate record of the chain.
-std::vector<std::string> tessellated_inputs(const std::vector<io::ProvenanceRecord>& chain, bool& found) {
-    found = false;
-    std::vector<std::string> shas;
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-        if (it->get("tool") != "tessellate") continue;
-        found = true;
-        for (const auto& [key, value] : it->fields)
-            if (key.rfind("input.", 0) == 0 && key.size() > 7 && key.compare(key.size() - 7, 7, ".sha256") == 0) shas.push_back(value);
-        break;
-    }
-    return shas;
-}
-}  // namespace
-
-CellComplex read_cells(const io::Packing& packing, const io::H5In& tess, const CellInputOptions& options,
+CellComplex read_cells(const io::Packing& packing, const io::Tessellation& tess, const CellInputOptions& options,
                        CellInputInfo& info) {
-    const long n = long(packing.size());
-    if (auto attr = tess.attr_double("/parameters", "n_particles"); attr && long(*attr) != n)
-        data_error(tess.where("/parameters n_particles"), "tessellation of " + std::to_string(long(*attr)) +
-                                                              " particles, but " + packing.source + " holds " + std::to_string(n));
-    const auto volume_shape = tess.shape("/cells/volume");
-    if (volume_shape.size() != 1 || long(volume_shape[0]) != n)
-        data_error(tess.where("/cells/volume"), std::to_string(volume_shape.empty() ? 0 : volume_shape[0]) +
-                                                    " cells, but " + packing.source + " holds " + std::to_string(n) + " particles");
+    const std::size_t n = packing.size();
+    if (tess.size() != n)
+        data_error(tess.source + ": /cells/volume", std::to_string(tess.size()) + " cells, but " + packing.source +
+                                                      " holds " + std::to_string(n) + " particles");
     if (options.check_provenance) {
-        bool found = false;
-        const auto shas = tessellated_inputs(io::read_provenance(tess), found);
-        if (!found)
-            data_error(tess.where("/parameters/provenance"), "no tessellate record, so it cannot be matched to " + packing.source +
-                                                                 " (use --no-provenance-check to accept it)");
-        bool match = false;
-        for (const auto& s : shas) match = match || s == packing.sha256;
-        if (!match)
-            data_error(tess.name(), "was not made from " + packing.source + " (its tessellate record names input SHA-256 " +
-                                        (shas.empty() ? std::string("none") : shas.front().substr(0, 12)) + "..., the packing's is " +
-                                        packing.sha256.substr(0, 12) + "...)");
+        const std::string made_from = tess.packing_sha256();
+        if (made_from.empty())
+            data_error(tess.source + ": /parameters/provenance", "no tessellate record naming its input, so it cannot be matched to " +
+                                                                     packing.source + " (use --no-provenance-check to accept it)");
+        if (made_from != packing.sha256)
+            data_error(tess.source, "was not made from " + packing.source + " (its tessellate record names input SHA-256 " +
+                                        made_from.substr(0, 12) + "..., the packing's is " + packing.sha256.substr(0, 12) + "...)");
     }
 
     CellComplex c;
@@ -69,23 +44,21 @@ CellComplex read_cells(const io::Packing& packing, const io::H5In& tess, const C
         info.r0_source = "mean radius";
     }
 
-    c.cell_volume = tess.read_doubles("/cells/volume", {n});
-    const auto status = tess.read_ints("/cells/status", {n});
-    c.status.assign(status.begin(), status.end());
-    c.offsets = tess.read_ints("/cells/neighbour_offsets", {n + 1});
-    c.neighbours = tess.read_ints("/cells/neighbours", {-1});
-    const long k = long(c.neighbours.size());
-    c.gap = tess.read_doubles("/faces/gap", {k});
-    c.face_area = tess.read_doubles("/faces/area", {k});
-    info.tess_method = tess.attr_string("/parameters", "method").value_or("unknown");
-    info.tess_area_threshold = tess.attr_double("/parameters", "area_threshold").value_or(0.0);
+    c.cell_volume = tess.volume;
+    c.status.assign(tess.status.begin(), tess.status.end());
+    c.offsets = tess.neighbour_offsets;
+    c.neighbours = tess.neighbours;
+    c.gap = tess.gap;
+    c.face_area = tess.face_area;
+    info.tess_method = tess.method;
+    info.tess_area_threshold = tess.area_threshold;
     c.tess_area_threshold = info.tess_area_threshold;
 
     if (options.use_dem_contacts && !packing.contacts.pairs.empty()) {
         c.has_dem_contacts = true;
         c.dem_contacts = packing.contacts.pairs;
     }
-    c.validate(tess.name());
+    c.validate(tess.source);
     return c;
 }
 

@@ -2,8 +2,8 @@
 // the tessellation was made from this very packing (provenance SHA-256 and particle count).
 #pragma once
 #include <string>
-#include "io/h5.hpp"
 #include "io/packing.hpp"
+#include "io/tess_format.hpp"
 #include "stats/cells.hpp"
 
 namespace sizetopo::stats {
@@ -21,9 +21,10 @@ struct CellInputInfo {
     double tess_area_threshold = 0;
 };
 
-/// Reads the cells. Bad-data errors name the file and dataset: a tess.h5 whose provenance does not
-/// name this packing, a particle count that differs, inconsistent CSR arrays.
-CellComplex read_cells(const io::Packing& packing, const io::H5In& tess, const CellInputOptions& options,
+/// The cells of `packing` with the tessellation `tess` (io::read_tessellation, which has checked
+/// its layout). Bad-data errors name the file and dataset: a tess.h5 whose provenance does not
+/// name this packing, or a cell count that differs from the particle count.
+CellComplex read_cells(const io::Packing& packing, const io::Tessellation& tess, const CellInputOptions& options,
                        CellInputInfo& info);
 
 }  // namespace sizetopo::stats

@@ -63,10 +63,14 @@ void write_tess(const stats::CellComplex& c, const fs::path& path, const std::st
     out.group("/cells");
     out.group("/faces");
     out.write("/cells/volume", std::vector<double>(c.cell_volume.begin(), c.cell_volume.begin() + n), "m^3");
+    std::vector<double> phi(n);
+    for (std::size_t i = 0; i < n; ++i) phi[i] = 4.0 / 3.0 * M_PI * std::pow(c.radius[i], 3) / c.cell_volume[i];
+    out.write("/cells/phi_local", phi);
     out.write("/cells/status", std::vector<std::int32_t>(c.status.begin(), c.status.begin() + n));
     out.write("/cells/neighbour_offsets", std::vector<std::int64_t>(c.offsets.begin(), c.offsets.begin() + n + 1));
     const std::size_t k = c.offsets[n];
     out.write("/cells/neighbours", std::vector<std::int64_t>(c.neighbours.begin(), c.neighbours.begin() + k));
+    out.write_table("/cells/image_shift", std::vector<std::int64_t>(3 * k, 0), 3);
     out.write("/faces/area", std::vector<double>(c.face_area.begin(), c.face_area.begin() + k), "m^2");
     out.write("/faces/gap", std::vector<double>(c.gap.begin(), c.gap.begin() + k), "m");
     out.group("/parameters");
@@ -109,7 +113,7 @@ TEST(ToolFixture, WritesAndReadsBackSimpleCubic) {
 
     const io::Packing packing = io::read_packing((dir / "sc_packing.h5").string());
     stats::CellInputInfo info;
-    const stats::CellComplex cells = stats::read_cells(packing, io::H5In::open((dir / "sc_tess.h5").string()), {}, info);
+    const stats::CellComplex cells = stats::read_cells(packing, io::read_tessellation((dir / "sc_tess.h5").string()), {}, info);
     EXPECT_EQ(info.r0_source, "packing /parameters r0");
     EXPECT_DOUBLE_EQ(cells.r0, r0);
     EXPECT_TRUE(cells.has_dem_contacts);
@@ -120,7 +124,7 @@ TEST(ToolFixture, WritesAndReadsBackSimpleCubic) {
     for (double z : s.bulk_values("z_dem")) ASSERT_EQ(z, 6);
 
     try {
-        stats::read_cells(packing, io::H5In::open((dir / "sc_tess_other.h5").string()), {}, info);
+        stats::read_cells(packing, io::read_tessellation((dir / "sc_tess_other.h5").string()), {}, info);
         FAIL() << "foreign tessellation accepted";
     } catch (const Error& e) {
         EXPECT_EQ(e.code(), ExitCode::bad_data);
@@ -128,13 +132,13 @@ TEST(ToolFixture, WritesAndReadsBackSimpleCubic) {
     }
     stats::CellInputOptions unchecked;
     unchecked.check_provenance = false;
-    EXPECT_NO_THROW(stats::read_cells(packing, io::H5In::open((dir / "sc_tess_other.h5").string()), unchecked, info));
+    EXPECT_NO_THROW(stats::read_cells(packing, io::read_tessellation((dir / "sc_tess_other.h5").string()), unchecked, info));
     try {
-        stats::read_cells(packing, io::H5In::open((dir / "sc_tess_short.h5").string()), {}, info);
+        stats::read_cells(packing, io::read_tessellation((dir / "sc_tess_short.h5").string()), {}, info);
         FAIL() << "short tessellation accepted";
     } catch (const Error& e) {
         EXPECT_EQ(e.code(), ExitCode::bad_data);
-        EXPECT_NE(std::string(e.what()).find("n_particles"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("sc_tess_short.h5"), std::string::npos) << e.what();
     }
 }
 

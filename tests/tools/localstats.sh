@@ -24,7 +24,7 @@ check dem_contacts "$LS" "$FIX/sc_packing.h5" "$FIX/sc_tess.h5" -o l3.h5 --conta
 
 expect_fail foreign_tess 3 'was not made from' "$LS" "$FIX/sc_packing.h5" "$FIX/sc_tess_other.h5" -o x.h5
 check foreign_tess_no_output test ! -e x.h5
-expect_fail mismatched_n 3 'n_particles' "$LS" "$FIX/sc_packing.h5" "$FIX/sc_tess_short.h5" -o x.h5
+expect_fail mismatched_n 3 'sc_tess_short.h5: /cells/neighbours' "$LS" "$FIX/sc_packing.h5" "$FIX/sc_tess_short.h5" -o x.h5
 expect_fail no_bulk 3 'no bulk particles' "$LS" "$FIX/thin_packing.h5" "$FIX/thin_tess.h5" -o x.h5
 expect_fail missing_file 4 'nonexistent' "$LS" "$FIX/nonexistent.h5" "$FIX/sc_tess.h5" -o x.h5
 expect_fail dem_without_list 2 'no DEM contact list' "$LS" "$FIX/thin_packing.h5" "$FIX/thin_tess.h5" -o x.h5 --contact dem --margin 0
