@@ -83,16 +83,28 @@ PAPER_ADS ?= 12 2.4 0.48 0.015 nonadh
 PAPER_SEEDS ?= 1 2 3
 PAPER_N ?= 5000
 PAPER_MC_CELLS ?= 10000000
-$(eval $(call study,$(PAPER_ROOT),$(PAPER_DISTS),$(PAPER_SIGMAS),$(PAPER_ADS),$(PAPER_SEEDS),$(PAPER_N),$(PAPER_MC_CELLS)))
+# r_p0 = 10 um for every case (U0 from Ad); radii truncated at r > 0.25 r_p0 so the smallest pair
+# does not set a vanishing step; the feed 4x denser than the dilute default (dem-model.md §4.7);
+# a 5 ns step (T_R/13 of the smallest pair, within the stability bound). Expected cost in
+# docs/pipelines.md.
+PAPER_DEPOSIT_OPTS ?= --r-min 0.25 --feed-fraction 0.02 --dt 5e-9
+$(eval $(call study,$(PAPER_ROOT),$(PAPER_DISTS),$(PAPER_SIGMAS),$(PAPER_ADS),$(PAPER_SEEDS),$(PAPER_N),$(PAPER_MC_CELLS),$(PAPER_DEPOSIT_OPTS)))
 
+# The reduced study (docs/paper-small/ holds the report of one run): 8 cases of N = 1000 at
+# r_p0 = 10 um, one seed, in about half an hour on 2 cores. Its deposits trade accuracy for time,
+# and say so in their /parameters: radii truncated at r > 0.25 r_p0, a dense feed, a 5 ns step
+# (T_R/13 of the smallest pair, inside the stability bound; the default accuracy criterion is ~20x
+# smaller) and a limit of 4 ms simulated (fill 1.2-2.7 ms, then relaxation; at_rest=false when the
+# limit stops a run, which is reproducible, unlike a wall-clock limit).
 SMALL_ROOT ?= runs-small
 SMALL_DISTS ?= gaussian lognormal
 SMALL_SIGMAS ?= 0.2 0.4
-SMALL_ADS ?= 12 0.48 nonadh
-SMALL_SEEDS ?= 1 2
+SMALL_ADS ?= 12 2.4
+SMALL_SEEDS ?= 1
 SMALL_N ?= 1000
 SMALL_MC_CELLS ?= 1000000
-$(eval $(call study,$(SMALL_ROOT),$(SMALL_DISTS),$(SMALL_SIGMAS),$(SMALL_ADS),$(SMALL_SEEDS),$(SMALL_N),$(SMALL_MC_CELLS)))
+SMALL_DEPOSIT_OPTS ?= --r-min 0.25 --feed-fraction 0.2 --dt 5e-9 --max-time 0.004 --threads 1
+$(eval $(call study,$(SMALL_ROOT),$(SMALL_DISTS),$(SMALL_SIGMAS),$(SMALL_ADS),$(SMALL_SEEDS),$(SMALL_N),$(SMALL_MC_CELLS),$(SMALL_DEPOSIT_OPTS)))
 
 .PHONY: paper paper-small paper-runs paper-small-runs
 paper: tools $(PAPER_ROOT)/compare/report.md
