@@ -27,6 +27,12 @@ LDLIBS   += $(HDF5_LIBS) -lcrypto -lgmp -lmpfr -fopenmp
 ifeq ($(DEBUG),1)
   LDFLAGS += -fsanitize=address,undefined
 endif
+# Sources with runtime-dispatched SIMD kernels (lib/core/simd.hpp): no FMA contraction, so every
+# variant (baseline, AVX2, AVX-512) computes the same bits; no errno from sqrt and no trapping
+# maths, so their loops vectorise (neither changes a value); -Wno-psabi: their SIMD vectors
+# never cross a call (always inlined), so the ABI note does not apply.
+SIMD_SRC := lib/core/lane_rng.cpp lib/core/vector_math.cpp
+$(patsubst %.cpp,$(BUILD)/obj/%.o,$(SIMD_SRC)): CXXFLAGS += -ffp-contract=off -fno-math-errno -fno-trapping-math -Wno-psabi
 
 # Extra link libraries of one test folder (tests/DIR -> TEST_LDLIBS_DIR); one line per folder.
 TEST_LDLIBS_tess := -lvoro++

@@ -48,6 +48,21 @@ public:
     /// Uniform double in (0, 1]: safe under log().
     double uniform_pos() { return static_cast<double>(((*this)() >> 11) + 1) * 0x1.0p-53; }
 
+    /// Advances the engine by 2^128 steps (Blackman & Vigna's jump polynomial for xoshiro256):
+    /// successive jumps of one engine give non-overlapping subsequences of length 2^128.
+    void jump() {
+        constexpr std::uint64_t polynomial[4] = {0x180ec6d33cfd0abaull, 0xd5a61266f0c9392cull,
+                                                 0xa9582618e03fc9aaull, 0x39abdc4529b1661cull};
+        std::uint64_t t[4] = {0, 0, 0, 0};
+        for (std::uint64_t word : polynomial)
+            for (int b = 0; b < 64; ++b) {
+                if (word & (std::uint64_t(1) << b))
+                    for (int i = 0; i < 4; ++i) t[i] ^= s_[i];
+                (*this)();
+            }
+        for (int i = 0; i < 4; ++i) s_[i] = t[i];
+    }
+
     /// The raw state, for checkpoints.
     const std::uint64_t* state() const { return s_; }
     void set_state(const std::uint64_t s[4]) { for (int i = 0; i < 4; ++i) s_[i] = s[i]; }
