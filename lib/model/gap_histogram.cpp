@@ -22,13 +22,13 @@ public:
         for (std::size_t i = 0; i < weights.size(); ++i)
             mean_ += (cumulative_[i + 1] - cumulative_[i]) * 0.5 * (edges_[i] + edges_[i + 1]);
     }
-    double sample(Rng& rng) const override {
-        // Inverse of the piecewise-linear CDF: one uniform picks the bin and the place inside it.
-        const double u = rng.uniform();
+    double sample(Rng& rng) const override { return quantile(rng.uniform()); }
+    double quantile(double u) const override {
+        // Inverse of the piecewise-linear CDF: u picks the bin and the place inside it.
         const auto it = std::upper_bound(cumulative_.begin() + 1, cumulative_.end(), u);
         const std::size_t i = std::min<std::size_t>(it - cumulative_.begin() - 1, cumulative_.size() - 2);
         const double p = cumulative_[i + 1] - cumulative_[i];
-        const double t = p > 0 ? (u - cumulative_[i]) / p : 0.0;
+        const double t = p > 0 ? std::min(1.0, (u - cumulative_[i]) / p) : 0.0;
         return edges_[i] + t * (edges_[i + 1] - edges_[i]);
     }
     double cdf(double x) const override {

@@ -23,6 +23,9 @@ public:
     virtual double sample(Rng& rng) const = 0;
     /// The same law drawn with lib/core's samplers, for the reference loop (default: sample()).
     virtual double sample_reference(Rng& rng) const { return sample(rng); }
+    /// Inverse CDF at u in [0, 1] (Q(0) the lowest gap, Q(1) the highest, possibly +inf): the
+    /// fast path draws a non-contact's gap as Q(V), V uniform (see Granocentric::cells).
+    virtual double quantile(double u) const = 0;
     /// Exact CDF of the law (for tests and checks).
     virtual double cdf(double d_s) const = 0;
     /// Mean of the law.

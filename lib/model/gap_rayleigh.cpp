@@ -13,6 +13,7 @@ public:
     explicit RayleighGap(double scale) : scale_(scale) {}
     double sample(Rng& rng) const override { return sample_rayleigh_zig(rng, scale_); }
     double sample_reference(Rng& rng) const override { return sample_rayleigh(rng, scale_); }
+    double quantile(double u) const override { return scale_ * std::sqrt(-2.0 * std::log1p(-u)); }
     double cdf(double x) const override { return x <= 0 ? 0.0 : -std::expm1(-x * x / (2 * scale_ * scale_)); }
     GapInlineForm inline_form() const override { return {GapInlineForm::rayleigh, scale_}; }
     double mean() const override { return scale_ * std::sqrt(std::numbers::pi / 2); }

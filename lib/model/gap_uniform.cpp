@@ -10,6 +10,7 @@ class UniformGap final : public GapLaw {
 public:
     explicit UniformGap(double max) : max_(max) {}
     double sample(Rng& rng) const override { return sample_uniform(rng, 0.0, max_); }
+    double quantile(double u) const override { return max_ * u; }
     double cdf(double x) const override { return std::clamp(x / max_, 0.0, 1.0); }
     GapInlineForm inline_form() const override { return {GapInlineForm::uniform, max_}; }
     double mean() const override { return 0.5 * max_; }

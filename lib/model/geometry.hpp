@@ -4,7 +4,9 @@
 #pragma once
 #include <cmath>
 #include <numbers>
-#include <emmintrin.h>  // SSE2, part of the x86-64 baseline
+#include <cstddef>
+#include <cstdint>
+#include "core/simd.hpp"
 
 namespace sizetopo::model {
 
@@ -13,7 +15,7 @@ namespace sizetopo::model {
 /// x = r_p / D, D = r_c + r_p + d_s. Written as 2 pi x^2 / (1 + sqrt(1 - x^2)), which is the same
 /// quantity without the cancellation of 1 - sqrt(1 - x^2) for small x (granocentric.md §3 (iv));
 /// multiplied through by D^2 it is 2 pi r_p^2 / (D (D + sqrt(D^2 - r_p^2))), one division.
-inline double solid_angle(double r_c, double r_p, double d_s) {
+[[gnu::always_inline]] inline double solid_angle(double r_c, double r_p, double d_s) {
     const double D = r_c + r_p + d_s;
     const double rp2 = r_p * r_p;
     return 2.0 * std::numbers::pi * rp2 / (D * (D + std::sqrt((D - r_p) * (D + r_p))));
@@ -69,55 +71,74 @@ inline double capped_cone_volume_eq7(double r_c, double r_p, double d_s, double 
     return std::numbers::pi * a * a * a * b / (24.0 * D) * (b * b / (den * den) - 1.0);
 }
 
-/// Eq. 4 for n neighbours of one centre: omega[i] = solid_angle(r_c, r_p[i], d_s[i]), two at a
-/// time with SSE2 (IEEE sqrt and division, so the values are those of the scalar function).
+/// Eq. 4 for n neighbours of one centre: omega[i] = solid_angle(r_c, r_p[i], d_s[i]). A plain
+/// loop: where it is compiled for SIMD (core/simd.hpp kernels) the compiler vectorises it, with
+/// IEEE square root and division, so the values are those of the scalar function.
 inline void solid_angles(double r_c, const double* r_p, const double* d_s, double* omega, std::size_t n) {
-    const __m128d rc = _mm_set1_pd(r_c), two_pi = _mm_set1_pd(2.0 * std::numbers::pi);
-    std::size_t i = 0;
-    for (; i + 1 < n; i += 2) {
-        const __m128d rp = _mm_loadu_pd(r_p + i);
-        const __m128d D = _mm_add_pd(_mm_add_pd(rc, rp), _mm_loadu_pd(d_s + i));
-        const __m128d root = _mm_sqrt_pd(_mm_mul_pd(_mm_sub_pd(D, rp), _mm_add_pd(D, rp)));
-        const __m128d num = _mm_mul_pd(two_pi, _mm_mul_pd(rp, rp));
-        _mm_storeu_pd(omega + i, _mm_div_pd(num, _mm_mul_pd(D, _mm_add_pd(D, root))));
-    }
-    for (; i < n; ++i) omega[i] = solid_angle(r_c, r_p[i], d_s[i]);
+    for (std::size_t i = 0; i < n; ++i) omega[i] = solid_angle(r_c, r_p[i], d_s[i]);
 }
 
-/// Sum over n neighbours of capped_cone_volume(r_c, r_p[i], d_s[i], mul * omega[i] + add), two
-/// at a time with SSE2. `inside` becomes false when any cone has a non-positive solid angle or
-/// passes the sheet's asymptote (the sum is then meaningless).
-inline double capped_cone_volumes(double r_c, const double* r_p, const double* d_s, const double* omega, int n,
+/// Sum over n neighbours of capped_cone_volume(r_c, r_p[i], d_s[i], mul * omega[i] + add)
+/// (Eqs. 5 and 7 with Omega' = mul Omega + add), summed in eight interleaved partial sums (lane
+/// i mod 8) combined pairwise: one fixed order, so every W (lanes per SIMD register,
+/// core/simd.hpp; 1 = scalar) gives the same bits. `inside` becomes false when any cone has a
+/// non-positive solid angle or passes the sheet's asymptote (the sum is then meaningless).
+/// With `padded`, the arrays must be readable (finite) up to n rounded up to a multiple of 8, and
+/// the last group is evaluated whole with its extra lanes masked.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // always inlined: no vector crosses a call
+template <int W = 1, bool padded = false>
+[[gnu::always_inline]] inline double capped_cone_volumes(double r_c, const double* r_p, const double* d_s, const double* omega, int n,
                                   double mul, double add, bool& inside) {
-    constexpr double pi = std::numbers::pi;
-    const __m128d rc = _mm_set1_pd(r_c), two_rc = _mm_set1_pd(2.0 * r_c), two = _mm_set1_pd(2.0),
-                  vmul = _mm_set1_pd(mul), vadd = _mm_set1_pd(add), zero = _mm_setzero_pd(),
-                  inv_two_pi = _mm_set1_pd(1.0 / (2.0 * pi)), pi_24 = _mm_set1_pd(pi / 24.0);
-    __m128d sum = zero, outside = zero;
+    using P = simd::Pack<W>;
+    using F = typename P::F;
+    using M = typename P::M;
+    constexpr int group = 8, K = group / W;  // K packs of W lanes make one group of 8
+    constexpr double pi_24 = std::numbers::pi / 24.0, inv_two_pi = 1.0 / (2.0 * std::numbers::pi);
+    F part[K];
+    M outside[K];
+    for (int k = 0; k < K; ++k) { part[k] = F{} + 0.0; outside[k] = M{} + 0; }
+    // Eq. 7 as in capped_cone_volume(): V = pi a^3 b w (b + den) / (24 den^2), w = Omega' / (2 pi)
+    // (Eq. 5's 1 - cos theta_c), den = b - D w = r_p - r_c + D cos theta_c; lanes not in use add 0.
+    auto add_pack = [&](const double* rp_at, const double* ds_at, const double* omega_at, int k, M used) __attribute__((always_inline)) {
+        const F rp = P::load(rp_at), ds = P::load(ds_at);
+        const F cone = mul * P::load(omega_at) + add;
+        const F w = cone * inv_two_pi;
+        const F D = r_c + rp + ds;
+        const F a = ds + 2.0 * r_c, b = ds + 2.0 * rp;
+        const F den = b - D * w;
+        const F v = pi_24 * (a * a * a) * ((b * w) * (b + den)) / (den * den);
+        part[k] += P::keep(used, v);
+        // den <= 0 or cone <= 0 <=> x - 2^-1074 has its sign bit set (a NaN makes the sum non-finite)
+        outside[k] |= used & (P::bits(den - 0x1p-1074) | P::bits(cone - 0x1p-1074));
+    };
     int i = 0;
-    for (; i + 1 < n; i += 2) {
-        const __m128d rp = _mm_loadu_pd(r_p + i), ds = _mm_loadu_pd(d_s + i);
-        const __m128d cone = _mm_add_pd(_mm_mul_pd(vmul, _mm_loadu_pd(omega + i)), vadd);
-        const __m128d w = _mm_mul_pd(cone, inv_two_pi);                      // 1 - cos theta_c (Eq. 5)
-        const __m128d D = _mm_add_pd(_mm_add_pd(rc, rp), ds);
-        const __m128d a = _mm_add_pd(ds, two_rc), b = _mm_add_pd(ds, _mm_mul_pd(two, rp));
-        const __m128d den = _mm_sub_pd(b, _mm_mul_pd(D, w));                 // r_p - r_c + D cos theta_c
-        const __m128d a3 = _mm_mul_pd(_mm_mul_pd(a, a), a);
-        const __m128d num = _mm_mul_pd(_mm_mul_pd(pi_24, a3), _mm_mul_pd(_mm_mul_pd(b, w), _mm_add_pd(b, den)));
-        sum = _mm_add_pd(sum, _mm_div_pd(num, _mm_mul_pd(den, den)));      // Eq. 7
-        outside = _mm_or_pd(outside, _mm_or_pd(_mm_cmpngt_pd(den, zero), _mm_cmpngt_pd(cone, zero)));
+    for (; i + group <= n; i += group)
+        for (int k = 0; k < K; ++k) add_pack(r_p + i + W * k, d_s + i + W * k, omega + i + W * k, k, P::lanes_below(W));
+    if (i < n) {  // the last, partial group: its extra lanes masked
+        const double* rp = r_p + i;
+        const double* ds = d_s + i;
+        const double* om = omega + i;
+        double copy[3][group];
+        if constexpr (!padded) {  // not readable past n: a padded copy
+            for (int l = 0; l < group; ++l) {
+                copy[0][l] = i + l < n ? r_p[i + l] : 1.0;
+                copy[1][l] = i + l < n ? d_s[i + l] : 0.0;
+                copy[2][l] = i + l < n ? omega[i + l] : 0.0;
+            }
+            rp = copy[0]; ds = copy[1]; om = copy[2];
+        }
+        for (int k = 0; k < K; ++k) add_pack(rp + W * k, ds + W * k, om + W * k, k, P::lanes_below(n - i - W * k));
     }
-    double lanes[2];
-    _mm_storeu_pd(lanes, sum);
-    double total = lanes[0] + lanes[1];
-    bool ok = _mm_movemask_pd(outside) == 0;
-    for (; i < n; ++i) {
-        const double cone = mul * omega[i] + add;
-        ok = ok && cone > 0.0 && cone_meets_sheet(r_c, r_p[i], d_s[i], cone);
-        total += capped_cone_volume(r_c, r_p[i], d_s[i], cone);
+    bool any_outside = false;
+    double lanes[group];
+    for (int k = 0; k < K; ++k) {
+        any_outside |= P::any_sign(outside[k]);
+        P::store(lanes + W * k, part[k]);
     }
-    inside = ok;
-    return total;
+    inside = !any_outside;
+    return ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
 }
+#pragma GCC diagnostic pop
 
 }  // namespace sizetopo::model

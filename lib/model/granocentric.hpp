@@ -58,24 +58,32 @@ struct Cell {
     bool saturated = false;///< the m = max_neighbours potential neighbours did not reach Omega*
 };
 
-/// Per-thread working memory of the fast path (grows to the largest n_b seen, then stays).
+/// Per-thread working memory of the fast path: one cell's neighbours (grows to the largest n_b
+/// seen, then stays).
 struct CellScratch {
     std::vector<double> r_p, d_s, omega;
+    std::vector<std::uint64_t> contact;  ///< 0 or 1 (64-bit, like the doubles, for the vectoriser)
     void grow(std::size_t n);
 };
 
-/// One random stream of cells: the engine, the fast (ziggurat) size sampler, and a buffer of
-/// pre-drawn potential neighbours. A potential neighbour's radius, contact uniform and gap do
-/// not depend on the centre (gaps are absolute), so they form one i.i.d. sequence that
-/// successive cells consume in order; drawing it in batches lets the CPU overlap the draws.
+/// One random stream of cells. Its potential neighbours form one i.i.d. sequence that successive
+/// cells consume in order, because a potential neighbour's radius, contact and gap do not depend
+/// on the centre (gaps are absolute; --gap-scaling pair is applied when a cell takes it). The
+/// sequence is drawn in batches, vectorised: entry i is a radius radius[i] (step (i)) and one
+/// uniform uniform[i] that decides the contact, U <= p_c (step (ii)), and otherwise gives the gap
+/// gap[i] = Q((U - p_c) / (1 - p_c)), Q the gap law's inverse CDF (step (iii); given U > p_c,
+/// (U - p_c) / (1 - p_c) is uniform and independent of the contact draw).
 struct CellStream {
+    /// Block `stream` of a run seeded with `seed`: rng = Rng(seed, stream), lanes derived from it.
     CellStream(const SizeDistribution& sizes, std::uint64_t seed, std::uint64_t stream)
-        : rng(seed, stream), size(sizes) {}
-    Rng rng;
+        : rng(seed, stream), lanes(rng), size(sizes) {}
+    Rng rng;                 ///< the samplers' rare slow branches and truncation redraws
+    LaneRng lanes;           ///< the batch draws
     FastSizeSampler size;
-    static constexpr std::size_t batch = 256;
-    double radius[batch], uniform[batch], gap[batch];
-    std::size_t next = 0, filled = 0;  ///< the unconsumed neighbours are [next, filled)
+    static constexpr std::size_t batch = 512;  ///< entries drawn per refill (a multiple of LaneRng::lanes)
+    static constexpr std::size_t chunk = 8;    ///< neighbours a cell evaluates at a time
+    alignas(64) double radius[batch + chunk], uniform[batch + chunk], gap[batch + chunk];
+    std::size_t next = 0, filled = 0;  ///< the unconsumed entries are [next, filled)
 };
 
 /// The model, ready to draw cells. Thread-safe: cell() only reads the model.
@@ -85,19 +93,23 @@ public:
     const ModelParams& params() const { return p_; }
     const GapLaw& gap_law() const { return *gap_; }
 
-    /// One cell (the fast path): r_c from the stream; then potential neighbours j = 0, 1, ...
-    /// taken in order from the stream's neighbour sequence (radius; contact when j < z_min or
-    /// its uniform <= p_c; its gap used only when not in contact) until the running sum of
-    /// Omega passes Omega*; then one uniform for the Bernoulli(1/2) of step (v).
+    /// `count` successive cells of the stream into `out` (the fast path, vectorised for the CPU,
+    /// core/simd.hpp; the same cells on every CPU). Per cell: the next entry of the stream's
+    /// sequence gives the centre r_c (step (i)) and, by its uniform < 1/2, step (v)'s
+    /// Bernoulli(1/2); then potential neighbours j = 0, 1, ... are the following entries (a
+    /// contact when j < z_min or by its draw) until the running sum of Omega passes Omega*.
+    void cells(CellStream& stream, CellScratch& scratch, Cell* out, std::size_t count) const;
+    /// One cell: cells(stream, scratch, &c, 1).
     Cell cell(CellStream& stream, CellScratch& scratch) const;
+    /// Draws CellStream::batch more entries of the stream's neighbour sequence behind its
+    /// unconsumed ones (fewer than CellStream::chunk of them; cells() calls this when it runs short).
+    void refill(CellStream& stream) const;
 
     /// Steps (vi)-(vii) for given neighbours: Omega_tot, the redistributed cones, V_c, phi_local,
     /// validity. `omega[i]` must be solid_angle(r_c, r_p[i], d_s[i]).
     void close_cell(Cell& c, const double* r_p, const double* d_s, const double* omega) const;
 
 private:
-    template <class DrawGap>
-    Cell cell_with(CellStream& stream, CellScratch& scratch, DrawGap draw_gap) const;
     ModelParams p_;
     std::unique_ptr<GapLaw> gap_;
 };

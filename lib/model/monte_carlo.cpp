@@ -26,6 +26,8 @@ RunResult run_monte_carlo(const Granocentric& model, const RunSettings& s) {
 #pragma omp parallel num_threads(threads)
     {
         CellScratch scratch;
+        constexpr std::size_t batch = 256;  // cells drawn per call of the fast path
+        Cell cells[batch];
         for (std::uint64_t base = 0; base < n_blocks; base += round) {
             const std::uint64_t in_round = std::min(round, n_blocks - base);
 #pragma omp for schedule(dynamic, 1)
@@ -37,10 +39,11 @@ RunResult run_monte_carlo(const Granocentric& model, const RunSettings& s) {
                 const std::uint64_t count = std::min(s.block_cells, s.cells - first);
                 CellStream stream(model.params().sizes, s.seed, b);
                 if (s.keep_cells) slot_cells[k].clear();
-                for (std::uint64_t i = 0; i < count; ++i) {
-                    const Cell c = model.cell(stream, scratch);
-                    stats.add(c);
-                    if (s.keep_cells) slot_cells[k].push_back(c);
+                for (std::uint64_t i = 0; i < count; i += batch) {
+                    const std::size_t n = std::size_t(std::min<std::uint64_t>(batch, count - i));
+                    model.cells(stream, scratch, cells, n);
+                    stats.add(cells, n);
+                    if (s.keep_cells) slot_cells[k].insert(slot_cells[k].end(), cells, cells + n);
                 }
             }  // implicit barrier: the round is complete
 #pragma omp single

@@ -1,9 +1,11 @@
 // Streaming statistics of Monte Carlo cells: merges, histograms, profiles.
 #include "model/statistics.hpp"
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <numbers>
 #include "core/error.hpp"
+#include "core/vector_math.hpp"
 
 namespace sizetopo::model {
 
@@ -23,11 +25,14 @@ double Moments::sem() const { return n > 1 ? std::sqrt(variance() / n) : 0.0; }
 void LinearFit::merge(const LinearFit& o) {
     if (o.n == 0) return;
     if (n == 0) { *this = o; return; }
-    const double total = n + o.n, dx = o.mean_x - mean_x, dy = o.mean_y - mean_y;
-    cxx += o.cxx + dx * dx * n * o.n / total;
-    cxy += o.cxy + dx * dy * n * o.n / total;
-    mean_x += dx * o.n / total;
-    mean_y += dy * o.n / total;
+    const double total = n + o.n, dx = o.mean_x() - mean_x(), dy = o.mean_y() - mean_y();
+    const double cxx_total = cxx() + o.cxx() + dx * dx * n * o.n / total;
+    const double cxy_total = cxy() + o.cxy() + dx * dy * n * o.n / total;
+    shift_x = mean_x() + dx * o.n / total;
+    shift_y = mean_y() + dy * o.n / total;
+    sx = sy = 0;
+    sxx = cxx_total;
+    sxy = cxy_total;
     n = total;
 }
 
@@ -42,11 +47,16 @@ std::uint64_t CountHistogram::total() const {
 }
 
 BinnedHistogram::BinnedHistogram(double lo_, double hi_, int bins, bool log10_)
-    : lo(lo_), hi(hi_), log10(log10_), counts(std::size_t(bins), 0) {}
-void BinnedHistogram::add(double x) {
-    const double t = log10 ? std::log10(x) : x;
+    : lo(lo_), hi(hi_), log10(log10_), scale(double(bins) / (hi_ - lo_)), counts(std::size_t(bins), 0) {}
+double BinnedHistogram::log10_of(double x) {
+    // vmath::log (within 1 ulp, several times faster than std::log10, and vectorised for batches)
+    constexpr double inv_ln10 = 0.43429448190325182765;
+    return x >= DBL_MIN && x <= DBL_MAX ? vmath::log(x) * inv_ln10 : std::log10(x);
+}
+void BinnedHistogram::add(double x) { add_on_axis(log10 ? log10_of(x) : x); }
+void BinnedHistogram::add_on_axis(double t) {
     if (!(t >= lo)) { ++underflow; return; }  // also NaN and -inf
-    const double f = (t - lo) / (hi - lo) * double(counts.size());
+    const double f = (t - lo) * scale;
     if (!(f < double(counts.size()))) { ++overflow; return; }
     ++counts[std::size_t(f)];
 }
@@ -108,7 +118,24 @@ McStatistics::McStatistics(const ProfileBinning& b, FlaggedPolicy p)
     : phi_pdf(0.0, 1.0, 200), omega_pdf(0.0, 6.0, 300), v_c_pdf(-3.0, 5.0, 400, true),
       binning(b), policy(p), profile(std::size_t(b.bins)) {}
 
-void McStatistics::add(const Cell& c) {
+void McStatistics::add(const Cell* cells_in, std::size_t n) {
+    // log10 V_c of the valid cells, vectorised (vmath::log_array, the same bits as log10_of)
+    constexpr std::size_t slice = 256;
+    constexpr double inv_ln10 = 0.43429448190325182765;
+    double lg[slice];
+    for (std::size_t start = 0; start < n; start += slice) {
+        const std::size_t m = std::min(slice, n - start);
+        for (std::size_t i = 0; i < m; ++i) lg[i] = cells_in[start + i].valid ? cells_in[start + i].v_c : 1.0;
+        vmath::log_array(lg, lg, m);
+        for (std::size_t i = 0; i < m; ++i) {
+            const Cell& c = cells_in[start + i];
+            const bool plain = c.v_c >= DBL_MIN && c.v_c <= DBL_MAX;
+            add_one(c, plain ? lg[i] * inv_ln10 : BinnedHistogram::log10_of(c.v_c));
+        }
+    }
+}
+
+void McStatistics::add_one(const Cell& c, double log10_v_c) {
     ++cells;
     flagged += !c.valid;
     saturated += c.saturated;
@@ -129,7 +156,7 @@ void McStatistics::add(const Cell& c) {
     phi.add(c.phi_local);
     v_c.add(c.v_c);
     phi_pdf.add(c.phi_local);
-    v_c_pdf.add(c.v_c);
+    v_c_pdf.add_on_axis(log10_v_c);
     sum_particle_volume += 4.0 / 3.0 * std::numbers::pi * c.r_c * c.r_c * c.r_c;
     sum_cell_volume += c.v_c;
     if (p) p->phi.add(c.phi_local);

@@ -32,20 +32,27 @@ struct Moments {
     double sem() const;  ///< standard error of the mean, sd / sqrt(n); 0 for n < 2
 };
 
-/// Ordinary least squares of y on x, streamed (means and co-moments, Chan-merged).
+/// Ordinary least squares of y on x, streamed like Moments: sums of x - shift_x, y - shift_y and
+/// their products (shifts = the first point; no division per point), Chan-merged.
 struct LinearFit {
-    double n = 0, mean_x = 0, mean_y = 0, cxx = 0, cxy = 0;
+    double n = 0, shift_x = 0, shift_y = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
     void add(double x, double y) {
+        if (n == 0) { shift_x = x; shift_y = y; }
+        const double dx = x - shift_x, dy = y - shift_y;
         n += 1;
-        const double dx = x - mean_x;
-        mean_x += dx / n;
-        mean_y += (y - mean_y) / n;
-        cxx += dx * (x - mean_x);
-        cxy += dx * (y - mean_y);
+        sx += dx;
+        sy += dy;
+        sxx += dx * dx;
+        sxy += dx * dy;
     }
     void merge(const LinearFit& o);
-    double slope() const { return cxx > 0 ? cxy / cxx : 0.0; }
-    double intercept() const { return mean_y - slope() * mean_x; }
+    double mean_x() const { return n > 0 ? shift_x + sx / n : 0.0; }
+    double mean_y() const { return n > 0 ? shift_y + sy / n : 0.0; }
+    /// Sums of squared deviations of x, and of products of deviations.
+    double cxx() const { return n > 0 ? std::max(0.0, sxx - sx * sx / n) : 0.0; }
+    double cxy() const { return n > 0 ? sxy - sx * sy / n : 0.0; }
+    double slope() const { return cxx() > 0 ? cxy() / cxx() : 0.0; }
+    double intercept() const { return mean_y() - slope() * mean_x(); }
 };
 
 /// Histogram of a non-negative integer (n_b, Z); grows to the largest value seen.
@@ -64,11 +71,16 @@ struct CountHistogram {
 struct BinnedHistogram {
     double lo = 0, hi = 1;
     bool log10 = false;
+    double scale = 0;  ///< bins per unit of x (or of log10 x): bins / (hi - lo)
     std::vector<std::uint64_t> counts;
     std::uint64_t underflow = 0, overflow = 0;
     BinnedHistogram() = default;
     BinnedHistogram(double lo_, double hi_, int bins, bool log10_ = false);
     void add(double x);
+    /// add(x) given t = x, or the log10 x that add() computes (log10_of), on the binned axis.
+    void add_on_axis(double t);
+    /// The log10 add() uses: vmath::log(x) / ln 10 for positive normal x (std::log10 otherwise).
+    static double log10_of(double x);
     void merge(const BinnedHistogram& o);
     /// Lower edge of bin i (in x, not log10 x); edge(bins) is the upper edge of the last bin.
     double edge(std::size_t i) const;
@@ -121,7 +133,13 @@ struct McStatistics {
     FlaggedPolicy policy;
     std::vector<ProfileBin> profile;
 
-    void add(const Cell& c);
+private:
+    void add_one(const Cell& c, double log10_v_c);
+public:
+
+    void add(const Cell& c) { add(&c, 1); }
+    /// Adds n cells in order (the same as n add() calls; the log10 V_c of the batch vectorised).
+    void add(const Cell* c, std::size_t n);
     /// Appends `o` (same binning and policy) as if its cells came after ours.
     void merge(const McStatistics& o);
     /// Forgets every cell (keeps binning and policy).

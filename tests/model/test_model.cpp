@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include <numbers>
+#include <cstdio>
 #include "core/error.hpp"
+#include "core/simd.hpp"
 #include "model/geometry.hpp"
 #include "model/monte_carlo.hpp"
 #include "model/presets.hpp"
@@ -94,6 +96,41 @@ TEST(Model, IdenticalForOneAndTwoThreads) {
     // another seed gives other cells
     const RunResult c = run(p, 50000, 43, 2);
     EXPECT_NE(a.stats.phi.mean(), c.stats.phi.mean());
+}
+
+TEST(Model, IdenticalOnEverySimdLevel) {
+    // The kernels' variants (baseline SSE2, AVX2, AVX-512; core/simd.hpp) compute the same bits:
+    // every cell of every option path, including the generic gap law (hist) and the tails.
+    std::vector<ModelParams> cases = {preset("ad12", SizeKind::lognormal, 0.4), preset("non-adhesive", SizeKind::gaussian, 0.3)};
+    cases[1].gap_scaling = GapScaling::pair;
+    cases[1].max_neighbours = 12;
+    cases[1].include_next = IncludeNext::always;
+    ModelParams hist = preset("ad12", SizeKind::gaussian, 0.2);
+    hist.redistribution = Redistribution::equal;
+    hist.gap = "hist:" + std::string(::testing::TempDir()) + "ds_pdf_levels.csv";
+    {
+        std::FILE* f = std::fopen(hist.gap.c_str() + 5, "w");
+        std::fputs("ds_over_r0,pdf\n0.25,1\n0.75,3\n1.25,2\n1.75,0.5\n", f);
+        std::fclose(f);
+    }
+    cases.push_back(hist);
+    for (const ModelParams& p : cases) {
+        std::vector<Cell> reference;
+        for (int l = 0; l <= int(simd::detected()); ++l) {
+            simd::set_level(simd::Level(l));
+            const RunResult r = run(p, 20000, 77, 1, true);
+            if (reference.empty()) { reference = r.cells; continue; }
+            ASSERT_EQ(r.cells.size(), reference.size());
+            for (std::size_t i = 0; i < reference.size(); ++i) {
+                const Cell &x = reference[i], &y = r.cells[i];
+                ASSERT_TRUE(x.r_c == y.r_c && x.n_b == y.n_b && x.z == y.z && x.omega_tot == y.omega_tot &&
+                            (x.v_c == y.v_c || (std::isinf(x.v_c) && std::isinf(y.v_c))) && x.phi_local == y.phi_local &&
+                            x.valid == y.valid && x.saturated == y.saturated)
+                    << p.describe() << ", level " << simd::name(simd::Level(l)) << ", cell " << i;
+            }
+        }
+        simd::set_level(simd::detected());
+    }
 }
 
 TEST(Model, FastPathAgreesWithThePlainReferenceLoop) {

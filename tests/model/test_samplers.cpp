@@ -2,12 +2,17 @@
 // significance 1e-3, fixed seeds) and exact moments; gap-law specs and their rejections.
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <string>
 #include <cmath>
 #include <numbers>
 #include <vector>
 #include "core/error.hpp"
 #include "core/samplers.hpp"
 #include "model/gap_law.hpp"
+#include "model/granocentric.hpp"
+#include "model/presets.hpp"
 #include "model/ziggurat.hpp"
 
 using namespace sizetopo;
@@ -135,24 +140,90 @@ TEST(GapLaws, BadSpecsAreRejected) {
     try { make_gap_law("rayleigh:-1"); } catch (const Error& e) { EXPECT_NE(std::string(e.what()).find("rayleigh"), std::string::npos); }
 }
 
-TEST(Ziggurat, BatchFillMatchesTheDistributionAndVectorExpIsAccurate) {
-    // exp_in_place (libmvec where AVX2 exists) within 4 ulp of std::exp
-    std::vector<double> x(1003), y;
-    Rng rng(13, 0);
-    for (auto& v : x) v = -5 + 10 * rng.uniform();
-    y = x;
-    exp_in_place(y.data(), y.size());
-    for (std::size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(y[i], std::exp(x[i]), 4 * std::exp(x[i]) * 2.3e-16) << x[i];
-    // fill() draws the same truncated law as operator()
-    for (SizeKind kind : {SizeKind::lognormal, SizeKind::gaussian}) {
-        SizeDistribution d;
-        d.kind = kind; d.sigma = 0.4; d.r_min = 0.5; d.r_max = 2.0;
-        FastSizeSampler fast(d);
-        std::vector<double> r(100000);
-        Rng g(14, 0);
-        for (std::size_t i = 0; i < r.size(); i += 250) fast.fill(g, r.data() + i, 250);
-        EXPECT_LT(ks_distance(r, [&](double v) { return d.cdf(v); }), ks_critical(r.size())) << d.describe();
-        EXPECT_GT(*std::min_element(r.begin(), r.end()), 0.5);
-        EXPECT_LT(*std::max_element(r.begin(), r.end()), 2.0);
+TEST(Ziggurat, BatchFillsMatchTheDistribution) {
+    // fill_normal_zig: the exact normal CDF, the tail reached with the right frequency
+    {
+        Rng base(12, 0), fallback(12, 1);
+        LaneRng lanes(base);
+        std::vector<double> z(400000);
+        fill_normal_zig(lanes, fallback, z.data(), z.size());
+        EXPECT_LT(ks_distance(z, normal_cdf), ks_critical(z.size()));
+        double tail = 0;
+        for (double v : z) tail += std::fabs(v) > 3.6541528853610088;
+        const double p = std::erfc(3.6541528853610088 / std::numbers::sqrt2);
+        EXPECT_NEAR(tail / 4e5, p, 5 * std::sqrt(p / 4e5));
     }
+    // FastSizeSampler::fill draws the same truncated law as operator()
+    for (SizeKind kind : {SizeKind::lognormal, SizeKind::gaussian}) {
+        for (double r_min : {0.0, 0.5}) {
+            SizeDistribution d;
+            d.kind = kind; d.sigma = 0.4; d.r_min = r_min; d.r_max = r_min > 0 ? 2.0 : INFINITY;
+            FastSizeSampler fast(d);
+            std::vector<double> r(100000);
+            Rng base(14, 0), fallback(14, 1);
+            LaneRng lanes(base);
+            for (std::size_t i = 0; i < r.size(); i += 400) fast.fill(lanes, fallback, r.data() + i, 400);
+            EXPECT_LT(ks_distance(r, [&](double v) { return d.cdf(v); }), ks_critical(r.size())) << d.describe();
+            EXPECT_GT(*std::min_element(r.begin(), r.end()), d.r_min);
+            EXPECT_LT(*std::max_element(r.begin(), r.end()), d.r_max);
+        }
+    }
+}
+
+TEST(FastPath, NeighbourSequenceFollowsItsLaws) {
+    // The stream's batches (Granocentric::refill): radii from the size law, one uniform per
+    // entry, contacts with probability p_c, and for the others a gap from the gap law,
+    // independent of the radius; for an inline law (rayleigh, uniform) and a generic one (hist).
+    const auto hist_file = std::string(::testing::TempDir()) + "ds_pdf_sequence.csv";
+    {
+        std::FILE* f = std::fopen(hist_file.c_str(), "w");
+        std::fputs("ds_over_r0,pdf\n0.25,1\n0.75,3\n1.25,2\n1.75,0.5\n", f);
+        std::fclose(f);
+    }
+    for (const std::string& gap : std::vector<std::string>{"rayleigh:1.28", "uniform:1", "hist:" + hist_file}) {
+        ModelParams p;
+        apply_preset("ad12", p);
+        p.sizes.kind = SizeKind::lognormal;
+        p.sizes.sigma = 0.4;
+        p.gap = gap;
+        const Granocentric model(p);
+        CellStream stream(p.sizes, 5, 3);
+        std::vector<double> radius, uniform, gaps, gap_radius;
+        while (radius.size() < 200000) {
+            stream.next = stream.filled;  // consume everything, then draw the next batch
+            model.refill(stream);
+            for (std::size_t i = 0; i < stream.filled; ++i) {
+                radius.push_back(stream.radius[i]);
+                uniform.push_back(stream.uniform[i]);
+                if (stream.uniform[i] > p.p_c) { gaps.push_back(stream.gap[i]); gap_radius.push_back(stream.radius[i]); }
+            }
+        }
+        EXPECT_LT(ks_distance(radius, [&](double v) { return p.sizes.cdf(v); }), ks_critical(radius.size())) << gap;
+        EXPECT_LT(ks_distance(uniform, [](double v) { return std::clamp(v, 0.0, 1.0); }), ks_critical(uniform.size())) << gap;
+        const double contacts = 1.0 - double(gaps.size()) / double(uniform.size());
+        EXPECT_NEAR(contacts, p.p_c, 5 * std::sqrt(p.p_c * (1 - p.p_c) / double(uniform.size()))) << gap;
+        const GapLaw& law = model.gap_law();
+        EXPECT_LT(ks_distance(gaps, [&](double v) { return law.cdf(v); }), ks_critical(gaps.size())) << gap;
+        // gap and radius uncorrelated: |Pearson r| < 4 / sqrt(n)
+        const double mg = mean_of(gaps), mr = mean_of(gap_radius);
+        double sgr = 0, sgg = 0, srr = 0;
+        for (std::size_t i = 0; i < gaps.size(); ++i) {
+            sgr += (gaps[i] - mg) * (gap_radius[i] - mr);
+            sgg += (gaps[i] - mg) * (gaps[i] - mg);
+            srr += (gap_radius[i] - mr) * (gap_radius[i] - mr);
+        }
+        EXPECT_LT(std::fabs(sgr / std::sqrt(sgg * srr)), 4 / std::sqrt(double(gaps.size()))) << gap;
+    }
+}
+
+TEST(GapLaws, QuantileInvertsTheCdf) {
+    std::vector<std::unique_ptr<GapLaw>> laws;
+    laws.push_back(make_gap_law("rayleigh:1.28"));
+    laws.push_back(make_gap_law("uniform:2.5"));
+    laws.push_back(make_histogram_gap({0, 0.5, 1, 2}, {1, 0, 3}, "test.csv"));
+    for (const auto& law : laws) {
+        for (double u : {0.01, 0.2, 0.5, 0.77, 0.99}) EXPECT_NEAR(law->cdf(law->quantile(u)), u, 1e-12) << law->spec();
+        EXPECT_EQ(law->quantile(0.0), 0.0) << law->spec();
+    }
+    EXPECT_EQ(laws[2]->quantile(1.0), 2.0);
 }
