@@ -19,8 +19,9 @@ RunResult run_monte_carlo(const Granocentric& model, const RunSettings& s) {
 
     // Rounds of `round` blocks: the blocks of a round run in parallel (dynamic schedule), each
     // into its own slot; then one thread merges the slots in block order. Memory is `round`
-    // slots whatever the number of cells, and no thread waits for another within a round.
-    const std::uint64_t round = std::uint64_t(threads) * 8;
+    // slots whatever the number of cells, and no thread waits for another within a round
+    // (32 blocks per thread: the wait at the end of a round, about one block, stays ~3%).
+    const std::uint64_t round = std::uint64_t(threads) * 32;
     std::vector<McStatistics> slot_stats(round, McStatistics(s.binning, s.flagged));
     std::vector<std::vector<Cell>> slot_cells(s.keep_cells ? round : 0);
 #pragma omp parallel num_threads(threads)
