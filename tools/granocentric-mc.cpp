@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
             o_pc = app.add_option("--pc", p_c, "contact probability p_c of each non-forced potential neighbour, in [0, 1]");
             o_zmin = app.add_option("--zmin", z_min, "first K potential neighbours forced to contact (default 2; 0 for non-adhesive/jammed)");
             app.add_option("--gap", gap, "gap law of d_s/r_p0: rayleigh:SCALE | rayleigh-mean:MEAN | uniform:MAX | hist:FILE");
-            app.add_option("--params", params_file, "params.csv from fitparams: take distribution, sigma, Omega*, p_c, gap, z_min from a row");
+            app.add_option("--params", params_file, "params.csv from fitparams: take distribution, sigma, Omega*, p_c, gap, z_min (its z_min column, else 2 if ad > 0.48, else 0) from a row");
             app.add_option("--row", row_key, "row of --params: 0-based number or COLUMN=VALUE,... (e.g. ad=12,sigma=0.4,distribution=lognormal)");
             app.add_option("--pc-column", pc_column, "column of --params holding p_c (default p_c_model if present, else p_c)");
             app.add_option("--cells", cells_text, "number of cells (default 1e6)");
@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
                 const ParamsRow row = apply_params_row(table, row_key, pc_column, p);
                 prov.param("params_row", double(row.row));
                 prov.param("p_c_column", row.p_c_column);
+                prov.param("z_min_source", std::string(row.z_min_from_column ? "column z_min" : "ad"));
             }
             if (!distribution.empty()) p.sizes.kind = parse_size_kind(distribution);
             if (o_sigma->count()) p.sizes.sigma = sigma;

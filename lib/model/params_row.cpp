@@ -78,7 +78,15 @@ ParamsRow apply_params_row(const io::CsvTable& t, const std::string& key, const 
     out.ad_text = trim(t.text(r, "ad"));
     double ad;
     out.ad = io::parse_number(out.ad_text, ad) ? ad : NAN;
-    out.z_min = (std::isfinite(out.ad) && out.ad > 0.48) ? 2 : 0;
+    if (t.has("z_min")) {  // the z_min fitparams used for this row's p_c
+        const double z = t.number(r, "z_min");
+        if (!(z >= 0 && z == std::floor(z) && z <= 1000))
+            data_error(t.source, "column z_min, row " + std::to_string(r + 1) + ": expected a whole number >= 0, got " + t.text(r, "z_min"));
+        out.z_min = int(z);
+        out.z_min_from_column = true;
+    } else {
+        out.z_min = (std::isfinite(out.ad) && out.ad > 0.48) ? 2 : 0;
+    }
     p.z_min = out.z_min;
     return out;
 }

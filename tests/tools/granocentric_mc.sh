@@ -51,6 +51,24 @@ check "--params row by number; non-adhesive row gets z_min 0" bash -c "
 check "explicit options override the row" bash -c "
   $MC --params params.csv --row 0 --pc 0.5 --cells 5000 --summary a.csv -q && grep -q 'param.p_c=0.5' a.csv"
 
+# A z_min column (fitparams writes one) sets z_min; --zmin still wins; a bad value is rejected.
+cat > params_zmin.csv <<'X'
+# provenance.00.tool=fitparams
+ad,sigma,distribution,n_runs,n_particles,omega_tot_mean,omega_tot_sem,z_min,p_c,ds_model,ds_scale
+12,0.4,lognormal,3,15000,6.911503837897545,0.01,0,0.3,rayleigh,1.28
+0.015,0.2,gaussian,3,15000,10.053096491487338,0.01,2,0.41,uniform,1
+12,0.3,lognormal,3,15000,6.911503837897545,0.01,1.5,0.3,rayleigh,1.28
+X
+check "--params takes z_min from the row's z_min column" bash -c "
+  $MC --params params_zmin.csv --row ad=12,sigma=0.4 --cells 20000 --summary a.csv -q &&
+  $MC --preset ad12 --distribution lognormal --sigma 0.4 --zmin 0 --cells 20000 --summary b.csv -q && diff <(data a.csv) <(data b.csv) &&
+  grep -q 'param.z_min=0' a.csv && grep -q 'param.z_min_source=column z_min' a.csv &&
+  $MC --params params_zmin.csv --row 1 --cells 20000 --summary c.csv -q && grep -q 'param.z_min=2' c.csv"
+check "explicit --zmin overrides the z_min column" bash -c "
+  $MC --params params_zmin.csv --row ad=12,sigma=0.4 --zmin 2 --cells 20000 --summary a.csv -q &&
+  $MC --preset ad12 --distribution lognormal --sigma 0.4 --cells 20000 --summary b.csv -q && diff <(data a.csv) <(data b.csv)"
+expect_fail "non-integer z_min column rejected" 3 "params_zmin.csv.*z_min" $MC --params params_zmin.csv --row ad=12,sigma=0.3 --cells 10
+
 # An empirical gap histogram equal to uniform on [0, 1] must reproduce uniform:1 statistically.
 { echo "ds_over_r0,pdf"; for i in $(seq 0 19); do echo "$(echo "0.025 + $i*0.05" | bc -l),1"; done; } > ds_pdf.csv
 check "hist: gap law reproduces the equivalent uniform law" bash -c "
