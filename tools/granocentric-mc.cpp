@@ -109,6 +109,8 @@ int main(int argc, char** argv) {
             if (!io::parse_number(cells_text, cells) || !(cells >= 1) || cells != std::floor(cells) || cells > 1e15)
                 usage_error("--cells: expected a whole number >= 1 (e.g. 1000000 or 1e6), got '" + cells_text + "'");
             const Granocentric model(p);  // validates the parameters and builds the gap law
+            // the measured d_s PDF and its chain (a PDF piped on stdin was consumed by the gap law)
+            if (p.gap.rfind("hist:", 0) == 0 && p.gap != "hist:-") prov.input(io::read_csv(p.gap.substr(5)));
 
             run.cells = std::uint64_t(cells);
             run.seed = common.seed;

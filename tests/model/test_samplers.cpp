@@ -124,6 +124,28 @@ TEST(GapLaws, HistogramIsSampledByItsPiecewiseDensity) {
     for (double v : x) ASSERT_FALSE(v > 0.5 && v < 1.0);
 }
 
+TEST(GapLaws, HistogramReadsLocalstatsPdfAsItIs) {
+    // localstats --distributions DIR writes pdf_ds_over_r0.csv with columns lo, hi, value, count,
+    // pdf, cdf and a "# quantity=ds_over_r0" line: the law is that histogram, by its counts.
+    const std::string dir = ::testing::TempDir();
+    auto write = [&](const std::string& name, const std::string& quantity) {
+        std::FILE* f = std::fopen((dir + name).c_str(), "w");
+        std::fprintf(f, "# quantity=%s\n# n_values=10\nlo,hi,value,count,pdf,cdf\n", quantity.c_str());
+        std::fputs("0.2,0.6,0.4,2,0.5,0.2\n0.6,1.0,0.8,0,0,0.2\n1.0,1.4,1.2,8,2,1\n", f);
+        std::fclose(f);
+        return "hist:" + dir + name;
+    };
+    const auto law = make_gap_law(write("pdf_ds_over_r0.csv", "ds_over_r0"));
+    EXPECT_EQ(law->cdf(0.2), 0.0);
+    EXPECT_NEAR(law->cdf(0.6), 0.2, 1e-15);
+    EXPECT_NEAR(law->cdf(1.0), 0.2, 1e-15);
+    EXPECT_NEAR(law->cdf(1.2), 0.6, 1e-15);
+    EXPECT_EQ(law->cdf(1.4), 1.0);
+    EXPECT_NEAR(law->mean(), 0.2 * 0.4 + 0.8 * 1.2, 1e-15);
+    auto code = [](auto f) { try { f(); } catch (const Error& e) { return int(e.code()); } return 0; };
+    EXPECT_EQ(code([&] { make_gap_law(write("pdf_phi_local.csv", "phi_local")); }), 3);
+}
+
 TEST(GapLaws, BadSpecsAreRejected) {
     auto code = [](auto f) { try { f(); } catch (const Error& e) { return int(e.code()); } return 0; };
     EXPECT_EQ(code([] { make_gap_law("rayleigh:-1"); }), 2);

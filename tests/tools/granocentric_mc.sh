@@ -79,6 +79,24 @@ check "hist: gap law reproduces the equivalent uniform law" bash -c "
     for (c = 2; c <= 6; c += 2) { d = \$c - \$(c+n); s = sqrt(\$(c+1)^2 + \$(c+1+n)^2); if (d > 4*s || -d > 4*s) ok = 0 }
     exit !ok }'"
 
+# localstats --distributions writes the measured d_s PDF that --gap hist: takes as it is: a
+# simple cubic lattice with gaps (spacing 2.4, radii 0.8-1 in units of 10 um) through the chain.
+if [ -x "$BIN/convert" ] && [ -x "$BIN/tessellate" ] && [ -x "$BIN/localstats" ]; then
+  awk 'BEGIN { srand(7); a = 2.4e-5; n = 6; printf "# Lx=%.17g Ly=%.17g Lz=%.17g\n", n*a, n*a, n*a
+    for (i = 0; i < n; i++) for (j = 0; j < n; j++) for (k = 0; k < n; k++)
+      printf "%.17g %.17g %.17g %.17g\n", (i+0.5)*a, (j+0.5)*a, (k+0.5)*a, 8e-6 + 2e-6*rand() }' > gaps.xyzr
+  check "localstats' pdf_ds_over_r0.csv drives --gap hist:" bash -c "
+    $BIN/convert gaps.xyzr -o gaps.h5 && $BIN/tessellate gaps.h5 -o - | $BIN/localstats gaps.h5 - -o gaps_local.h5 --margin 0 --distributions pdfs &&
+    test \$(data pdfs/pdf_ds_over_r0.csv | wc -l) -gt 10 &&
+    $MC --preset ad12 --gap hist:pdfs/pdf_ds_over_r0.csv --cells 20000 --summary h.csv -q &&
+    data h.csv | tail -1 | awk -F, '{ exit !(\$1 == 20000 && \$6 > 0 && \$6 < 1) }' &&
+    grep -q 'provenance.*tool=localstats' h.csv && grep -q 'input.*pdf_ds_over_r0.csv' h.csv"
+  check "a localstats PDF of another quantity is refused" bash -c "
+    $MC --preset ad12 --gap hist:pdfs/pdf_phi_local.csv --cells 10 -q 2> err.txt; test \$? -eq 3 && grep -q 'not of the gap ds_over_r0' err.txt"
+else
+  skip "localstats' pdf_ds_over_r0.csv drives --gap hist:" "convert, tessellate or localstats is not built"
+fi
+
 expect_fail "p_c above 1 rejected" 2 "pc.*\[0, 1\]" $MC --pc 1.5 --cells 10
 expect_fail "Omega* above 4 pi rejected" 2 "omega-star" $MC --omega-star 4.5 --cells 10
 expect_fail "Omega* of zero rejected" 2 "omega-star" $MC --omega-star 0 --cells 10
