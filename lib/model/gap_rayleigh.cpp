@@ -4,7 +4,7 @@
 #include <sstream>
 #include "core/samplers.hpp"
 #include "model/gap_law.hpp"
-#include "model/ziggurat.hpp"
+#include "core/ziggurat.hpp"
 
 namespace sizetopo::model {
 namespace {

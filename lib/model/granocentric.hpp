@@ -10,7 +10,7 @@
 #include "core/rng.hpp"
 #include "core/size_distribution.hpp"
 #include "model/gap_law.hpp"
-#include "model/ziggurat.hpp"
+#include "core/ziggurat.hpp"
 
 namespace sizetopo::model {
 

@@ -1,9 +1,10 @@
-// Fast exact samplers for the Monte Carlo hot loop: ziggurat normal and exponential (Marsaglia
-// & Tsang, J. Stat. Softw. 5(8), 2000, 256 layers, with independent bits for the layer index as
+// Fast exact samplers for Monte Carlo hot loops: ziggurat normal and exponential (Marsaglia &
+// Tsang, J. Stat. Softw. 5(8), 2000, 256 layers, with independent bits for the layer index as
 // Doornik 2005 recommends), and size / Rayleigh samplers built on them, one at a time or in
-// vectorised batches. They draw only from sizetopo::Rng and LaneRng (lib/core's polar-method
-// samplers cost 16 ns per lognormal radius, more than the whole per-neighbour budget of the
-// granocentric Monte Carlo). Tests check them against the exact CDFs (tests/model/test_samplers.cpp).
+// vectorised batches. They draw only from sizetopo::Rng and LaneRng; the same numbers on every
+// CPU. Beside the polar-method samplers (samplers.hpp: simple, 16 ns per lognormal radius) for
+// the granocentric Monte Carlo's budget of a few ns per radius. Tests check them against the
+// exact CDFs (tests/core/test_samplers.cpp).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -12,7 +13,7 @@
 #include "core/size_distribution.hpp"
 #include "core/vector_math.hpp"
 
-namespace sizetopo::model {
+namespace sizetopo {
 
 /// Ziggurat tables of one density: x[0..256] (x[0] the base strip's virtual width, x[1] = r,
 /// x[256] = 0), ratio[i] = x[i+1] / x[i], f[i] = density at x[i] (unnormalised).
@@ -82,4 +83,4 @@ private:
     double mu_ = 1, s_ = 0, r_min_ = 0, r_max_ = INFINITY;
 };
 
-}  // namespace sizetopo::model
+}  // namespace sizetopo

@@ -1,12 +1,13 @@
-// Ziggurat tables and the slow branches (base-strip tail, wedges) of the ziggurat samplers.
-#include "model/ziggurat.hpp"
+// Ziggurat tables, the slow branches (base-strip tail, wedges) of the ziggurat samplers, and the
+// batch fills (their vectorised part one variant per SIMD level, core/simd.hpp).
+#include "core/ziggurat.hpp"
 #include <algorithm>
 #include <cstring>
 #include <numbers>
 #include "core/error.hpp"
 #include "core/simd.hpp"
 
-namespace sizetopo::model {
+namespace sizetopo {
 
 namespace {
 // Builds the 256-layer table of density f with base-strip boundary r and tail mass `tail`
@@ -177,4 +178,4 @@ FastSizeSampler::FastSizeSampler(const SizeDistribution& d) : kind_(d.kind), r_m
     }
 }
 
-}  // namespace sizetopo::model
+}  // namespace sizetopo
