@@ -34,17 +34,17 @@ std::string legend_prefix(SizeKind kind) {
     return "?";
 }
 
-namespace {
-// Parameters (mu, s) of the normal underlying the distribution: of r (gaussian) or ln r (lognormal).
-void underlying_normal(const SizeDistribution& d, double& mu, double& s) {
-    if (d.kind == SizeKind::lognormal) {
-        s = std::sqrt(std::log1p(d.sigma * d.sigma));
+void SizeDistribution::underlying_normal(double& mu, double& s) const {
+    if (kind == SizeKind::lognormal) {
+        s = std::sqrt(std::log1p(sigma * sigma));
         mu = -0.5 * s * s;
     } else {
         mu = 1.0;
-        s = d.kind == SizeKind::mono ? 0.0 : d.sigma;
+        s = kind == SizeKind::mono ? 0.0 : sigma;
     }
 }
+
+namespace {
 // Maps a radius window onto the underlying normal's axis.
 double to_axis(const SizeDistribution& d, double x) {
     if (d.kind != SizeKind::lognormal) return x;
@@ -53,7 +53,7 @@ double to_axis(const SizeDistribution& d, double x) {
 }
 double untruncated_cdf(const SizeDistribution& d, double x) {
     double mu, s;
-    underlying_normal(d, mu, s);
+    d.underlying_normal(mu, s);
     const double t = to_axis(d, x);
     if (s == 0.0) return t >= mu ? 1.0 : 0.0;
     return normal_cdf((t - mu) / s);
@@ -96,7 +96,7 @@ std::string SizeDistribution::describe() const {
 
 SizeSampler::SizeSampler(const SizeDistribution& d) : d_(d), normal_(0, 0, 0, 0) {
     d_.validate();
-    underlying_normal(d_, mu_, s_);
+    d_.underlying_normal(mu_, s_);
     normal_ = TruncatedNormalSampler(mu_, s_, to_axis(d_, d_.r_min), to_axis(d_, d_.r_max));
 }
 

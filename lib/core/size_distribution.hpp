@@ -36,6 +36,9 @@ struct SizeDistribution {
     double cdf(double x) const;
     /// Probability that an untruncated draw lands inside the window.
     double acceptance() const;
+    /// The normal behind the distribution, before truncation: r ~ N(mu, s^2) (Gaussian; mono:
+    /// s = 0) or ln r ~ N(mu, s^2) (lognormal, moment-matched: s^2 = ln(1 + sigma^2), mu = -s^2/2).
+    void underlying_normal(double& mu, double& s) const;
     /// One-line description, e.g. "lognormal sigma=0.4 window=(0,inf)".
     std::string describe() const;
 };

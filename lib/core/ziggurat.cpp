@@ -168,14 +168,7 @@ void FastSizeSampler::fill(LaneRng& lanes, Rng& fallback, double* out, std::size
 FastSizeSampler::FastSizeSampler(const SizeDistribution& d) : kind_(d.kind), r_min_(d.r_min), r_max_(d.r_max) {
     d.validate();
     if (d.kind == SizeKind::mono || d.sigma == 0.0) { kind_ = SizeKind::mono; return; }
-    if (d.kind == SizeKind::lognormal) {
-        // moment-matched: s^2 = ln(1 + sigma^2), mu = -s^2/2 (granocentric.md §3 (i)), as core's SizeSampler
-        s_ = std::sqrt(std::log1p(d.sigma * d.sigma));
-        mu_ = -0.5 * s_ * s_;
-    } else {
-        mu_ = 1.0;
-        s_ = d.sigma;
-    }
+    d.underlying_normal(mu_, s_);  // as SizeSampler (lognormal moment-matched, granocentric.md §3 (i))
 }
 
 }  // namespace sizetopo
