@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <omp.h>
+#include "core/simd.hpp"
 #include "model/monte_carlo.hpp"
 #include "model/presets.hpp"
 
@@ -23,8 +24,8 @@ int main() {
     s.binning = default_binning(p.sizes);
     constexpr double numpy_per_core = 2e5;
     const int all = omp_get_num_procs();
-    std::printf("granocentric-mc benchmark: %llu cells, preset ad12, lognormal sigma=0.4, %d cores\n",
-                (unsigned long long)s.cells, all);
+    std::printf("granocentric-mc benchmark: %llu cells, preset ad12, lognormal sigma=0.4, %d cores, SIMD kernels: %s\n",
+                (unsigned long long)s.cells, all, simd::name(simd::level()));
     double phi_one = 0;
     for (int threads : {1, all}) {
         s.threads = threads;
