@@ -42,13 +42,14 @@ UPDATE := scripts/update_if_changed.sh
 %/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args
 	$(RUN) $(LOCALSTATS) $*/packing.h5 $*/tess.h5 $$(cat $*/local.args) -o $*/local.h5 --profiles $*/profiles.csv
 
-# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS[,DEPOSIT_OPTS[,LOCAL_OPTS]]) ------------------------
+# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS[,DEPOSIT_OPTS[,LOCAL_OPTS[,LEFT_OUT]]]) -------------
+# LEFT_OUT: cases of the product DISTS x SIGMAS x ADS not to run (e.g. gaussian/sigma0.3/ad2.4).
 # sigma 0 is monodisperse whatever the distribution, so it is run once, as 'mono'.
 define study_cases
 $(sort $(foreach d,$(2),$(foreach s,$(3),$(foreach a,$(4),$(if $(filter 0,$(s)),mono,$(d))/sigma$(s)/ad$(a)))))
 endef
 define study
-$(1)_CASES := $(call study_cases,$(1),$(2),$(3),$(4))
+$(1)_CASES := $(filter-out $(10),$(call study_cases,$(1),$(2),$(3),$(4)))
 $(1)_RUNS := $$(foreach c,$$($(1)_CASES),$$(foreach k,$(5),$(1)/$$(c)/seed$$(k)))
 $(1)_LOCALS := $$(addsuffix /local.h5,$$($(1)_RUNS))
 $(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
@@ -59,9 +60,12 @@ $(1)/%: STUDY_MC_CELLS := $(7)
 $(1)/%: STUDY_DEPOSIT_OPTS := $(8)
 $(1)/%: STUDY_LOCAL_OPTS := $(9)
 
-$(1)/fit/params.csv $(1)/fit/laws.csv &: $$($(1)_LOCALS) $(1)/fit/fit.args
+# The laws in Ad (a + b exp(c x), three coefficients) need three Ad values; a study with fewer
+# fits the per-case parameters only.
+$(1)_LAWS := $(if $(word 3,$(4)),$(1)/fit/laws.csv)
+$(1)/fit/params.csv $$($(1)_LAWS) &: $$($(1)_LOCALS) $(1)/fit/fit.args
 	@mkdir -p $(1)/fit
-	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv --laws $(1)/fit/laws.csv
+	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS))
 $(1)/fit/fit.args: FORCE
 	@echo '$$(FIT_OPTS)' | $$(UPDATE) $$@
 $(1)/mc/mc.args: FORCE
@@ -72,7 +76,7 @@ $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
 $(1)/compare/report.md: $$($(1)_MC) $(1)/fit/params.csv $(1)/compare/compare.args
 	@mkdir -p $(1)/compare
-	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --params $(1)/fit/params.csv --laws $(1)/fit/laws.csv --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --report $$@
+	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --params $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --report $$@
 endef
 
 # --- the paper's study and a reduced one --------------------------------------------------------------
