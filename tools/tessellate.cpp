@@ -94,6 +94,10 @@ int main(int argc, char** argv) {
                            "drop faces smaller than this fraction of their cell's total face area from the neighbour lists "
                            "(default 0: every face; the paper's n_b depends on it)")
                 ->check(CLI::Range(0.0, 0.999));
+            app.add_option("--max-reach", opt.max_reach,
+                           "a cell whose neighbour search must reach more than r + r_max + this (in mean radii) from its "
+                           "centre is reported unbounded, without faces: an isolated sphere (default 32)")
+                ->check(CLI::PositiveNumber);
             app.add_option("--cells-csv", cells_csv, "also write id,volume,phi_local,n_neighbours,status per cell");
             app.add_option("--faces-csv", faces_csv, "also write i,j,area,gap per face (each pair once from each side)");
         },
@@ -120,6 +124,7 @@ int main(int argc, char** argv) {
             prov.param("floor", floor);
             prov.param("top_clip", opt.top_clip);
             prov.param("area_threshold", opt.area_threshold);
+            prov.param("max_reach", opt.max_reach);
             io::write_tessellation(to_file_layout(packing, result, opt), output, prov);
             write_csvs(packing, result, prov, cells_csv, faces_csv);
         });

@@ -333,6 +333,20 @@ private:
         return lowest > 0.0 ? 1.0 / lowest : std::numeric_limits<double>::infinity();
     }
 
+    /// True (and `out` an unbounded cell without faces) when the search must go beyond max_reach;
+    /// throws when it would leave a closed box, which cannot happen for a valid cell.
+    bool beyond_reach(int i, double cutoff, CellOut& out) const {
+        if (cutoff > rad_[static_cast<std::size_t>(i)] + r_max_ + opt_.max_reach) {
+            out = CellOut{};
+            out.status = status_unbounded;
+            out.volume = std::numeric_limits<double>::quiet_NaN();
+            out.max_distance = std::numeric_limits<double>::infinity();
+            return true;
+        }
+        if (cutoff > search_limit_) throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
+        return false;
+    }
+
     void solve_cell(int i, Worker& w, CellOut& out) {
         const double r = rad_[static_cast<std::size_t>(i)];
         double cutoff = r + r_max_ + initial_margin;
@@ -340,7 +354,7 @@ private:
         double estimate = sampled_radius(w.gathered, w);
         while (!std::isfinite(estimate)) {  // some sampled direction is not closed yet
             cutoff *= growth;
-            if (cutoff > search_limit_) throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
+            if (beyond_reach(i, cutoff, out)) return;
             gather(i, cutoff, w);
             estimate = sampled_radius(w.gathered, w);
         }
@@ -357,7 +371,7 @@ private:
                 keep_radius *= 2.0;
                 if (keep_radius > cutoff) {
                     cutoff *= growth;
-                    if (cutoff > search_limit_) throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
+                    if (beyond_reach(i, cutoff, out)) return;
                     gather(i, cutoff, w);
                 }
                 need_solve = true;
@@ -369,7 +383,7 @@ private:
             if (backend_.closest_distance_bound(cutoff, r, r_max_) <= far) {
                 const double old_cutoff = cutoff;
                 cutoff = std::max(cutoff * growth, 2.0 * far - r + r_max_ + 1e-9);
-                if (cutoff > search_limit_) throw std::runtime_error(describe(i) + ": the cell does not close within the box (internal error)");
+                if (beyond_reach(i, cutoff, out)) return;
                 gather(i, cutoff, w);
                 for (std::size_t k = 0; k < w.gathered.size(); ++k)
                     if (w.gathered_meta[k].kind == SiteKind::sphere && w.gathered_meta[k].centre_distance >= old_cutoff &&

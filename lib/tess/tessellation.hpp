@@ -32,6 +32,11 @@ struct Options {
     double top_clip = std::numeric_limits<double>::quiet_NaN();
     /// Faces smaller than this fraction of their cell's total face area are not neighbours (0: none).
     double area_threshold = 0.0;
+    /// A cell whose neighbour search must reach beyond r_i + r_max + max_reach (in mean radii)
+    /// from its centre is reported unbounded without faces: an isolated sphere (a rebounding
+    /// sphere high above a bed that is not yet at rest, with a free top) owns a region that spans
+    /// the whole bed, whose search would grow to every sphere and exhaust memory.
+    double max_reach = 32.0;
     int threads = 0;  ///< OpenMP threads; 0: the OpenMP default
     /// Propose face pairs by testing every pair instead of the regular triangulation (slow; an
     /// independent check of the triangulation path in tests).
@@ -41,7 +46,7 @@ struct Options {
 /// Status bits per cell (tess.h5 /cells/status).
 enum StatusBits : std::int32_t {
     status_interior = 0,
-    status_unbounded = 1,      ///< reaches the free top: volume and phi_local are NaN
+    status_unbounded = 1,      ///< reaches the free top, or beyond max_reach: volume and phi_local are NaN
     status_touches_floor = 2,  ///< has a face on the floor (clip plane or floor object)
     status_touches_top = 4,    ///< has a face on the --top-clip plane
     status_excluded = 8,       ///< excluded by the user's region (set by callers)

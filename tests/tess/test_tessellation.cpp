@@ -322,3 +322,24 @@ TEST(Tessellation, BitwiseIdenticalWhateverTheThreadCount) {
     EXPECT_EQ(a.face_area, b.face_area);
     EXPECT_EQ(a.wall_area, b.wall_area);
 }
+
+// A sphere far above the bed (a rebounding sphere in flight) under a free top: its cell is
+// reported unbounded without faces instead of a search over the whole bed, and the bed's interior
+// cells are those of the bed alone.
+TEST(Tessellation, IsolatedSphereAboveTheBedIsUnboundedWithoutFaces) {
+    const Input bed = simple_cubic(4, 4, 0.5);
+    Input with_flyer = bed;
+    with_flyer.positions.emplace_back(2.0, 2.0, bed.positions.back().z() + 60.0);
+    with_flyer.radii.push_back(0.5);
+    const Result alone = tessellate(bed, Options{});
+    const Result r = tessellate(with_flyer, Options{});
+    const std::size_t flyer = with_flyer.positions.size() - 1;
+    EXPECT_EQ(r.status[flyer], status_unbounded);
+    EXPECT_TRUE(std::isnan(r.volume[flyer]));
+    EXPECT_EQ(r.neighbour_offsets[flyer + 1], r.neighbour_offsets[flyer]);
+    for (std::size_t i = 0; i < bed.positions.size(); ++i)
+        if (alone.status[i] == status_interior) {
+            EXPECT_EQ(r.status[i], status_interior) << i;
+            EXPECT_NEAR(r.volume[i], alone.volume[i], 1e-12 * alone.volume[i]) << i;
+        }
+}
