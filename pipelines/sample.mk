@@ -48,15 +48,14 @@ $(SAMPLE_OUT)/fcc_local.h5 $(SAMPLE_OUT)/fcc_profiles.csv &: $(SAMPLE_OUT)/fcc_l
 	$(BIN)/localstats $(SAMPLE_OUT)/fcc_lattice.h5 $(SAMPLE_OUT)/fcc_tess.h5 -o $(SAMPLE_OUT)/fcc_local.h5 --margin 0 --profiles $(SAMPLE_OUT)/fcc_profiles.csv
 
 # --- the whole chain on the stored deposits: tessellate -> localstats -> fitparams -> granocentric-mc
-# -> compare on data/sample/deposits (N = 2000, Gaussian; sigma 0.1 and 0.3 at Ad 12, sigma 0.1 at
-# Ad 2.4; made by `deposit`; data/sample/README.md gives the commands and why sigma 0.3 at Ad 2.4
-# is missing). The deposit stage is swapped for a copy of
+# -> compare on data/sample/deposits (N = 2000, Gaussian sigma 0.1 and 0.3, Ad 12 and 2.4, made by
+# `deposit`; data/sample/README.md gives the commands). The deposit stage is swapped for a copy of
 # the stored packing (scripts/stored_deposit.sh), the way any stage can be swapped.
 SAMPLE_STAGES += sample-stored
 SAMPLE_STORED_DIR := data/sample/deposits
 SAMPLE_STORED_ROOT := $(SAMPLE_OUT)/stored
 SAMPLE_STORED_MC_CELLS ?= 300000
-$(eval $(call study,$(SAMPLE_STORED_ROOT),gaussian,0.1 0.3,12 2.4,1,2000,$(SAMPLE_STORED_MC_CELLS),,,gaussian/sigma0.3/ad2.4))
+$(eval $(call study,$(SAMPLE_STORED_ROOT),gaussian,0.1 0.3,12 2.4,1,2000,$(SAMPLE_STORED_MC_CELLS)))
 $(SAMPLE_STORED_ROOT)/%: DEPOSIT := scripts/stored_deposit.sh $(SAMPLE_STORED_DIR)
 sample-stored: $(SAMPLE_STORED_ROOT)/compare/report.md
 	@echo "stored-deposit study report: $(SAMPLE_STORED_ROOT)/compare/report.md"

@@ -26,7 +26,7 @@ for f in "$dir"/*.summary.csv; do
 done
 if [ -f "$dir/stored/compare/report.md" ]; then
   echo; echo "## The stored deposits (tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
-  echo "See [stored/compare/report.md](stored/compare/report.md): three packings of 2000 spheres made by \`deposit\` (data/sample/deposits; Gaussian σ = 0.1 and 0.3 at Ad = 12, σ = 0.1 at Ad = 2.4), their fitted model parameters, the agreement table and the paper's figures."
+  echo "See [stored/compare/report.md](stored/compare/report.md): four packings of 2000 spheres made by \`deposit\` (data/sample/deposits; Gaussian σ = 0.1 and 0.3, Ad = 12 and 2.4), their fitted model parameters, the agreement table and the paper's figures."
 fi
 if [ -f "$dir/study/compare/report.md" ]; then
   echo; echo "## The whole chain, live (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
