@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 #include "core/vec.hpp"
 
@@ -58,7 +59,9 @@ public:
     std::string image();
     /// Writes the file to `target` atomically, or to stdout for "-".
     void commit(const std::string& target);
-private:
+protected:
+    /// Adopts an open file (H5Stream: a file written in place on disk).
+    explicit H5Out(Handle file) : file_(std::move(file)) {}
     void write_raw(const std::string& path, hid_t file_type, hid_t mem_type, const void* data,
                    const std::vector<hsize_t>& dims, const std::string& unit);
     Handle file_;

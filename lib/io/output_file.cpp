@@ -89,6 +89,54 @@ void write_output(const std::string& target, std::string_view bytes) {
     signals::unregister_temporary(tmp);
 }
 
+OutputStream::OutputStream(const std::string& target) : target_(target) {
+    if (target == "-") {
+        fd_ = STDOUT_FILENO;
+        return;
+    }
+    check_writable(target);
+    temporary_ = target + ".tmp." + std::to_string(::getpid());
+    signals::install();
+    signals::register_temporary(temporary_);
+    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd_ < 0) {
+        signals::unregister_temporary(temporary_);
+        io_error(target, std::string("cannot create temporary file: ") + std::strerror(errno));
+    }
+}
+
+OutputStream::~OutputStream() {
+    if (temporary_.empty() || fd_ < 0) return;
+    ::close(fd_);
+    ::unlink(temporary_.c_str());
+    signals::unregister_temporary(temporary_);
+}
+
+void OutputStream::write(std::string_view bytes) {
+    if (fd_ < 0) internal_error(target_ + ": written after commit");
+    write_all(fd_, bytes, target_);
+}
+
+void OutputStream::commit() {
+    if (temporary_.empty()) return;  // stdout
+    if (fd_ < 0) return;
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) {
+        const int e = errno;
+        ::unlink(temporary_.c_str());
+        signals::unregister_temporary(temporary_);
+        io_error(target_, std::string("close failed: ") + std::strerror(e));
+    }
+    if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+        const int e = errno;
+        ::unlink(temporary_.c_str());
+        signals::unregister_temporary(temporary_);
+        io_error(target_, std::string("cannot rename temporary into place: ") + std::strerror(e));
+    }
+    signals::unregister_temporary(temporary_);
+}
+
 std::string read_input(const std::string& path) {
     if (path == "-") {
         std::ostringstream s;

@@ -9,6 +9,20 @@ namespace sizetopo::io {
 /// Writes `bytes` to `target` atomically (temporary NAME.tmp.PID, then rename), or to stdout for "-".
 /// The temporary is removed on error and on SIGINT/SIGTERM. Throws an I/O error naming the target.
 void write_output(const std::string& target, std::string_view bytes);
+/// A file written piece by piece, atomically: the pieces go to NAME.tmp.PID, commit() renames it
+/// into place; without commit() (an error, a signal) the temporary is removed. "-" is stdout.
+class OutputStream {
+public:
+    explicit OutputStream(const std::string& target);
+    OutputStream(const OutputStream&) = delete;
+    OutputStream& operator=(const OutputStream&) = delete;
+    ~OutputStream();
+    void write(std::string_view bytes);
+    void commit();
+private:
+    std::string target_, temporary_;
+    int fd_ = -1;
+};
 /// Fails early (before any expensive work) when `target`'s directory does not exist or is not writable.
 void check_writable(const std::string& target);
 /// Reads a whole input file, or stdin for "-". Throws an I/O error naming the file.

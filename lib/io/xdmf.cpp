@@ -1,5 +1,6 @@
 // XDMF 3 writer (Polyvertex grid, HDF data items referenced by file name relative to the .xmf).
 #include "io/xdmf.hpp"
+#include <cstdio>
 #include <filesystem>
 #include "io/output_file.hpp"
 
@@ -25,6 +26,57 @@ void write_xdmf_sidecar(const std::string& h5_target, size_t n, const std::strin
     }
     x += "  </Grid>\n </Domain>\n</Xdmf>\n";
     write_output(replace_extension(h5_target, ".xmf"), x);
+}
+
+namespace {
+std::string format_time(double t) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", t);
+    return buf;
+}
+
+/// Rows `row`, particles [0, count) of a [T][capacity] or [T][capacity][3] dataset.
+std::string hyperslab(const std::string& file, const std::string& dataset, bool integer, int components,
+                      std::size_t frames_in_file, std::size_t capacity, std::size_t row, std::size_t count) {
+    const std::string T = std::to_string(frames_in_file), C = std::to_string(capacity), R = std::to_string(row),
+                      N = std::to_string(count), K = std::to_string(components);
+    const bool vector = components > 1;
+    std::string x = "     <DataItem ItemType=\"HyperSlab\" Dimensions=\"" + N + (vector ? " " + K : "") + "\" Type=\"HyperSlab\">\n";
+    x += vector ? "      <DataItem Dimensions=\"3 3\" Format=\"XML\">" + R + " 0 0 1 1 1 1 " + N + " " + K + "</DataItem>\n"
+                : "      <DataItem Dimensions=\"3 2\" Format=\"XML\">" + R + " 0 1 1 1 " + N + "</DataItem>\n";
+    x += "      <DataItem Dimensions=\"" + T + " " + C + (vector ? " " + K : "") + "\" NumberType=\"" + (integer ? "Int" : "Float") +
+         "\" Precision=\"8\" Format=\"HDF\">" + file + ":" + dataset + "</DataItem>\n";
+    x += "     </DataItem>\n";
+    return x;
+}
+}  // namespace
+
+void write_xdmf_time_series(OutputStream& out, const std::string& h5_file, std::size_t frames, std::size_t capacity,
+                            const std::function<XdmfFrame(std::size_t)>& frame, const std::string& positions_dataset,
+                            const std::vector<XdmfAttribute>& attributes) {
+    const std::string file = std::filesystem::path(h5_file).filename().string();
+    out.write("<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+              "<Xdmf Version=\"3.0\">\n <Domain>\n  <Grid Name=\"trajectory\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    std::string x;
+    for (std::size_t k = 0; k < frames; ++k) {
+        const XdmfFrame f = frame(k);
+        if (f.count == 0) continue;
+        x.clear();
+        const std::string N = std::to_string(f.count);
+        x += "   <Grid Name=\"frame_" + std::to_string(f.row) + "\" GridType=\"Uniform\">\n";
+        x += "    <Time Value=\"" + format_time(f.time) + "\"/>\n";
+        x += "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + N + "\" NodesPerElement=\"1\"/>\n";
+        x += "    <Geometry GeometryType=\"XYZ\">\n" +
+             hyperslab(file, positions_dataset, false, 3, frames, capacity, f.row, f.count) + "    </Geometry>\n";
+        for (const auto& a : attributes) {
+            x += "    <Attribute Name=\"" + a.name + "\" AttributeType=\"" + (a.components == 1 ? "Scalar" : "Vector") +
+                 "\" Center=\"Node\">\n" + hyperslab(file, a.dataset, a.integer, a.components, frames, capacity, f.row, f.count) +
+                 "    </Attribute>\n";
+        }
+        x += "   </Grid>\n";
+        out.write(x);
+    }
+    out.write("  </Grid>\n </Domain>\n</Xdmf>\n");
 }
 
 }  // namespace sizetopo::io
