@@ -14,7 +14,8 @@ double sphere_slab_volume(double z, double r, double lo, double hi) {
     return std::numbers::pi * (r * r * (b - a) - (b * b * b - a * a * a) / 3.0);
 }
 
-double bed_top(const std::vector<Vec3>& position, const std::vector<double>& radius, double lx, double ly) {
+double bed_top(const std::vector<Vec3>& position, const std::vector<double>& radius, double lx, double ly,
+               const std::vector<char>* in_bed) {
     if (position.empty()) return 0.0;
     double r_mean = 0;
     for (double r : radius) r_mean += r;
@@ -22,6 +23,7 @@ double bed_top(const std::vector<Vec3>& position, const std::vector<double>& rad
     const int nx = std::max(1, int(lx / (2 * r_mean))), ny = std::max(1, int(ly / (2 * r_mean)));
     std::vector<double> top(std::size_t(nx) * ny, -1.0);
     for (std::size_t i = 0; i < position.size(); ++i) {
+        if (in_bed && !(*in_bed)[i]) continue;
         const int ix = std::clamp(int(position[i].x() / lx * nx), 0, nx - 1);
         const int iy = std::clamp(int(position[i].y() / ly * ny), 0, ny - 1);
         auto& t = top[std::size_t(iy) * nx + ix];
@@ -38,7 +40,10 @@ BulkMeasure measure_bulk(const std::vector<Vec3>& position, const std::vector<do
                          double ly, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
                          const std::vector<double>& overlap, double margin) {
     BulkMeasure m;
-    m.bed_top = bed_top(position, radius, lx, ly);
+    std::vector<char> in_bed(position.size(), 0);
+    for (std::size_t i = 0; i < position.size(); ++i) in_bed[i] = position[i].z() - radius[i] <= 0.01 * radius[i];
+    for (const auto& [i, j] : pairs) in_bed[i] = in_bed[j] = 1;
+    m.bed_top = bed_top(position, radius, lx, ly, &in_bed);
     m.slab_low = margin;
     m.slab_high = m.bed_top - margin;
     if (m.slab_high <= m.slab_low) return m;

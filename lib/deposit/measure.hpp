@@ -23,11 +23,14 @@ struct BulkMeasure {
 double sphere_slab_volume(double z, double r, double lo, double hi);
 
 /// Mean over a grid of square columns (side ≈ 2 r_mean) of the highest z + r in each column:
-/// the height of the free surface, robust to a single sphere sticking up.
-double bed_top(const std::vector<Vec3>& position, const std::vector<double>& radius, double lx, double ly);
+/// the height of the free surface, robust to a single sphere sticking up. With `in_bed`, only the
+/// spheres it marks count (spheres in flight, e.g. rebounding far above the bed, must not).
+double bed_top(const std::vector<Vec3>& position, const std::vector<double>& radius, double lx, double ly,
+               const std::vector<char>* in_bed = nullptr);
 
 /// φ and Z in z ∈ [margin, bed_top − margin]; `pairs` and `overlap` list the contacts (floor
-/// contacts excluded), δ > 0 counted as contacts, δ < 0 as necks.
+/// contacts excluded), δ > 0 counted as contacts, δ < 0 as necks. The bed top is taken over the
+/// spheres in the bed: those with a contact or neck, or touching the floor (z − r ≤ 0.01 r).
 BulkMeasure measure_bulk(const std::vector<Vec3>& position, const std::vector<double>& radius, double lx,
                          double ly, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
                          const std::vector<double>& overlap, double margin);

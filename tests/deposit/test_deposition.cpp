@@ -53,6 +53,30 @@ TEST(Measure, BulkOfASimpleCubicLatticeHasPhiPiOverSixAndZSix) {
     EXPECT_EQ(m.without_contact, 0);
 }
 
+TEST(Measure, SpheresInFlightDoNotRaiseTheBedTop) {
+    // Two touching layers on the floor and one rebounding sphere far above: the bed top is the
+    // layers', and the slab measures the bed, not the empty space below the flying sphere.
+    std::vector<Vec3> x;
+    std::vector<double> r;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    const int n = 4;
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                x.emplace_back(2.0 * i + 1, 2.0 * j + 1, 2.0 * k + 1);
+                r.push_back(1.0);
+            }
+    for (std::uint32_t c = 0; c < std::uint32_t(n * n); ++c) pairs.push_back({c, c + std::uint32_t(n * n)});
+    const std::vector<double> overlap(pairs.size(), 0.0);
+    const auto settled = measure_bulk(x, r, 2.0 * n, 2.0 * n, pairs, overlap, 0.5);
+    x.emplace_back(3.0, 3.0, 500.0);
+    r.push_back(1.0);
+    const auto with_flyer = measure_bulk(x, r, 2.0 * n, 2.0 * n, pairs, overlap, 0.5);
+    EXPECT_DOUBLE_EQ(settled.bed_top, 4.0);
+    EXPECT_DOUBLE_EQ(with_flyer.bed_top, settled.bed_top);
+    EXPECT_DOUBLE_EQ(with_flyer.phi, settled.phi);
+}
+
 namespace {
 /// A small adhesive deposition (Ad = 12 with r_p0 = 2 µm, U0 = 0.5 m/s) made cheap for CI: dense
 /// feed, small insertion gap, gravity 1000 m/s² so that the few rebounding spheres return within
