@@ -19,8 +19,10 @@ int main(int argc, char** argv) {
     std::string output, distribution = "mono", from, resume, rupture = "marshall", sliding_limit = "marshall",
                 rolling_velocity = "marshall", lever_arm = "contact-point";
     std::int64_t steps = 0;
+    deposit::TrajectoryOptions traj;
     bool no_floor = false;
-    CLI::Option *ad_opt = nullptr, *r0_opt = nullptr, *u0_opt = nullptr, *steps_opt = nullptr;
+    CLI::Option *ad_opt = nullptr, *r0_opt = nullptr, *u0_opt = nullptr, *steps_opt = nullptr, *every_opt = nullptr,
+                *interval_opt = nullptr;
     const cli::ToolInfo info{
         "deposit",
         "Drops N adhesive (JKR, Marshall 2009) spheres with Gaussian or lognormal radii at speed U0 into a box "
@@ -33,7 +35,8 @@ int main(int argc, char** argv) {
         "  deposit --n 300 --footprint 10 --ad 12 --r0 2e-6 --feed-fraction 0.2 -o small.h5\n"
         "  deposit --config run.toml -o packing.h5 --checkpoint run.ckpt.h5 --checkpoint-wall 600\n"
         "  deposit --resume run.ckpt.h5 -o packing.h5\n"
-        "  deposit --from lammps.h5 --steps 100000 -o relaxed.h5"};
+        "  deposit --from lammps.h5 --steps 100000 -o relaxed.h5\n"
+        "  deposit --n 1000 --r0 10e-6 --u0 1 -o packing.h5 --trajectory traj.h5 --trajectory-every 5000"};
     return cli::run_tool(argc, argv, info, cli::seed | cli::threads | cli::progress, common,
         [&](CLI::App& app) {
             app.add_option("-o,--output", output, "output packing.h5, or - for stdout")->required();
@@ -70,7 +73,7 @@ int main(int argc, char** argv) {
             app.add_option("--rupture", rupture, "JKR rupture: marshall (-delta_C) | lammps (force minimum)")->group(m);
             app.add_option("--sliding-limit", sliding_limit, "marshall | seed (the seed's printed Eq. 2)")->group(m);
             app.add_option("--rolling-velocity", rolling_velocity, "marshall (Kuhn-Bagi) | wang (LAMMPS)")->group(m);
-            app.add_option("--lever-arm", lever_arm, "radius | contact-point")->group(m);
+            app.add_option("--lever-arm", lever_arm, "radius | contact-point | lammps (r in the contact velocity, r - delta/2 in the torques)")->group(m);
             app.add_option("--twisting-prefactor", p.contact.twisting_prefactor, "M_t,crit = c a F_s,crit (default 3 pi/16; LAMMPS 2/3)")->group(m);
             app.add_flag("--synchronized-history", p.contact.synchronized_history, "springs from full-step velocities")->group(m);
             app.add_option("--rolling-damping", p.contact.rolling_damping, "beta of a rolling dashpot, 1/4 critical at 0.5 (not in the seed: without it rolling modes never come to rest; default 0.5)")->group(m);
@@ -88,12 +91,17 @@ int main(int argc, char** argv) {
             app.add_option("--bulk-margin", p.bulk_margin, "bulk slab excludes this many r0 at floor and top (default 5)")->group(n);
             auto* c = "Continue, checkpoint, resume";
             app.add_option("--from", from, "continue this packing.h5 without insertion (needs --steps)")->group(c);
-            steps_opt = app.add_option("--steps", steps, "steps to run with --from")->group(c);
+            steps_opt = app.add_option("--steps", steps, "steps to run with --from (0: only re-measure and rewrite the packing)")->group(c);
             app.add_option("--checkpoint", control.checkpoint, "checkpoint file (default OUTPUT.ckpt.h5 when interrupted)")->group(c);
             app.add_option("--checkpoint-every", control.checkpoint_every, "checkpoint every K steps")->group(c);
             app.add_option("--checkpoint-wall", control.checkpoint_wall, "checkpoint every T wall seconds")->group(c);
             app.add_option("--resume", resume, "continue a checkpoint (its parameters are used)")->group(c);
             app.add_option("--stop-after-step", control.stop_after_step, "testing: act as if interrupted after step K")->group(c);
+            auto* t = "Trajectory";
+            app.add_option("--trajectory", traj.path, "also write the run's time series (H5MD, + XDMF for ParaView) to FILE; continued by --resume")->group(t);
+            every_opt = app.add_option("--trajectory-every", traj.every, "steps between trajectory frames (default 10000)")->group(t);
+            interval_opt = app.add_option("--trajectory-interval", traj.interval, "simulated seconds between frames, rounded to whole steps (instead of --trajectory-every)")->group(t)->excludes(every_opt);
+            app.add_flag("--no-trajectory", traj.drop, "with --resume: drop the checkpoint's trajectory")->group(t);
         },
         [&] {
             p.seed = common.seed;
@@ -106,8 +114,11 @@ int main(int argc, char** argv) {
             if (!from.empty() && !resume.empty()) usage_error("--from and --resume exclude each other");
             if (!from.empty() && steps_opt->count() == 0) usage_error("--from needs --steps K");
             if (from.empty() && steps_opt->count() > 0) usage_error("--steps applies to --from only (use --max-steps)");
-            if (!from.empty() && !(steps > 0)) usage_error("--steps must be > 0, got " + std::to_string(steps));
+            if (!from.empty() && steps < 0) usage_error("--steps must be >= 0 (0: measure only), got " + std::to_string(steps));
             io::check_writable(output);
+            traj.every_given = every_opt->count() > 0;
+            traj.interval_given = interval_opt->count() > 0;
+            deposit::check_trajectory_options(traj, output, !resume.empty());
             if (control.checkpoint.empty() && output != "-") control.checkpoint = output + ".ckpt.h5";
             if (!control.checkpoint.empty()) io::check_writable(control.checkpoint);
             io::Provenance provenance;
@@ -129,20 +140,36 @@ int main(int argc, char** argv) {
                 p.resolve_adhesion(ad_opt->count() > 0, r0_opt->count() > 0, u0_opt->count() > 0);
                 run = std::make_unique<deposit::Deposition>(p);
             }
+            const auto trajectory = deposit::open_trajectory(*run, traj);
+            control.trajectory = trajectory.get();
             signals::set_cooperative(true);
             control.cooperative_signals = true;
             control.progress = common.progress_mode();
             const auto stop = run->run(control);
             if (stop == deposit::StopReason::interrupted) {
+                std::string kept;
+                if (trajectory && !control.checkpoint.empty()) {
+                    trajectory->keep();  // the checkpoint records it; --resume continues it
+                    kept = "; trajectory kept in " + trajectory->state().temporary;
+                }
                 throw Error(ExitCode::interrupted, "interrupted at step " + std::to_string(run->step()) +
                                                        (control.checkpoint.empty() ? "; no checkpoint (give --checkpoint)"
                                                                                    : "; checkpoint " + control.checkpoint +
-                                                                                         " (continue with --resume " + control.checkpoint + ")"));
+                                                                                         " (continue with --resume " + control.checkpoint + ")") +
+                                                       kept);
             }
-            const auto packing = run->packing();
+            auto packing = run->packing();
             for (const auto& [name, value] : packing.parameters.items())
                 provenance.param(name, std::holds_alternative<double>(value) ? io::format_double(std::get<double>(value))
                                                                              : std::get<std::string>(value));
+            if (trajectory) {
+                provenance.param("trajectory", trajectory->target());
+                provenance.param("trajectory_every", double(trajectory->every()));
+                auto parameters = packing.parameters;
+                parameters.set("trajectory_every", double(trajectory->every()));
+                parameters.set("trajectory_frames", double(trajectory->frames()));
+                trajectory->commit(parameters, provenance);
+            }
             io::write_packing(packing, output, provenance);
             if (!common.quiet) {
                 std::cerr << run->summary() << "\n";

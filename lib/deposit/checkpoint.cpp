@@ -15,7 +15,7 @@ const std::string format_name = "sizetopo-deposit-checkpoint";
 constexpr double format_version = 1;
 }  // namespace
 
-void Deposition::write_checkpoint(const std::string& path) const {
+void Deposition::write_checkpoint(const std::string& path, const TrajectoryRecord* trajectory) const {
     io::H5Out out;
     out.group(C);
     out.attr(C, "format", format_name);
@@ -67,6 +67,15 @@ void Deposition::write_checkpoint(const std::string& path) const {
     out.write(C + "/obs_inserted", obs_inserted_);
     out.write(C + "/obs_contacts", obs_contacts_);
     out.write(C + "/obs_bed", obs_bed_);
+    if (trajectory) {
+        const std::string T = C + "/trajectory";
+        out.group(T);
+        out.attr(T, "target", trajectory->target);
+        out.attr(T, "temporary", trajectory->temporary);
+        out.attr(T, "every", std::int64_t(trajectory->every));
+        out.attr(T, "frames", std::int64_t(trajectory->frames));
+        out.attr(T, "last_step", std::int64_t(trajectory->last_step));
+    }
     out.commit(path);
 }
 
@@ -164,6 +173,19 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
     d->obs_inserted_ = in.read_doubles(C + "/obs_inserted", {no});
     d->obs_contacts_ = in.read_doubles(C + "/obs_contacts", {no});
     d->obs_bed_ = in.read_doubles(C + "/obs_bed", {no});
+    const std::string T = C + "/trajectory";
+    if (in.exists(T)) {
+        TrajectoryRecord t;
+        t.target = in.attr_string(T, "target").value_or("");
+        t.temporary = in.attr_string(T, "temporary").value_or("");
+        t.every = std::int64_t(in.attr_double(T, "every").value_or(0));
+        t.frames = std::int64_t(in.attr_double(T, "frames").value_or(-1));
+        t.last_step = std::int64_t(in.attr_double(T, "last_step").value_or(-2));
+        if (t.target.empty() || t.temporary.empty() || t.every <= 0 || t.frames < 0 || t.last_step > d->step_ ||
+            (t.frames > 0) != (t.last_step >= 0))
+            data_error(in.where(T), "incomplete or inconsistent trajectory record");
+        d->resumed_trajectory_ = t;
+    }
     return d;
 }
 

@@ -178,8 +178,14 @@ StopReason Deposition::run(const RunControl& control) {
     double steps_per_second = 0;
     auto wall_seconds = [&] { return std::chrono::duration<double>(Clock::now() - wall_start).count(); };
     auto checkpoint = [&] {
-        if (!control.checkpoint.empty()) write_checkpoint(control.checkpoint);
+        if (control.checkpoint.empty()) return;
+        const auto trajectory = control.trajectory ? std::optional(control.trajectory->state()) : std::nullopt;
+        write_checkpoint(control.checkpoint, trajectory ? &*trajectory : nullptr);
     };
+    auto frame = [&] {
+        if (control.trajectory && control.trajectory->due(step_)) control.trajectory->record(*this);
+    };
+    frame();
     for (;;) {
         if (continue_mode_ && step_ >= step_limit_) { stop_ = StopReason::steps; break; }
         if (!continue_mode_ && rest_time_ >= 0) { stop_ = StopReason::rest; break; }
@@ -201,6 +207,7 @@ StopReason Deposition::run(const RunControl& control) {
         ++step_;
         time_ = double(step_) * dt;
         if (step_ % params_.check_every == 0) sample_and_check_rest();
+        frame();
         if (!control.checkpoint.empty()) {
             const bool by_steps = control.checkpoint_every > 0 && step_ % control.checkpoint_every == 0;
             const bool by_wall = control.checkpoint_wall > 0 &&
@@ -224,6 +231,7 @@ StopReason Deposition::run(const RunControl& control) {
         }
     }
     elapsed_wall_ += wall_seconds();
+    if (control.trajectory) control.trajectory->record(*this);  // the last frame is the packing
     progress.finish(std::string(to_string(stop_)) + " after " + std::to_string(step_) + " steps");
     return stop_;
 }

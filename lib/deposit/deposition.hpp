@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "deposit/measure.hpp"
 #include "deposit/parameters.hpp"
 #include "deposit/system.hpp"
+#include "deposit/trajectory.hpp"
 #include "io/packing.hpp"
 
 namespace sizetopo::deposit {
@@ -26,6 +28,9 @@ struct RunControl {
     bool cooperative_signals = false; ///< poll signals::interrupted(), checkpoint and stop
     /// Stop (as if interrupted, writing a checkpoint) after this step; for tests of resume.
     std::int64_t stop_after_step = -1;
+    /// Receives a frame at the start, at every step that is a multiple of its interval and at the
+    /// end (not when interrupted); checkpoints record where it stands.
+    Trajectory* trajectory = nullptr;
 };
 
 enum class StopReason { rest, steps, time_limit, wall_limit, interrupted };
@@ -44,8 +49,10 @@ public:
 
     /// Runs until rest, a limit, or an interruption. Returns why it stopped.
     StopReason run(const RunControl& control);
-    /// Writes everything that determines the future, atomically.
-    void write_checkpoint(const std::string& path) const;
+    /// Writes everything that determines the future, atomically, and where `trajectory` stands.
+    void write_checkpoint(const std::string& path, const TrajectoryRecord* trajectory = nullptr) const;
+    /// The trajectory recorded in the checkpoint this run was resumed from, if any.
+    const std::optional<TrajectoryRecord>& resumed_trajectory() const { return resumed_trajectory_; }
 
     /// The final state in SI, with contacts, parameters and observables.
     io::Packing packing() const;
@@ -93,6 +100,7 @@ private:
     double elapsed_wall_ = 0;            ///< wall seconds of previous segments (resume)
     std::vector<double> obs_time_, obs_kinetic_, obs_inserted_, obs_contacts_, obs_bed_;
     StopReason stop_ = StopReason::steps;
+    std::optional<TrajectoryRecord> resumed_trajectory_;
 };
 
 }  // namespace sizetopo::deposit

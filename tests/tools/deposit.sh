@@ -33,3 +33,28 @@ expect_fail corrupt_checkpoint 3 "corrupt.ckpt.h5" "$D" --resume corrupt.ckpt.h5
 expect_fail packing_is_not_checkpoint 3 "not a deposit checkpoint" "$D" --resume run.h5 -o bad.h5
 expect_fail from_needs_steps 2 "needs --steps" "$D" --from run.h5 -o bad.h5
 if ls bad.h5* >/dev/null 2>&1; then echo "FAIL no_partial_output: bad.h5 exists"; else echo "PASS no_partial_output"; fi
+
+# Trajectory: frames every 1000 steps plus the final one, H5MD layout, XDMF sidecar, provenance.
+check trajectory_written "$D" "${SMALL[@]}" -o tr.h5 --trajectory traj.h5 --trajectory-every 1000
+check trajectory_frames_and_sidecar bash -c "h5ls traj.h5/particles/all/position | grep -q 'value *Dataset {6/Inf, 20, 3}' && [ \$(grep -c '<Grid Name=\"frame_' traj.xmf) -eq 6 ] && ! ls traj.h5.tmp.* 2>/dev/null"
+check trajectory_times_increase bash -c "h5dump -y -w 0 -o times.txt -d /particles/all/position/time traj.h5 >/dev/null && [ \$(tr ',' '\n' < times.txt | tr -d ' ' | grep -c .) -eq 6 ] && tr ',' '\n' < times.txt | tr -d ' ' | grep . | sort -g -c -u"
+check trajectory_provenance bash -c "h5dump -a /parameters/provenance/00_deposit/param.trajectory_every traj.h5 | grep -q 1000 && h5dump -a /parameters/trajectory_frames traj.h5 | grep -q 6"
+check trajectory_interval_in_seconds "$D" "${SMALL[@]}" -o ti.h5 --trajectory ti.traj.h5 --trajectory-interval 1e-5
+check trajectory_interval_is_2000_steps bash -c "h5dump -a /parameters/trajectory_every ti.traj.h5 | grep -q 2000"
+# Interrupted: the trajectory's temporary is kept for --resume, which ends with the same frames.
+"$D" "${SMALL[@]}" -o tcut.h5 --trajectory tcut.traj.h5 --trajectory-every 1000 --stop-after-step 2500 2> tcut.err; rc=$?
+if [ "$rc" -eq 5 ] && ls tcut.traj.h5.tmp.* >/dev/null 2>&1 && [ ! -e tcut.traj.h5 ] && grep -q "trajectory kept in" tcut.err; then
+  echo "PASS trajectory_kept_when_interrupted"; else echo "FAIL trajectory_kept_when_interrupted: rc=$rc $(cat tcut.err)"; fi
+check trajectory_resumes "$D" --resume tcut.h5.ckpt.h5 -o tcut.h5 -q
+check trajectory_resumed_identical bash -c "! ls tcut.traj.h5.tmp.* 2>/dev/null && for d in position/value velocity/value radius/value id/value position/step position/time; do h5diff traj.h5 tcut.traj.h5 /particles/all/\$d || exit 1; done"
+expect_fail trajectory_to_stdout 2 "not stdout" "$D" --n 10 -o bad.h5 --trajectory -
+expect_fail trajectory_is_output 2 "same file" "$D" --n 10 -o bad.h5 --trajectory bad.h5
+expect_fail trajectory_shares_sidecar 2 "XDMF sidecar" "$D" --n 10 -o bad.h5 --trajectory bad.hdf5
+expect_fail trajectory_every_without_file 2 "need --trajectory" "$D" --n 10 -o bad.h5 --trajectory-every 10
+expect_fail trajectory_every_zero 2 "must be > 0" "$D" --n 10 -o bad.h5 --trajectory bad.traj.h5 --trajectory-every 0
+if ls bad.* >/dev/null 2>&1; then echo "FAIL no_partial_trajectory: $(ls bad.*)"; else echo "PASS no_partial_trajectory"; fi
+check from_steps_zero_measures "$D" --from run.h5 --steps 0 --r0 2e-6 --ad 12 --threads 1 -q -o measured.h5
+check from_steps_zero_keeps_positions h5diff run.h5 measured.h5 /particles/all/position
+
+# --help lists every option once (the common options were once listed twice).
+check help_lists_each_option_once bash -c "[ -z \"\$('$D' --help | grep -oE '^ +-[-a-zA-Z]+(,--[-a-zA-Z]+)?' | sort | uniq -d)\" ]"
