@@ -62,6 +62,7 @@ help:
 	@echo "make test       build and run every test (last line: N passed, N failed)"
 	@echo "make sample     run the pipeline on data/sample; report under out/sample/"
 	@echo "make bench      run the benchmarks"
+	@echo "make bench-deposit-lammps   a whole deposition beside LAMMPS, 3 seeds (about an hour)"
 	@echo "make deps       install the Debian packages (as root)"
 	@echo "make install PREFIX=/usr/local"
 	@echo "DEBUG=1         -O0 -g with address and undefined-behaviour sanitizers (in build-debug/)"
@@ -124,6 +125,14 @@ bench-dem: $(BUILD)/bench/dem_contacts
 bench: bench-deposit
 bench-deposit: $(BUILD)/bench/deposit
 	$(BUILD)/bench/deposit --benchmark_min_time=0.5 --lammps-input=bench/lammps/deposit_lattice.in
+
+# bench-deposit-lammps (issue 5): a whole N = 1000 deposition by deposit (LAMMPS-compatible mode)
+# and by LAMMPS (bench/lammps/deposit_whole.in), 3 seeds each, bulk phi and Z measured by the same
+# code; prints the table (scripts/bench_deposit_lammps.sh). About an hour on one core; not part of
+# `make bench` or `make test`. Results are reused from build/bench-deposit-lammps (FRESH=1 reruns).
+.PHONY: bench-deposit-lammps
+bench-deposit-lammps: tools
+	BIN=$(BIN) OUT=$(BUILD)/bench-deposit-lammps scripts/bench_deposit_lammps.sh
 
 # --- granocentric-mc benchmark (issue 3): cells/s for 1e7 ad12 cells, lognormal sigma 0.4 ---------
 .PHONY: bench-model
