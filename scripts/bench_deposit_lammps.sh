@@ -11,8 +11,8 @@
 # One run at a time, LAMMPS on one MPI rank, deposit on one thread, both under nice. Results are
 # kept under OUT and reused (FRESH=1 reruns); a run interrupted half-way is redone.
 # Environment: BIN (build/bin), OUT (build/bench-deposit-lammps), SEEDS ("1 2 3"), N (1000),
-# T_END (simulated s, 6e-3), FEED (0.05), TYPES (16), LMP (lmp), NICE ("nice -n 5"), FRESH (0,
-# or ours / lammps to rerun only that code).
+# T_END (simulated s, 6e-3), FEED (0.05), TYPES (16), BETA_ROLL (0.5), LMP (lmp), NICE ("nice -n 5"),
+# FRESH (0; 1, or ours / lammps to rerun only that code).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=$(cd "${BIN:-$ROOT/build/bin}" && pwd)
@@ -28,7 +28,7 @@ INPUT=$ROOT/bench/lammps/deposit_whole.in
 
 # The protocol, shared by both codes (SI).
 R0=1e-5 U0=1 E=1e8 NU=0.33 GAMMA=0.015 RHO=2500 MU=0.3 THETA=0.01 SIGMA=0.4 RMIN=0.2 RMAX=1.8
-DT=1e-8 GAP=20 FOOTPRINT=20 SKIN=0.3
+DT=1e-8 GAP=20 LID=60 FOOTPRINT=20 SKIN=0.3
 ALPHA=0.2 ALPHA_E=0.6696   # η_N = α√(m* k_N); LAMMPS tsuji takes the e_L whose polynomial is α (dem-model.md §1.5)
 BETA_ROLL=${BETA_ROLL:-0.5}   # deposit's rolling dashpot c = β√(I* k_R/R); LAMMPS: γ_roll = c/R per pair of size bins
 TYPES=${TYPES:-16}  # LAMMPS atom types = radius bins on [r_min, r_max]
@@ -41,7 +41,7 @@ mkdir -p "$OUT"
 
 ours_options=(--n "$N" --distribution gaussian --sigma $SIGMA --r-min $RMIN --r-max $RMAX --r0 $R0 --u0 $U0
   --E $E --nu $NU --gamma $GAMMA --rho $RHO --mu $MU --alpha $ALPHA --theta-crit $THETA --dt $DT
-  --footprint $FOOTPRINT --insertion-gap $GAP --feed-fraction "$FEED" --skin $SKIN --max-time "$T_END"
+  --footprint $FOOTPRINT --insertion-gap $GAP --lid $LID --feed-fraction "$FEED" --skin $SKIN --max-time "$T_END"
   --rupture lammps --lever-arm lammps --rolling-velocity wang --twisting-prefactor 0.6666666666666666
   --rolling-damping $BETA_ROLL --threads 1 --progress none)
 
@@ -67,7 +67,7 @@ for s in $SEEDS; do
     (cd "$d" && $NICE "$LMP" -nocite -screen none -log lammps.log -in "$INPUT" -var seed "$s" -var N "$N" \
        -var sigma $SIGMA -var rmin $RMIN -var rmax $RMAX -var r0 $R0 -var u0 $U0 -var E $E -var nu $NU \
        -var gamma $GAMMA -var rho $RHO -var alpha_e $ALPHA_E -var mu $MU -var theta $THETA \
-       -var beta_roll $BETA_ROLL -var types "$TYPES" -var feed "$FEED" -var gap $GAP -var footprint $FOOTPRINT -var dt $DT \
+       -var beta_roll $BETA_ROLL -var types "$TYPES" -var feed "$FEED" -var gap $GAP -var lid $LID -var footprint $FOOTPRINT -var dt $DT \
        -var skin "$(awk -v s=$SKIN -v r=$R0 'BEGIN { print s * r }')" -var t_end "$T_END" -var out final.dump)
     seconds "$t0" "$(date +%s.%N)" > "$d/lammps.seconds"
     "$BIN/convert" "$d/final.dump" --length-unit m -o "$d/lammps.h5"
