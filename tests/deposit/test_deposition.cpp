@@ -11,9 +11,11 @@
 #include "deposit/deposition.hpp"
 #include "deposit/measure.hpp"
 #include "dem/jkr.hpp"
+#include "small_deposition.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::deposit;
+using fixtures::small_adhesive;
 
 TEST(Measure, SphereSlabVolumeIsExact) {
     const double pi = std::numbers::pi;
@@ -78,26 +80,6 @@ TEST(Measure, SpheresInFlightDoNotRaiseTheBedTop) {
 }
 
 namespace {
-/// A small adhesive deposition (Ad = 12 with r_p0 = 2 µm, U0 = 0.5 m/s) made cheap for CI: dense
-/// feed, small insertion gap, gravity 1000 m/s² so that the few rebounding spheres return within
-/// microseconds (mg/F_C stays 6e-3: adhesion still dominates).
-Parameters small_adhesive(std::int64_t n, double footprint) {
-    Parameters p;
-    p.n = n;
-    p.footprint = footprint;
-    p.ad = 12;
-    p.r0 = 2e-6;
-    p.resolve_adhesion(true, true, false);
-    p.feed_fraction = 0.2;
-    p.insertion_gap = 2;
-    p.gravity = 1000;
-    p.dt = 5e-9;
-    p.check_every = 500;
-    p.rest_checks = 5;
-    p.bulk_margin = 2;
-    return p;
-}
-
 bool same_state(const Deposition& a, const Deposition& b) {
     const auto &pa = a.system().particles(), &pb = b.system().particles();
     if (pa.size() != pb.size()) return false;

@@ -14,28 +14,21 @@
 #include "io/h5.hpp"
 #include "io/output_file.hpp"
 #include "io/trajectory.hpp"
+#include "small_deposition.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::deposit;
 
 namespace {
-/// The CI deposition of test_deposition.cpp (Ad = 12, r_p0 = 2 µm, dense feed, strong gravity).
+/// The CI deposition of test_deposition.cpp with the default rest checks and bulk margin, stopped
+/// by a step limit.
 Parameters small(std::int64_t n) {
-    Parameters p;
-    p.n = n;
-    p.footprint = 8;
-    p.ad = 12;
-    p.r0 = 2e-6;
-    p.resolve_adhesion(true, true, false);
-    p.feed_fraction = 0.2;
-    p.insertion_gap = 2;
-    p.gravity = 1000;
-    p.dt = 5e-9;
-    p.check_every = 500;
+    Parameters p = fixtures::small_adhesive(n, 8);
+    p.rest_checks = Parameters{}.rest_checks;
+    p.bulk_margin = Parameters{}.bulk_margin;
     p.max_steps = 6100;  // not a multiple of the frame interval: the last frame is the final step
     return p;
 }
-
 std::string temp(const std::string& name) { return testing::TempDir() + name; }
 
 void remove_outputs(const std::string& h5) {
