@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
     deposit::Parameters p;
     deposit::RunControl control;
     std::string output, distribution = "mono", from, resume, rupture = "marshall", sliding_limit = "marshall",
-                rolling_velocity = "marshall", lever_arm = "contact-point";
+                rolling_velocity = "marshall", lever_arm = "contact-point", sleeping = "on";
     std::int64_t steps = 0;
     deposit::TrajectoryOptions traj;
     bool no_floor = false;
@@ -90,6 +90,10 @@ int main(int argc, char** argv) {
             app.add_option("--rest-kinetic", p.rest_kinetic, "rest: KE < this x N 1/2 m U0^2 (default 1e-8)")->group(n);
             app.add_option("--rest-speed", p.rest_speed, "rest: max|v| < this x U0 (default 1e-4)")->group(n);
             settling_opt = app.add_option("--settling-damping", p.settling_damping, "lambda of Cundall's local damping once every sphere has landed, until rest (default 0.7; 0: none; with --from: 0 unless given)")->group(n);
+            app.add_option("--settling-gate", p.settling_gate, "when the settling damping starts: network (once everything landed and the contact network stayed fixed for --rest-checks checks) or fill (as soon as the last sphere reached the bed); default network")->check(CLI::IsMember({"network", "fill"}))->group(n);
+            app.add_option("--sleeping", sleeping, "on: once settling has started, a sphere of the bed stops being integrated when it and everything within --sleep-hops contacts of it have been below --rest-speed for --rest-checks checks, until something faster than --wake-speed touches it; off: integrate everything to the end (default on)")->check(CLI::IsMember({"on", "off"}))->group(n);
+            app.add_option("--sleep-hops", p.sleep_hops, "a quiet sphere sleeps only when everything within this many contacts of it is quiet too (default 3)")->group(n);
+            app.add_option("--wake-speed", p.wake_speed, "a sleeping sphere wakes when an awake sphere faster than this x U0 touches it (default 1e-2)")->group(n);
             app.add_option("--max-time", p.max_time, "limit on simulated time, s")->group(n);
             app.add_option("--max-wall", p.max_wall, "limit on wall-clock time, s")->group(n);
             app.add_option("--max-steps", p.max_steps, "limit on steps")->group(n);
@@ -124,6 +128,7 @@ int main(int argc, char** argv) {
             traj.every_given = every_opt->count() > 0;
             traj.interval_given = interval_opt->count() > 0;
             deposit::check_trajectory_options(traj, output, !resume.empty());
+            p.sleeping = sleeping == "on";
             if (control.checkpoint.empty() && output != "-") control.checkpoint = output + ".ckpt.h5";
             if (!control.checkpoint.empty()) io::check_writable(control.checkpoint);
             io::Provenance provenance;

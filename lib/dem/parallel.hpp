@@ -5,9 +5,10 @@
 namespace sizetopo::dem {
 
 /// Loops over fewer items than this run on one thread: below it, starting the threads costs more
-/// than the work (measured on the 2-core VM: a 5000-sphere deposition fills no faster with 1024
-/// than with 4096, on 2 threads than on 1). Results never depend on it (every loop writes per
-/// item, in a fixed order). Tests set 0 to exercise the parallel paths.
-inline std::size_t parallel_threshold = 4096;
+/// than the work. Measured on the 2-core VM, the first 2.5 ms of the 5000-sphere
+/// deposition (up to 1700 spheres) on 2 threads: 13.3–15.4 s with 512, 15.7–17.0 s with 256,
+/// 17.3 s with 1024, 21.4 s with 4096 (17.6–18.1 s on one thread). Results never depend on it
+/// (every loop writes per item, in a fixed order). Tests set 0 to exercise the parallel paths.
+inline std::size_t parallel_threshold = 512;
 
 }  // namespace sizetopo::dem

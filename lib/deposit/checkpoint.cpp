@@ -44,6 +44,11 @@ void Deposition::write_checkpoint(const std::string& path, const TrajectoryRecor
     out.write(C + "/angular_velocity", p.angular_velocity);
     out.write(C + "/force", p.force);
     out.write(C + "/torque", p.torque);
+    std::vector<std::int64_t> asleep;
+    for (std::size_t k = 0; k < system_->asleep().size(); ++k)
+        if (system_->asleep()[k]) asleep.push_back(std::int64_t(k));
+    out.write(C + "/asleep", asleep);
+    out.write(C + "/quiet_checks", std::vector<std::int64_t>(quiet_checks_.begin(), quiet_checks_.end()));
     std::vector<std::int64_t> rng(4);
     std::memcpy(rng.data(), insertion_rng_.state(), 4 * sizeof(std::uint64_t));
     out.write(C + "/rng_state", rng);
@@ -170,6 +175,18 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
         d->system_->restore_contacts(contacts);
     } catch (const Error& e) {
         data_error(in.where(C + "/contact_pairs"), e.what());
+    }
+    if (in.exists(C + "/asleep")) {  // absent before sleeping existed
+        std::vector<std::uint32_t> asleep;
+        for (const auto k : in.read_ints(C + "/asleep", {-1})) {
+            if (k < 0 || k >= m) data_error(in.where(C + "/asleep"), "particle " + std::to_string(k) + " out of range");
+            asleep.push_back(std::uint32_t(k));
+        }
+        d->system_->sleep(asleep);
+        for (const auto q : in.read_ints(C + "/quiet_checks", {-1})) {
+            if (q < 0 || q > 65535) data_error(in.where(C + "/quiet_checks"), "count out of range");
+            d->quiet_checks_.push_back(std::uint16_t(q));
+        }
     }
     d->obs_time_ = in.read_doubles(C + "/obs_time", {-1});
     const long no = long(d->obs_time_.size());

@@ -67,6 +67,7 @@ void Deposition::setup(const Parameters& p) {
     const PeriodicBox box{p.footprint, p.footprint};
     system_ = std::make_unique<System>(*model_, *floor_model_, box, time_step_.dt, Vec3(0, 0, -p.gravity / units_.acceleration()),
                                        p.skin, p.floor);
+    system_->set_wake_speed(p.wake_speed * p.u0 / units_.velocity());
     double volume = 0, mass = 0;
     for (double r : radii_) {
         volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -161,14 +162,25 @@ void Deposition::sample_and_check_rest() {
     // by its springs, which the damping cannot move; before, it would damp the landing of the last
     // spheres (measured: 5 of 450 contacts of a 300-sphere bed never form if it starts as soon as
     // everything touches something).
+    // With the "fill" gate it starts as soon as the last sphere has reached the bed: the sway of
+    // the whole bed, not the last spheres, is then most of what is left (docs/deposit.md).
     const bool all_landed = landed();
     if (params_.settling_damping > 0 && settling_start_ < 0) {
-        const std::size_t n_obs = obs_contacts_.size();
-        const bool same = n_obs >= 2 && obs_contacts_[n_obs - 1] == obs_contacts_[n_obs - 2];
-        elastic_checks_ = all_landed && same && slipping_contacts() == 0 ? elastic_checks_ + 1 : 0;
-        if (elastic_checks_ >= params_.rest_checks) settling_start_ = time_;
+        if (params_.settling_gate == "fill") {
+            // The last sphere (the highest index) has reached the bed: it touches something, or
+            // it rebounded and is rising (checks are ~10 µs apart, an impact lasts a few µs).
+            const std::size_t last = p.size() - 1;
+            if (inserted_ == params_.n && (system_->contact_count()[last] > 0 || p.velocity[last].z() > 0))
+                settling_start_ = time_;
+        } else {
+            const std::size_t n_obs = obs_contacts_.size();
+            const bool same = n_obs >= 2 && obs_contacts_[n_obs - 1] == obs_contacts_[n_obs - 2];
+            elastic_checks_ = all_landed && same && slipping_contacts() == 0 ? elastic_checks_ + 1 : 0;
+            if (elastic_checks_ >= params_.rest_checks) settling_start_ = time_;
+        }
     }
     if (continue_mode_ || rest_time_ >= 0) return;
+    put_quiet_bed_to_sleep();
     // Rest (dem-model.md §4.5): everything inserted and landed (each sphere touches something),
     // KE < ε_K N ½ m̄ U0² and max|v| < ε_v U0, for rest_checks consecutive checks.
     const double u0 = params_.u0 / units_.velocity();
@@ -178,6 +190,36 @@ void Deposition::sample_and_check_rest() {
     if (rest_passes_ >= params_.rest_checks) rest_time_ = time_;
 }
 
+void Deposition::put_quiet_bed_to_sleep() {
+    // A sphere of the bed (joined to the floor by contacts; spheres aloft stay awake) is quiet
+    // after rest_checks checks in a row below the rest speed; it sleeps once everything within
+    // sleep_hops contacts of it is quiet or asleep too. A bed that still sways therefore does not
+    // sleep at all (sleeping scattered quiet spheres would pin it), while the bulk of a bed whose
+    // last spheres are still rolling into place on top sleeps around them.
+    if (!params_.sleeping || settling_start_ < 0 || inserted_ < params_.n) return;
+    const auto& p = system_->particles();
+    const auto& asleep = system_->asleep();
+    const auto bed = system_->grounded();
+    const double limit = params_.rest_speed * params_.u0 / units_.velocity();
+    const std::size_t n = p.size();
+    quiet_checks_.resize(n, 0);
+    std::vector<std::uint8_t> restless(n, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (asleep[k]) continue;
+        const bool still = bed[k] && p.velocity[k].norm() < limit && p.angular_velocity[k].norm() * p.radius[k] < limit;
+        quiet_checks_[k] = still ? std::uint16_t(std::min(quiet_checks_[k] + 1, 65535)) : 0;
+        restless[k] = quiet_checks_[k] < params_.rest_checks;
+    }
+    const auto near_motion = system_->within_hops(std::move(restless), params_.sleep_hops);
+    std::vector<std::uint32_t> quiet;
+    for (std::size_t k = 0; k < n; ++k)
+        if (!asleep[k] && !near_motion[k]) quiet.push_back(std::uint32_t(k));
+    // A step with sleepers works serially on the awake spheres, one contact at a time; while
+    // more than an eighth of the spheres would stay awake, the full parallel SIMD step is faster.
+    const std::size_t awake = n - system_->sleeping() - quiet.size();
+    if (!quiet.empty() && (system_->sleeping() > 0 || awake <= n / 8)) system_->sleep(quiet);
+}
+
 bool Deposition::landed() const {
     if (inserted_ < params_.n) return false;
     for (auto c : system_->contact_count())
@@ -185,7 +227,10 @@ bool Deposition::landed() const {
     return true;
 }
 
-bool Deposition::settling() const { return settling_start_ >= 0 && params_.settling_damping > 0 && landed(); }
+bool Deposition::settling() const {
+    if (settling_start_ < 0 || params_.settling_damping <= 0) return false;
+    return params_.settling_gate == "fill" || landed();
+}
 
 std::size_t Deposition::slipping_contacts() const {
     const auto& s = *system_;

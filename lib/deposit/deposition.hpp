@@ -82,8 +82,11 @@ private:
     void sample_and_check_rest();
     /// Everything inserted and every sphere touching something (a contact, a neck or the floor).
     bool landed() const;
+    /// Parameters::sleeping: at a check, puts to sleep the spheres of the bed that have been
+    /// quiet for rest_checks checks with everything within sleep_hops contacts of them.
+    void put_quiet_bed_to_sleep();
     /// Settling damping (Parameters::settling_damping) acts in the next step: it has started
-    /// (sample_and_check_rest) and everything is still landed.
+    /// (sample_and_check_rest) and, with the "network" gate, everything is still landed.
     bool settling() const;
     /// Contacts at a sliding, twisting or rolling limit now (within 0.1 %).
     std::size_t slipping_contacts() const;
@@ -109,6 +112,7 @@ private:
     double rest_time_ = -1;              ///< scaled time when rest was reached
     double settling_start_ = -1;         ///< scaled time when settling started (−1: not yet)
     int elastic_checks_ = 0;             ///< consecutive checks with a fixed, elastic network
+    std::vector<std::uint16_t> quiet_checks_;  ///< per sphere: consecutive checks in the bed below the rest speed
     double elapsed_wall_ = 0;            ///< wall seconds of previous segments (resume)
     std::vector<double> obs_time_, obs_kinetic_, obs_inserted_, obs_contacts_, obs_bed_;
     StopReason stop_ = StopReason::steps;

@@ -64,6 +64,10 @@ void Parameters::validate() const {
     require(rest_checks > 0, "--rest-checks must be > 0");
     require(rest_kinetic > 0 && rest_speed > 0, "rest thresholds must be > 0");
     require(settling_damping >= 0 && settling_damping < 1, "--settling-damping must lie in [0, 1), got " + num(settling_damping));
+    require(settling_gate == "network" || settling_gate == "fill",
+            "--settling-gate must be network or fill, got '" + settling_gate + "'");
+    require(sleep_hops >= 1, "--sleep-hops must be >= 1, got " + std::to_string(sleep_hops));
+    require(wake_speed > rest_speed, "--wake-speed must exceed --rest-speed (both in U0), got " + num(wake_speed));
     require(max_time > 0 && max_wall > 0 && max_steps > 0, "time and step limits must be > 0");
     require(bulk_margin >= 0, "--bulk-margin must be >= 0");
     dem::ContactModel::validate(contact);
@@ -123,6 +127,10 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("rest_kinetic", rest_kinetic);
     out.set("rest_speed", rest_speed);
     out.set("settling_damping", settling_damping);
+    out.set("settling_gate", settling_gate);
+    out.set("sleeping", sleeping ? "true" : "false");
+    out.set("sleep_hops", double(sleep_hops));
+    out.set("wake_speed_over_u0", wake_speed);
     out.set("max_time", max_time);
     out.set("max_wall", max_wall);
     out.set("max_steps", double(max_steps));
@@ -193,6 +201,10 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.rest_kinetic = number("rest_kinetic", p.rest_kinetic);
     p.rest_speed = number("rest_speed", p.rest_speed);
     p.settling_damping = number("settling_damping", 0.0);  // records older than the option had none
+    p.settling_gate = text("settling_gate", "network");
+    p.sleeping = text("sleeping", "false") == "true";  // records older than the option did not sleep
+    p.sleep_hops = int(number("sleep_hops", p.sleep_hops));
+    p.wake_speed = number("wake_speed_over_u0", p.wake_speed);
     p.max_time = number("max_time", p.max_time);
     p.max_wall = number("max_wall", p.max_wall);
     p.max_steps = std::int64_t(number("max_steps", double(p.max_steps)));

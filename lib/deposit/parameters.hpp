@@ -53,6 +53,22 @@ struct Parameters {
     /// model, so they ring for tens of ms (docs/deposit.md, "Settling"). 0.7 is PFC's default
     /// for static equilibrium.
     double settling_damping = 0.7;
+    /// When the settling damping starts (docs/deposit.md, "Settling"):
+    /// "network": once everything landed and the contact network has been fixed (same contact
+    /// count, none at a sliding, twisting or rolling limit) for rest_checks checks: the damping
+    /// then cannot change which contacts exist, but the undamped sway before it can last tens of
+    /// ms; "fill": as soon as every sphere is inserted and the last one has touched the bed, on
+    /// every sphere touching something (spheres still aloft fly undamped and are damped from
+    /// their next impact on).
+    std::string settling_gate = "network";
+    /// Sleeping (System::sleep; docs/deposit.md, "Sleeping"): once settling has started, a sphere
+    /// of the bed that has been below the rest speed (rest_speed U0, for v and for Ω r) for
+    /// rest_checks consecutive checks, with every sphere within sleep_hops contacts of it, stops
+    /// being integrated; spheres aloft stay awake. A sleeper touched by an awake sphere faster
+    /// than wake_speed U0 wakes.
+    bool sleeping = true;
+    int sleep_hops = 3;
+    double wake_speed = 1e-2;              ///< in U0
     double max_time = std::numeric_limits<double>::infinity();       ///< simulated seconds
     double max_wall = std::numeric_limits<double>::infinity();       ///< wall-clock seconds
     std::int64_t max_steps = 1000000000000000000;  ///< 1e18: unlimited

@@ -33,7 +33,9 @@ std::size_t System::add_particle(const Vec3& x, const Vec3& v, const Vec3& w, do
     floor_coefficients_.push_back(floor_model_.wall(radius, mass));
     floor_history_.push_back(dem::ContactHistory{});
     contact_count_.push_back(0);
+    asleep_.push_back(0);
     list_stale_ = true;
+    awake_stale_ = true;
     return index;
 }
 
@@ -42,88 +44,129 @@ void System::rebuild() {
     const auto& candidates = list_.pairs();
     const auto& p = particles_;
     const auto& old_pairs = pairs_;
-    const std::size_t old_count = old_pairs.size();
-    // The old table in (i, j) order: its two runs (touching at the last rebuild, then the rest)
-    // are each sorted, so one merge gives it.
-    std::vector<std::uint32_t> old_sorted;
-    old_sorted.reserve(old_count);
-    {
-        std::size_t a = 0, b = touching_end_;
-        while (a < touching_end_ || b < old_count) {
-            const bool take_a = b == old_count || (a < touching_end_ && pair_less(old_pairs.i[a], old_pairs.j[a],
-                                                                                  old_pairs.i[b], old_pairs.j[b]));
-            old_sorted.push_back(std::uint32_t(take_a ? a++ : b++));
-        }
-    }
-    // Merge the new candidates with the old contacts (both in (i, j) order): histories are
-    // carried over; an old touching contact missing from the new list (impossible while the skin
-    // exceeds the rupture distance, kept as a guarantee) stays, so no contact is lost or doubled.
+    const std::size_t n = p.size(), old_count = old_pairs.size();
+    // Each thread takes the contacts whose i lies in its share of the particles: the candidates,
+    // the old table's two runs (touching at the last rebuild, then the rest) and the new table's
+    // two runs are all in (i, j) order, so every share is one contiguous piece of each, and the
+    // new table, its runs and its per-particle lists come out the same for any thread count.
+    const int threads = candidates.size() > 2 * dem::parallel_threshold ? omp_get_max_threads() : 1;
     struct Origin {
         std::uint32_t i, j;
         std::size_t old;  ///< index in the old table, or `fresh`
     };
     constexpr std::size_t fresh = std::numeric_limits<std::size_t>::max();
-    std::vector<Origin> plan;  // in (i, j) order
-    plan.reserve(candidates.size() + 16);
-    std::size_t next = 0;
-    auto keep = [&](std::size_t c) { plan.push_back({old_pairs.i[c], old_pairs.j[c], c}); };
-    for (const auto& c : candidates) {
-        while (next < old_count && pair_less(old_pairs.i[old_sorted[next]], old_pairs.j[old_sorted[next]], c.i, c.j)) {
-            if (old_pairs.touching[old_sorted[next]] != 0.0) keep(old_sorted[next]);
-            ++next;
-        }
-        if (next < old_count && old_pairs.i[old_sorted[next]] == c.i && old_pairs.j[old_sorted[next]] == c.j)
-            keep(old_sorted[next++]);
-        else
-            plan.push_back({c.i, c.j, fresh});
-    }
-    for (; next < old_count; ++next)
-        if (old_pairs.touching[old_sorted[next]] != 0.0) keep(old_sorted[next]);
-
-    // The new table: touching contacts first, then the other candidates, each run in (i, j)
-    // order. The step evaluates contacts in blocks of SIMD lanes and skips a block with nobody
-    // in reach, so the far candidates (most of the list in a loose bed) cost a distance each.
-    const std::size_t m = plan.size();
-    std::vector<std::uint32_t> slot(m);  // plan index → table index
-    std::size_t touching = 0;
-    for (const auto& o : plan) touching += o.old != fresh && old_pairs.touching[o.old] != 0.0;
-    touching_end_ = touching;
-    for (std::size_t k = 0, t = 0, f = touching; k < m; ++k) {
-        const bool bonded = plan[k].old != fresh && old_pairs.touching[plan[k].old] != 0.0;
-        slot[k] = std::uint32_t(bonded ? t++ : f++);
-    }
+    std::vector<std::vector<Origin>> plans(threads);        // per share, in (i, j) order
+    std::vector<std::size_t> touching_in(threads + 1, 0), far_in(threads + 1, 0), plan_in(threads + 1, 0);
+    std::vector<std::vector<std::uint32_t>> j_counts(threads);  // per share: contacts per particle as j
+    as_i_start_.assign(n + 1, 0);
+    as_j_start_.assign(n + 1, 0);
     dem::PairTable merged;
-    merged.resize(m);
-#pragma omp parallel for schedule(static) if (m > 2 * dem::parallel_threshold)
-    for (std::size_t k = 0; k < m; ++k) {
-        const Origin& o = plan[k];
-        if (o.old != fresh)
-            merged.copy(slot[k], old_pairs, o.old);
-        else
-            merged.set(slot[k], o.i, o.j, model_.pair(p.radius[o.i], p.mass[o.i], p.radius[o.j], p.mass[o.j]), {});
+#pragma omp parallel num_threads(threads)
+    {
+        const int t = omp_get_thread_num();
+        const std::uint32_t i_lo = std::uint32_t(n * t / threads), i_hi = std::uint32_t(n * (t + 1) / threads);
+        // The first entry of a sorted range [begin, end) whose i is at least i0.
+        auto first_of = [](std::size_t begin, std::size_t end, std::uint32_t i0, auto i_of) {
+            while (begin < end) {
+                const std::size_t mid = begin + (end - begin) / 2;
+                if (i_of(mid) < i0) begin = mid + 1; else end = mid;
+            }
+            return begin;
+        };
+        auto old_i = [&](std::size_t c) { return old_pairs.i[c]; };
+        auto cand_i = [&](std::size_t c) { return candidates[c].i; };
+        std::size_t a = first_of(0, touching_end_, i_lo, old_i), a_end = first_of(0, touching_end_, i_hi, old_i);
+        std::size_t b = first_of(touching_end_, old_count, i_lo, old_i),
+                    b_end = first_of(touching_end_, old_count, i_hi, old_i);
+        const std::size_t c_begin = first_of(0, candidates.size(), i_lo, cand_i),
+                          c_end = first_of(0, candidates.size(), i_hi, cand_i);
+        // This share of the old table in (i, j) order: one merge of its two runs.
+        std::vector<std::uint32_t> old_sorted;
+        old_sorted.reserve(a_end - a + b_end - b);
+        while (a < a_end || b < b_end) {
+            const bool take_a = b == b_end || (a < a_end && pair_less(old_pairs.i[a], old_pairs.j[a], old_pairs.i[b],
+                                                                      old_pairs.j[b]));
+            old_sorted.push_back(std::uint32_t(take_a ? a++ : b++));
+        }
+        // Merge the new candidates with the old contacts: histories are carried over; an old
+        // touching contact missing from the new list (impossible while the skin exceeds the
+        // rupture distance, kept as a guarantee) stays, so no contact is lost or doubled.
+        auto& plan = plans[t];
+        plan.reserve(c_end - c_begin + 16);
+        std::size_t next = 0;
+        auto keep = [&](std::size_t c) { plan.push_back({old_pairs.i[c], old_pairs.j[c], c}); };
+        for (std::size_t k = c_begin; k < c_end; ++k) {
+            const auto& c = candidates[k];
+            while (next < old_sorted.size() &&
+                   pair_less(old_pairs.i[old_sorted[next]], old_pairs.j[old_sorted[next]], c.i, c.j)) {
+                if (old_pairs.touching[old_sorted[next]] != 0.0) keep(old_sorted[next]);
+                ++next;
+            }
+            if (next < old_sorted.size() && old_pairs.i[old_sorted[next]] == c.i && old_pairs.j[old_sorted[next]] == c.j)
+                keep(old_sorted[next++]);
+            else
+                plan.push_back({c.i, c.j, fresh});
+        }
+        for (; next < old_sorted.size(); ++next)
+            if (old_pairs.touching[old_sorted[next]] != 0.0) keep(old_sorted[next]);
+        auto bonded = [&](const Origin& o) { return o.old != fresh && old_pairs.touching[o.old] != 0.0; };
+        std::size_t touching = 0;
+        auto& j_count = j_counts[t];
+        j_count.assign(n, 0);
+        for (const auto& o : plan) {
+            touching += bonded(o);
+            ++as_i_start_[o.i + 1];  // i lies in this share
+            ++j_count[o.j];
+        }
+        touching_in[t + 1] = touching;
+        far_in[t + 1] = plan.size() - touching;
+        plan_in[t + 1] = plan.size();
+#pragma omp barrier
+#pragma omp single
+        {
+            for (int s = 0; s < threads; ++s) {
+                touching_in[s + 1] += touching_in[s];
+                far_in[s + 1] += far_in[s];
+                plan_in[s + 1] += plan_in[s];
+            }
+            touching_end_ = touching_in[threads];
+            merged.resize(plan_in[threads]);
+            as_j_contact_.assign(plan_in[threads], 0);
+            as_i_contact_.assign(plan_in[threads], 0);
+            // Per particle k, in partner order whatever the table order (so the force sums do not
+            // depend on when the list was built): first the contacts where k is j (partners
+            // i < k, ascending i), then those where k is i (partners j > k, ascending j).
+            for (std::size_t k = 0; k < n; ++k) {
+                as_i_start_[k + 1] += as_i_start_[k];
+                std::uint32_t as_j = 0;
+                for (const auto& counts : j_counts) as_j += counts[k];
+                as_j_start_[k + 1] = as_j_start_[k] + as_j;
+            }
+        }  // implicit barrier
+        // Where this share's contacts go: touching ones first, then the other candidates, each run
+        // in (i, j) order. The step evaluates contacts in blocks of SIMD lanes and skips a block
+        // with nobody in reach, so the far candidates (most of the list in a loose bed) cost a
+        // distance each.
+        std::vector<std::uint32_t> as_j_fill(n);  // next as_j_contact_ entry of each j for this share
+        for (std::size_t k = 0; k < n; ++k) {
+            std::uint32_t before = 0;
+            for (int s = 0; s < t; ++s) before += j_counts[s][k];
+            as_j_fill[k] = as_j_start_[k] + before;
+        }
+        std::size_t next_touching = touching_in[t], next_far = touching_end_ + far_in[t], e = plan_in[t];
+        for (const auto& o : plan) {
+            const std::uint32_t slot = std::uint32_t(bonded(o) ? next_touching++ : next_far++);
+            if (o.old != fresh)
+                merged.copy(slot, old_pairs, o.old);
+            else
+                merged.set(slot, o.i, o.j, model_.pair(p.radius[o.i], p.mass[o.i], p.radius[o.j], p.mass[o.j]), {});
+            as_i_contact_[e++] = slot;  // the plan is in (i, j) order
+            as_j_contact_[as_j_fill[o.j]++] = slot;
+        }
     }
     pairs_ = std::move(merged);
-
-    // Per particle k, in partner order whatever the table order (so the force sums do not depend
-    // on when the list was built): first the contacts where k is j (partners i < k, ascending i),
-    // then those where k is i (partners j > k, ascending j). The plan is in (i, j) order.
-    const std::size_t n = p.size();
-    as_j_start_.assign(n + 1, 0);
-    as_i_start_.assign(n + 1, 0);
-    for (const auto& o : plan) { ++as_i_start_[o.i + 1]; ++as_j_start_[o.j + 1]; }
-    for (std::size_t k = 0; k < n; ++k) {
-        as_i_start_[k + 1] += as_i_start_[k];
-        as_j_start_[k + 1] += as_j_start_[k];
-    }
-    as_j_contact_.assign(m, 0);
-    as_i_contact_.assign(m, 0);
-    std::vector<std::uint32_t> fill_j(as_j_start_.begin(), as_j_start_.end() - 1),
-        fill_i(as_i_start_.begin(), as_i_start_.end() - 1);
-    for (std::size_t k = 0; k < m; ++k) {
-        as_j_contact_[fill_j[plan[k].j]++] = slot[k];
-        as_i_contact_[fill_i[plan[k].i]++] = slot[k];
-    }
     list_stale_ = false;
+    awake_stale_ = true;
 }
 
 void System::compute_forces(double dt, bool finish_step) {
@@ -161,38 +204,42 @@ void System::compute_forces(double dt, bool finish_step) {
     }
     // Pass 2, per particle: its contacts in partner order, then the floor.
 #pragma omp parallel for schedule(static) if (n > dem::parallel_threshold)
-    for (std::size_t k = 0; k < n; ++k) {
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        unsigned count = 0;
-        const auto& pairs = pairs_;
-        for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
-            const std::uint32_t c = as_j_contact_[e];
-            if (pairs.touching[c] == 0.0) continue;  // out of reach: zero force (most candidates)
-            ++count;
-            f -= pairs.force(c);
-            t += pairs.torque_j(c);
-        }
-        for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
-            const std::uint32_t c = as_i_contact_[e];
-            if (pairs.touching[c] == 0.0) continue;
-            ++count;
-            f += pairs.force(c);
-            t += pairs.torque_i(c);
-        }
-        dem::ContactForces r;
-        if (floor_ && floor_model_.wall_forces(floor_coefficients_[k], floor_wall_, p.position[k], v[k], w[k],
-                                         floor_history_[k], dt, r)) {
-            ++count;
-            f += r.force_i;
-            t += r.torque_i;
-        }
-        p.force[k] = f;
-        p.torque[k] = t;
-        contact_count_[k] = std::uint16_t(count);
-        if (finish_step) {  // this particle's forces are final: settle (if on) and kick it now
-            if (settling_damping_ > 0.0 && count > 0) integrator_.local_damping(p, k, settling_damping_);
-            integrator_.second_half(p, k);
-        }
+    for (std::size_t k = 0; k < n; ++k) sum_particle(k, v, w, dt, finish_step);
+}
+
+void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
+                          bool finish_step) {
+    auto& p = particles_;
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    unsigned count = 0;
+    const auto& pairs = pairs_;
+    for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
+        const std::uint32_t c = as_j_contact_[e];
+        if (pairs.touching[c] == 0.0) continue;  // out of reach: zero force (most candidates)
+        ++count;
+        f -= pairs.force(c);
+        t += pairs.torque_j(c);
+    }
+    for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
+        const std::uint32_t c = as_i_contact_[e];
+        if (pairs.touching[c] == 0.0) continue;
+        ++count;
+        f += pairs.force(c);
+        t += pairs.torque_i(c);
+    }
+    dem::ContactForces r;
+    if (floor_ && floor_model_.wall_forces(floor_coefficients_[k], floor_wall_, p.position[k], v[k], w[k],
+                                           floor_history_[k], dt, r)) {
+        ++count;
+        f += r.force_i;
+        t += r.torque_i;
+    }
+    p.force[k] = f;
+    p.torque[k] = t;
+    contact_count_[k] = std::uint16_t(count);
+    if (finish_step) {  // this particle's forces are final: settle (if on) and kick it now
+        if (settling_damping_ > 0.0 && count > 0) integrator_.local_damping(p, k, settling_damping_);
+        integrator_.second_half(p, k);
     }
 }
 
@@ -202,6 +249,7 @@ void System::start() {
 }
 
 void System::step() {
+    if (sleeping_ > 0) return step_awake();
     auto& p = particles_;
     auto& x = p.position;
     const std::size_t n = x.size();
@@ -222,6 +270,131 @@ void System::step() {
     }
     if (!checkable || moved) rebuild();
     compute_forces(integrator_.dt(), true);  // and the second kick, particle by particle
+}
+
+void System::sleep(const std::vector<std::uint32_t>& which) {
+    auto& p = particles_;
+    for (const std::uint32_t k : which) {
+        if (k >= p.size()) internal_error("sleep: particle " + std::to_string(k) + " out of range");
+        if (asleep_[k]) continue;
+        asleep_[k] = 1;
+        ++sleeping_;
+        p.velocity[k].setZero();
+        p.angular_velocity[k].setZero();
+    }
+    awake_stale_ = true;
+}
+
+std::vector<std::uint8_t> System::grounded() const {
+    std::vector<std::uint8_t> on_floor(particles_.size(), 0);
+    for (std::size_t k = 0; k < on_floor.size(); ++k) on_floor[k] = floor_ && floor_history_[k].touching;
+    return within_hops(std::move(on_floor), -1);
+}
+
+std::vector<std::uint8_t> System::within_hops(std::vector<std::uint8_t> marked, int hops) const {
+    const std::size_t n = particles_.size();
+    if (as_i_start_.size() != n + 1) return marked;  // no list yet: no contacts
+    // Breadth-first over the touching contacts, one ring of neighbours per hop (the CSR lists of
+    // both ends).
+    std::vector<std::uint32_t> ring, next;
+    for (std::size_t k = 0; k < n; ++k)
+        if (marked[k]) ring.push_back(std::uint32_t(k));
+    for (int hop = 0; !ring.empty() && (hops < 0 || hop < hops); ++hop) {
+        next.clear();
+        auto visit = [&](std::uint32_t c, std::uint32_t other) {
+            if (pairs_.touching[c] != 0.0 && !marked[other]) marked[other] = 1, next.push_back(other);
+        };
+        for (const std::uint32_t k : ring) {
+            for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e)
+                visit(as_i_contact_[e], pairs_.j[as_i_contact_[e]]);
+            for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e)
+                visit(as_j_contact_[e], pairs_.i[as_j_contact_[e]]);
+        }
+        std::swap(ring, next);
+    }
+    return marked;
+}
+
+void System::update_awake() {
+    awake_.clear();
+    for (std::size_t k = 0; k < asleep_.size(); ++k)
+        if (!asleep_[k]) awake_.push_back(std::uint32_t(k));
+    awake_contacts_.clear();
+    for (std::size_t c = 0; c < pairs_.size(); ++c)
+        if (!asleep_[pairs_.i[c]] || !asleep_[pairs_.j[c]]) awake_contacts_.push_back(std::uint32_t(c));
+    awake_stale_ = false;
+}
+
+void System::step_awake() {
+    // The same step as step(), on the awake spheres only and serially; a sleeper keeps its
+    // position, zero velocities, forces and contact count.
+    auto& p = particles_;
+    auto& x = p.position;
+    const std::size_t n = x.size();
+    if (awake_stale_) update_awake();
+    const bool checkable = !list_stale_ && list_.covers(n);
+    bool moved = false;
+    for (const std::uint32_t k : awake_) {
+        integrator_.first_half(p, k);
+        box_.wrap(x[k]);
+        const double above = x[k].z() + p.radius[k] - lid_;
+        if (above > 0.0 && p.velocity[k].z() > 0.0) {
+            x[k].z() -= 2.0 * above;
+            p.velocity[k].z() = -p.velocity[k].z();
+        }
+        if (checkable && list_.moved_far(box_, k, x[k])) moved = true;
+    }
+    if (!checkable || moved) rebuild();
+    if (awake_stale_) update_awake();
+    const double dt = integrator_.dt();
+    const bool sync = model_.options().synchronized_history;
+    if (sync) {
+        integrator_.synchronized_velocities(p, sync_v_, sync_w_);
+        for (std::size_t k = 0; k < n; ++k)
+            if (asleep_[k]) sync_v_[k].setZero(), sync_w_[k].setZero();
+    }
+    const auto& v = sync ? sync_v_ : p.velocity;
+    const auto& w = sync ? sync_w_ : p.angular_velocity;
+    dem::PairBatch batch;
+    batch.table = &pairs_;
+    batch.position = p.position.data();
+    batch.velocity = v.data();
+    batch.angular_velocity = w.data();
+    batch.box = box_;
+    for (const std::uint32_t c : awake_contacts_) model_.pair_forces(batch, c, c + 1, dt);
+    // Sleepers hit by an awake sphere faster than the wake speed wake now (ascending index), so
+    // they are summed and kicked with the awake ones from this step on.
+    std::vector<std::uint32_t> woken;
+    const double wake2 = wake_speed_ * wake_speed_;
+    for (const std::uint32_t c : awake_contacts_) {
+        if (pairs_.touching[c] == 0.0) continue;
+        const std::uint32_t i = pairs_.i[c], j = pairs_.j[c];
+        if (asleep_[i] && p.velocity[j].squaredNorm() > wake2) woken.push_back(i);
+        if (asleep_[j] && p.velocity[i].squaredNorm() > wake2) woken.push_back(j);
+    }
+    if (!woken.empty()) {
+        std::sort(woken.begin(), woken.end());
+        woken.erase(std::unique(woken.begin(), woken.end()), woken.end());
+        // Their contacts with spheres that slept through this step were not evaluated: evaluate
+        // them at rest (Δt = 0, both ends at v = Ω = 0), so the result depends only on positions
+        // and histories, which checkpoints keep bit for bit (results are not kept).
+        std::vector<std::uint8_t> is_woken(n, 0);
+        for (const std::uint32_t k : woken) is_woken[k] = 1;
+        for (const std::uint32_t k : woken) {
+            for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
+                const std::uint32_t c = as_i_contact_[e];
+                if (asleep_[pairs_.j[c]]) model_.pair_forces(batch, c, c + 1, 0.0);
+            }
+            for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
+                const std::uint32_t c = as_j_contact_[e];
+                if (asleep_[pairs_.i[c]] && !is_woken[pairs_.i[c]]) model_.pair_forces(batch, c, c + 1, 0.0);
+            }
+        }
+        for (const std::uint32_t k : woken) asleep_[k] = 0;
+        sleeping_ -= woken.size();
+        update_awake();
+    }
+    for (const std::uint32_t k : awake_) sum_particle(k, v, w, dt, true);
 }
 
 std::vector<std::uint32_t> System::contacts_in_pair_order() const {

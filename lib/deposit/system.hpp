@@ -53,6 +53,25 @@ public:
     /// damping), kick.
     void step();
 
+    /// Sleeping (docs/deposit.md, "Sleeping"). Puts the spheres `which` to sleep: v = Ω = 0, they
+    /// are no longer integrated, and a contact between two sleepers is no longer evaluated (it
+    /// keeps its force and history, which two spheres at rest would not change). While any sphere
+    /// sleeps, a step works on the awake spheres and the contacts that involve one (serially: the
+    /// awake set is the few spheres still aloft or disturbed). A sleeper touching an awake sphere
+    /// faster than the wake speed wakes in that step.
+    void sleep(const std::vector<std::uint32_t>& which);
+    /// Scaled speed above which an awake sphere wakes the sleepers it touches.
+    void set_wake_speed(double speed) { wake_speed_ = speed; }
+    /// Per particle: 1 when a chain of touching contacts joins it to the floor (the bed), 0 for
+    /// spheres aloft, alone or stuck together in flight.
+    std::vector<std::uint8_t> grounded() const;
+    /// Per particle: 1 for the particles marked in `seeds` and those at most `hops` touching
+    /// contacts away from one (hops < 0: any number).
+    std::vector<std::uint8_t> within_hops(std::vector<std::uint8_t> seeds, int hops) const;
+    /// Per particle: 1 while asleep.
+    const std::vector<std::uint8_t>& asleep() const { return asleep_; }
+    std::size_t sleeping() const { return sleeping_; }
+
     /// Touching contacts (pairs and floor), for checkpoints; restore() puts them back (after the
     /// particles are restored and before start()).
     std::vector<StoredContact> stored_contacts() const;
@@ -91,6 +110,14 @@ private:
     /// Forces and torques of the current state; with finish_step, also each particle's settling
     /// damping and second kick right after its sum (the rest of the step, fused into the pass).
     void compute_forces(double dt, bool finish_step);
+    /// Particle k's force and torque from its contacts in partner order and the floor; with
+    /// finish_step, its settling damping and second kick (pass 2 of a step).
+    void sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
+                      bool finish_step);
+    /// A step while some spheres sleep: the awake ones and the contacts involving one.
+    void step_awake();
+    /// The awake spheres and the contacts involving one, after a rebuild or a change of who sleeps.
+    void update_awake();
     /// Table indices of the pairs in (i, j) order, so outputs do not depend on the table's order.
     std::vector<std::uint32_t> contacts_in_pair_order() const;
 
@@ -119,6 +146,13 @@ private:
     std::vector<std::uint32_t> as_j_start_, as_j_contact_, as_i_start_, as_i_contact_;
     std::vector<std::uint16_t> contact_count_;
     std::vector<Vec3> sync_v_, sync_w_;
+    // Sleeping: flags per particle, their count, the awake particles and the table indices of the
+    // contacts with an awake end (both ascending), valid while !awake_stale_.
+    std::vector<std::uint8_t> asleep_;
+    std::size_t sleeping_ = 0;
+    double wake_speed_ = std::numeric_limits<double>::infinity();
+    std::vector<std::uint32_t> awake_, awake_contacts_;
+    bool awake_stale_ = true;
 };
 
 }  // namespace sizetopo::deposit

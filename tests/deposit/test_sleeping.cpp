@@ -1,0 +1,136 @@
+// Sleeping (System::sleep, Parameters::sleeping): a sleeper stays exactly where it is, wakes
+// when something faster than the wake speed touches it and not when something slower does; a
+// deposition that sleeps ends with the structure of one that integrates everything to the end.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+#include <utility>
+
+#include "dem/units.hpp"
+#include "deposit/deposition.hpp"
+#include "deposit/system.hpp"
+#include "small_deposition.hpp"
+
+using namespace sizetopo;
+using namespace sizetopo::deposit;
+using fixtures::small_adhesive;
+
+namespace {
+/// One sphere of radius 1 settled on the adhesive floor (no gravity: adhesion holds it), asleep.
+System sleeping_sphere_on_the_floor() {
+    const auto units = dem::ScaledUnits::for_particles(10e-6, dem::Material{});
+    const dem::ContactModel model(dem::ContactOptions{}, units.scale(dem::Material{}));
+    System s(model, PeriodicBox{12, 12}, 0.002, Vec3::Zero(), 0.3, true);
+    s.add_particle({6, 6, 1.0}, {0, 0, -0.01}, Vec3::Zero(), 1.0);
+    s.start();
+    s.set_settling_damping(0.7);
+    for (int k = 0; k < 20000; ++k) s.step();
+    s.set_settling_damping(0.0);
+    s.sleep({0});
+    return s;
+}
+}  // namespace
+
+TEST(Sleeping, ASleeperStaysBitForBitWhereItIs) {
+    auto s = sleeping_sphere_on_the_floor();
+    ASSERT_EQ(s.floor_contacts(), 1u);
+    ASSERT_EQ(s.sleeping(), 1u);
+    const Vec3 x = s.particles().position[0];
+    for (int k = 0; k < 5000; ++k) s.step();
+    EXPECT_EQ(s.particles().position[0], x);
+    EXPECT_EQ(s.particles().velocity[0], Vec3::Zero());
+    EXPECT_EQ(s.kinetic_energy(), 0.0);
+    EXPECT_EQ(s.contact_count()[0], 1u);
+}
+
+TEST(Sleeping, AFastSphereWakesTheSleeperItHitsAndASlowOneDoesNot) {
+    for (const double speed : {0.5, 0.02}) {
+        auto s = sleeping_sphere_on_the_floor();
+        s.set_wake_speed(0.1);
+        const Vec3 x = s.particles().position[0];
+        // A second sphere falls straight onto the sleeper's top from 0.5 above it.
+        s.add_particle(x + Vec3(0, 0, 2.5), {0, 0, -speed}, Vec3::Zero(), 1.0);
+        bool touched = false;
+        for (int k = 0; k < 200000 && !touched; ++k) {
+            s.step();
+            touched = s.contact_count()[1] > 0;
+        }
+        ASSERT_TRUE(touched) << "speed " << speed;
+        for (int k = 0; k < 2000; ++k) s.step();
+        if (speed > 0.1) {
+            EXPECT_EQ(s.asleep()[0], 0) << "hit at " << speed;
+            EXPECT_GT((s.particles().position[0] - x).norm(), 0.0);
+        } else {
+            EXPECT_EQ(s.asleep()[0], 1) << "hit at " << speed;
+            EXPECT_EQ(s.particles().position[0], x);
+        }
+        EXPECT_EQ(s.asleep()[1], 0);
+    }
+}
+
+TEST(Sleeping, ADepositionThatSleepsEndsWithTheSameContacts) {
+    // The 60-sphere bed of the rest test, with sleeping (the default) and without: spheres fall
+    // asleep only once they and their surroundings are below the rest criterion's speed, so the
+    // two end states have the same contacts and nearly the same positions.
+    auto p = small_adhesive(60, 8);
+    p.max_steps = 80000;
+    ASSERT_TRUE(p.sleeping);
+    Deposition sleeping(p);
+    ASSERT_EQ(sleeping.run(RunControl{}), StopReason::rest);
+    EXPECT_GT(sleeping.system().sleeping(), 0u);
+    auto q = p;
+    q.sleeping = false;
+    Deposition awake(q);
+    ASSERT_EQ(awake.run(RunControl{}), StopReason::rest);
+    EXPECT_EQ(awake.system().sleeping(), 0u);
+    auto pairs = [](const Deposition& d) {
+        std::set<std::pair<std::uint32_t, std::uint32_t>> v;
+        for (const auto& c : d.system().report_contacts()) v.emplace(c.i, c.j);
+        return v;
+    };
+    EXPECT_EQ(pairs(sleeping), pairs(awake));
+    const auto& a = sleeping.system().particles();
+    const auto& b = awake.system().particles();
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        worst = std::max(worst, sleeping.system().box().separation(a.position[i], b.position[i]).norm());
+    // Measured: 8e-5 r_p0 (the bulk sleeps while the last spheres on top still roll into place,
+    // and the spheres near them move on by less than the rest speed allows).
+    EXPECT_LT(worst, 1e-3) << "largest displacement, r_p0";
+}
+
+TEST(Sleeping, InterruptedWhileSomeSleepThenResumedEndsBitwiseIdentical) {
+    auto p = small_adhesive(60, 8);
+    p.max_steps = 80000;
+    Deposition whole(p);
+    ASSERT_EQ(whole.run(RunControl{}), StopReason::rest);
+    // The first check at which part of the bed sleeps, found on a third run.
+    Deposition probe(p);
+    RunControl control;
+    std::int64_t stop = 0;
+    for (std::int64_t step = p.check_every; step < whole.step() && stop == 0; step += p.check_every) {
+        control.stop_after_step = step;
+        probe.run(control);
+        if (probe.system().sleeping() > 0 && probe.system().sleeping() < probe.system().particles().size())
+            stop = step + p.check_every / 2;
+    }
+    ASSERT_GT(stop, 0) << "no check with some spheres asleep and some awake before rest";
+    const std::string path = testing::TempDir() + "deposit_sleeping_resume_test.ckpt.h5";
+    Deposition first(p);
+    control.checkpoint = path;
+    control.stop_after_step = stop;
+    ASSERT_EQ(first.run(control), StopReason::interrupted);
+    auto resumed = Deposition::resume(path);
+    EXPECT_EQ(resumed->system().sleeping(), first.system().sleeping());
+    resumed->run(RunControl{});
+    std::remove(path.c_str());
+    EXPECT_EQ(resumed->step(), whole.step());
+    const auto &a = whole.system().particles(), &b = resumed->system().particles();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a.position[i], b.position[i]) << i;
+        EXPECT_EQ(a.velocity[i], b.velocity[i]) << i;
+    }
+}
