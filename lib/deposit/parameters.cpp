@@ -201,7 +201,7 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.rest_kinetic = number("rest_kinetic", p.rest_kinetic);
     p.rest_speed = number("rest_speed", p.rest_speed);
     p.settling_damping = number("settling_damping", 0.0);  // records older than the option had none
-    p.settling_gate = text("settling_gate", "network");
+    p.settling_gate = text("settling_gate", "network");  // records older than the option had the network gate
     p.sleeping = text("sleeping", "false") == "true";  // records older than the option did not sleep
     p.sleep_hops = int(number("sleep_hops", p.sleep_hops));
     p.wake_speed = number("wake_speed_over_u0", p.wake_speed);

@@ -54,13 +54,13 @@ struct Parameters {
     /// for static equilibrium.
     double settling_damping = 0.7;
     /// When the settling damping starts (docs/deposit.md, "Settling"):
-    /// "network": once everything landed and the contact network has been fixed (same contact
-    /// count, none at a sliding, twisting or rolling limit) for rest_checks checks: the damping
-    /// then cannot change which contacts exist, but the undamped sway before it can last tens of
-    /// ms; "fill": as soon as every sphere is inserted and the last one has touched the bed, on
-    /// every sphere touching something (spheres still aloft fly undamped and are damped from
-    /// their next impact on).
-    std::string settling_gate = "network";
+    /// "fill" (default): as soon as every sphere is inserted and the last one has reached the bed,
+    /// on every sphere touching something (spheres still aloft fly undamped and are damped from
+    /// their next impact on); "network": once everything landed and the contact network has
+    /// been fixed (same contact count, none at a sliding, twisting or rolling limit) for
+    /// rest_checks checks, so the damping cannot change which contacts exist, after an undamped
+    /// sway of tens of ms in a 5000-sphere bed (measured: Z 0.010 higher, φ the same, at N = 1000).
+    std::string settling_gate = "fill";
     /// Sleeping (System::sleep; docs/deposit.md, "Sleeping"): once settling has started, a sphere
     /// of the bed that has been below the rest speed (rest_speed U0, for v and for Ω r) for
     /// rest_checks consecutive checks, with every sphere within sleep_hops contacts of it, stops

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <set>
 
 #include "core/error.hpp"
 #include "deposit/deposition.hpp"
@@ -116,8 +117,10 @@ TEST(Deposition, ComesToRestByTheStatedCriterion) {
 TEST(Deposition, SettlingDampsTheRingingWithoutChangingTheStructure) {
     // Without the settling damping the same bed still rings (its slowest modes have damping
     // ratios of a few 1e-3, docs/deposit.md) and is not at rest after the same number of steps;
-    // it has the same contacts, and the settled positions lie well inside its ringing.
+    // with the network gate it has the same contacts, and the settled positions lie well inside
+    // its ringing.
     auto p = small_adhesive(60, 8);
+    p.settling_gate = "network";
     p.max_steps = 60000;
     Deposition settled(p);
     ASSERT_EQ(settled.run(RunControl{}), StopReason::rest);
@@ -161,6 +164,39 @@ TEST(Deposition, SettlingDampsTheRingingWithoutChangingTheStructure) {
     }
     // Measured: 1e-4 r_p0 against 1.2e-2 r_p0.
     EXPECT_LT(std::sqrt(offset2 / n), 0.1 * std::sqrt(range2 / n)) << "rms half-range " << std::sqrt(range2 / n);
+}
+
+TEST(Deposition, TheFillGateSettlesAtTheLastLandingWithNearlyTheSameContacts) {
+    // The default gate starts the settling damping as soon as the last sphere has reached the
+    // bed, long before the network gate does; the end states share almost all their contacts
+    // (docs/deposit.md, "Settling": measured at N = 1000, Z 0.010 lower, φ the same).
+    auto p = small_adhesive(60, 8);
+    p.max_steps = 80000;
+    ASSERT_EQ(p.settling_gate, "fill");
+    Deposition fill(p);
+    ASSERT_EQ(fill.run(RunControl{}), StopReason::rest);
+    auto q = p;
+    q.settling_gate = "network";
+    Deposition network(q);
+    ASSERT_EQ(network.run(RunControl{}), StopReason::rest);
+    // The last sphere is inserted insertion_gap r_p0 above the bed top at U0 (plus g): it lands
+    // within about gap/U0, and checks come every check_every steps.
+    const double fall = p.insertion_gap * p.r0 / p.u0 + 2 * p.check_every * p.dt;
+    const double last_insertion = fill.time_si() - fill.relaxation_time_si();
+    EXPECT_GT(fill.settling_start_si(), last_insertion);
+    EXPECT_LT(fill.settling_start_si(), last_insertion + fall);
+    EXPECT_LT(fill.settling_start_si(), network.settling_start_si());
+    auto pairs = [](const Deposition& d) {
+        std::set<std::pair<std::uint32_t, std::uint32_t>> v;
+        for (const auto& c : d.system().report_contacts()) v.emplace(c.i, c.j);
+        return v;
+    };
+    const auto a = pairs(fill), b = pairs(network);
+    std::size_t shared = 0;
+    for (const auto& c : a) shared += b.count(c);
+    // Measured: 92 contacts against 94, all 92 shared.
+    EXPECT_GE(double(shared), 0.95 * double(b.size()));
+    EXPECT_LE(double(a.size() - shared), 0.05 * double(b.size()));
 }
 
 TEST(Deposition, BitwiseIdenticalForOneAndTwoThreads) {
