@@ -47,7 +47,7 @@ ours_options=(--n "$N" --distribution gaussian --sigma $SIGMA --r-min $RMIN --r-
   --footprint $FOOTPRINT --insertion-gap $GAP --lid $LID --feed-fraction "$FEED" --skin $SKIN --max-time "$T_END"
   --rupture lammps --lever-arm lammps --rolling-velocity wang --twisting-prefactor 0.6666666666666666
   --rolling sds --rolling-stiffness "$KROLL" --rolling-friction "$MUROLL" --rolling-damping $BETA_ROLL
-  --floor-normal dmt --threads 1 --progress none)
+  --floor-normal dmt --settling-damping 0 --threads 1 --progress none)  # LAMMPS has no settling damping (so nothing sleeps)
 
 measure() {  # measure PACKING OUT: φ and Z of the bulk by deposit's code, from positions alone
   "$BIN/deposit" --from "$1" --steps 0 --r0 $R0 --threads 1 -q -o "$2"

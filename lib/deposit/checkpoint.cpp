@@ -73,6 +73,7 @@ void Deposition::write_checkpoint(const std::string& path, const TrajectoryRecor
     out.write(C + "/obs_kinetic", obs_kinetic_);
     out.write(C + "/obs_inserted", obs_inserted_);
     out.write(C + "/obs_contacts", obs_contacts_);
+    out.write(C + "/obs_asleep", obs_asleep_);
     out.write(C + "/obs_bed", obs_bed_);
     if (trajectory) {
         const std::string T = C + "/trajectory";
@@ -193,6 +194,8 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
     d->obs_kinetic_ = in.read_doubles(C + "/obs_kinetic", {no});
     d->obs_inserted_ = in.read_doubles(C + "/obs_inserted", {no});
     d->obs_contacts_ = in.read_doubles(C + "/obs_contacts", {no});
+    d->obs_asleep_ = in.exists(C + "/obs_asleep") ? in.read_doubles(C + "/obs_asleep", {no})
+                                                  : std::vector<double>(std::size_t(no), 0.0);  // before sleeping
     d->obs_bed_ = in.read_doubles(C + "/obs_bed", {no});
     const std::string T = C + "/trajectory";
     if (in.exists(T)) {

@@ -155,6 +155,7 @@ void Deposition::sample_and_check_rest() {
     obs_kinetic_.push_back(kinetic);
     obs_inserted_.push_back(double(inserted_));
     obs_contacts_.push_back(double(system_->pair_contacts()));
+    obs_asleep_.push_back(double(system_->sleeping()));
     obs_bed_.push_back(bed_top(p.position, p.radius, system_->box().lx, system_->box().ly));
     // Settling starts once the network is fixed: everything landed and, for rest_checks
     // consecutive checks, the same number of contacts and none at a sliding, twisting or rolling
@@ -415,6 +416,7 @@ io::Packing Deposition::packing() const {
     out.observables["kinetic_energy"] = series(obs_kinetic_, units_.energy());
     out.observables["inserted"] = obs_inserted_;
     out.observables["contacts"] = obs_contacts_;
+    out.observables["asleep"] = obs_asleep_;
     out.observables["bed_height"] = series(obs_bed_, L);
     return out;
 }

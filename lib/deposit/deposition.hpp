@@ -114,7 +114,7 @@ private:
     int elastic_checks_ = 0;             ///< consecutive checks with a fixed, elastic network
     std::vector<std::uint16_t> quiet_checks_;  ///< per sphere: consecutive checks in the bed below the rest speed
     double elapsed_wall_ = 0;            ///< wall seconds of previous segments (resume)
-    std::vector<double> obs_time_, obs_kinetic_, obs_inserted_, obs_contacts_, obs_bed_;
+    std::vector<double> obs_time_, obs_kinetic_, obs_inserted_, obs_contacts_, obs_asleep_, obs_bed_;
     StopReason stop_ = StopReason::steps;
     std::optional<TrajectoryRecord> resumed_trajectory_;
 };

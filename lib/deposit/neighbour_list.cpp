@@ -22,12 +22,44 @@ int periodic_cells(double length, double cutoff) {
 
 void VerletList::build(const PeriodicBox& box, const std::vector<Vec3>& position, const std::vector<double>& radius,
                        double skin) {
-    const std::size_t n = position.size();
     skin_ = skin;
     ++builds_;
     reference_ = position;
-    pairs_.clear();
-    if (n < 2) return;
+    pairs_ = search(box, position, radius, nullptr);
+}
+
+void VerletList::rebuild_around(const PeriodicBox& box, const std::vector<Vec3>& position,
+                                const std::vector<double>& radius, const std::vector<std::uint8_t>& kept) {
+    const std::size_t n = position.size();
+    if (!covers(n) || kept.size() != n) internal_error("VerletList::rebuild_around without a build of these particles");
+    ++builds_;
+    std::vector<std::uint8_t> searched(n);
+    for (std::size_t k = 0; k < n; ++k) searched[k] = !kept[k] || position[k] != reference_[k];
+    auto found = search(box, position, radius, &searched);
+    // The kept pairs (both ends kept and unmoved) and the found ones (an end searched) are
+    // disjoint and each in (i, j) order: one merge.
+    std::vector<Pair> merged;
+    merged.reserve(pairs_.size() + found.size());
+    auto less = [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); };
+    std::size_t f = 0;
+    for (const auto& pair : pairs_) {
+        if (searched[pair.i] || searched[pair.j]) continue;
+        while (f < found.size() && less(found[f], pair)) merged.push_back(found[f++]);
+        merged.push_back(pair);
+    }
+    merged.insert(merged.end(), found.begin() + std::ptrdiff_t(f), found.end());
+    pairs_ = std::move(merged);
+    for (std::size_t k = 0; k < n; ++k)
+        if (searched[k]) reference_[k] = position[k];
+}
+
+std::vector<VerletList::Pair> VerletList::search(const PeriodicBox& box, const std::vector<Vec3>& position,
+                                                 const std::vector<double>& radius,
+                                                 const std::vector<std::uint8_t>* searched) const {
+    const std::size_t n = position.size();
+    const double skin = skin_;
+    std::vector<Pair> pairs;
+    if (n < 2) return pairs;
     double r_max = 0, z_min = position[0].z(), z_max = z_min;
     for (std::size_t i = 0; i < n; ++i) {
         r_max = std::max(r_max, radius[i]);
@@ -61,6 +93,38 @@ void VerletList::build(const PeriodicBox& box, const std::vector<Vec3>& position
         for (std::size_t i = 0; i < n; ++i) cell_particles[fill[particle_cell[i]]++] = std::uint32_t(i);
     }
     const int dx_range = nx >= 3 ? 1 : 0, dy_range = ny >= 3 ? 1 : 0;
+    // Calls visit(j) for every j within reach of i for which wanted(j) (tested first: cheaper).
+    auto near = [&](std::size_t i, auto wanted, auto visit) {
+        int ix, iy, iz;
+        cell_of(position[i], ix, iy, iz);
+        for (int oz = -1; oz <= 1; ++oz) {
+            const int jz = iz + oz;
+            if (jz < 0 || jz >= nz) continue;
+            for (int oy = -dy_range; oy <= dy_range; ++oy) {
+                const int jy = (iy + oy + ny) % ny;
+                for (int ox = -dx_range; ox <= dx_range; ++ox) {
+                    const int jx = (ix + ox + nx) % nx;
+                    const std::size_t c = (std::size_t(jz) * ny + jy) * nx + jx;
+                    for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
+                        const std::uint32_t j = cell_particles[k];
+                        if (j == i || !wanted(j)) continue;
+                        const double reach = radius[i] + radius[j] + skin;
+                        if (box.separation(position[i], position[j]).squaredNorm() < reach * reach) visit(j);
+                    }
+                }
+            }
+        }
+    };
+    if (searched) {
+        // Around the searched particles only (few: one thread), each pair once.
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!(*searched)[i]) continue;
+            near(i, [&](std::uint32_t j) { return !(*searched)[j] || j > i; },
+                 [&](std::uint32_t j) { pairs.push_back({std::min(std::uint32_t(i), j), std::max(std::uint32_t(i), j)}); });
+        }
+        std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); });
+        return pairs;
+    }
     // Each thread takes a contiguous block of i and keeps its pairs; blocks are joined in order,
     // so the list is the same for any thread count.
     const int n_threads = n > dem::parallel_threshold ? omp_get_max_threads() : 1;
@@ -73,34 +137,16 @@ void VerletList::build(const PeriodicBox& box, const std::vector<Vec3>& position
         std::vector<std::uint32_t> partners;
         for (std::size_t i = begin; i < end; ++i) {
             partners.clear();
-            int ix, iy, iz;
-            cell_of(position[i], ix, iy, iz);
-            for (int oz = -1; oz <= 1; ++oz) {
-                const int jz = iz + oz;
-                if (jz < 0 || jz >= nz) continue;
-                for (int oy = -dy_range; oy <= dy_range; ++oy) {
-                    const int jy = (iy + oy + ny) % ny;
-                    for (int ox = -dx_range; ox <= dx_range; ++ox) {
-                        const int jx = (ix + ox + nx) % nx;
-                        const std::size_t c = (std::size_t(jz) * ny + jy) * nx + jx;
-                        for (std::uint32_t k = cell_start[c]; k < cell_start[c + 1]; ++k) {
-                            const std::uint32_t j = cell_particles[k];
-                            if (j <= i) continue;
-                            const double reach = radius[i] + radius[j] + skin;
-                            if (box.separation(position[i], position[j]).squaredNorm() < reach * reach)
-                                partners.push_back(j);
-                        }
-                    }
-                }
-            }
+            near(i, [&](std::uint32_t j) { return j > i; }, [&](std::uint32_t j) { partners.push_back(j); });
             std::sort(partners.begin(), partners.end());
             for (auto j : partners) out.push_back({std::uint32_t(i), j});
         }
     }
     std::size_t total = 0;
     for (auto& b : block_pairs) total += b.size();
-    pairs_.reserve(total);
-    for (auto& b : block_pairs) pairs_.insert(pairs_.end(), b.begin(), b.end());
+    pairs.reserve(total);
+    for (auto& b : block_pairs) pairs.insert(pairs.end(), b.begin(), b.end());
+    return pairs;
 }
 
 bool VerletList::needs_rebuild(const PeriodicBox& box, const std::vector<Vec3>& position) const {

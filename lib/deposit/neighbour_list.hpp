@@ -20,6 +20,13 @@ public:
     /// the result does not depend on the number of threads.
     void build(const PeriodicBox& box, const std::vector<Vec3>& position, const std::vector<double>& radius,
                double skin);
+    /// The same list, searching again only around the particles that are not `kept`: a kept
+    /// particle (e.g. asleep) that has not moved since the last build keeps its pairs with other
+    /// such particles and its reference position, so every pair is still decided at the
+    /// reference positions of both its particles. Needs a previous build of the same particles.
+    /// O(N) for the cell list plus the search around the others, instead of the search around all.
+    void rebuild_around(const PeriodicBox& box, const std::vector<Vec3>& position, const std::vector<double>& radius,
+                        const std::vector<std::uint8_t>& kept);
     /// True when some particle has moved more than skin/2 since the last build (or the particle
     /// count changed).
     bool needs_rebuild(const PeriodicBox& box, const std::vector<Vec3>& position) const;
@@ -37,6 +44,11 @@ public:
     std::size_t builds() const { return builds_; }
 
 private:
+    /// Cell-list search of the pairs (i, j), i < j, within r_i + r_j + skin where i or j is
+    /// `searched` (all when null), in (i, j) order; each thread takes a block of i.
+    std::vector<Pair> search(const PeriodicBox& box, const std::vector<Vec3>& position,
+                             const std::vector<double>& radius, const std::vector<std::uint8_t>* searched) const;
+
     std::vector<Pair> pairs_;
     std::vector<Vec3> reference_;  ///< positions at the last build
     double skin_ = 0;

@@ -40,7 +40,12 @@ std::size_t System::add_particle(const Vec3& x, const Vec3& v, const Vec3& w, do
 }
 
 void System::rebuild() {
-    list_.build(box_, particles_.position, particles_.radius, skin_);
+    // While spheres sleep, only the awake ones (and sleepers that moved since the last build)
+    // are searched again; the list is the one a full build would give.
+    if (sleeping_ > 0 && list_.covers(particles_.size()))
+        list_.rebuild_around(box_, particles_.position, particles_.radius, asleep_);
+    else
+        list_.build(box_, particles_.position, particles_.radius, skin_);
     const auto& candidates = list_.pairs();
     const auto& p = particles_;
     const auto& old_pairs = pairs_;
@@ -319,15 +324,22 @@ void System::update_awake() {
     awake_.clear();
     for (std::size_t k = 0; k < asleep_.size(); ++k)
         if (!asleep_[k]) awake_.push_back(std::uint32_t(k));
-    awake_contacts_.clear();
-    for (std::size_t c = 0; c < pairs_.size(); ++c)
-        if (!asleep_[pairs_.i[c]] || !asleep_[pairs_.j[c]]) awake_contacts_.push_back(std::uint32_t(c));
+    // The table is in (i, j) order within each run, so the contacts of an awake i are one run of
+    // consecutive indices: evaluated as a range, they go through the SIMD lanes.
+    awake_runs_.clear();
+    for (std::uint32_t c = 0; c < std::uint32_t(pairs_.size()); ++c) {
+        if (asleep_[pairs_.i[c]] && asleep_[pairs_.j[c]]) continue;
+        if (!awake_runs_.empty() && awake_runs_.back().second == c)
+            ++awake_runs_.back().second;
+        else
+            awake_runs_.push_back({c, c + 1});
+    }
     awake_stale_ = false;
 }
 
 void System::step_awake() {
-    // The same step as step(), on the awake spheres only and serially; a sleeper keeps its
-    // position, zero velocities, forces and contact count.
+    // The same step as step(), on the awake spheres only and serially (their contacts in runs of
+    // SIMD lanes); a sleeper keeps its position, zero velocities, forces and contact count.
     auto& p = particles_;
     auto& x = p.position;
     const std::size_t n = x.size();
@@ -361,17 +373,18 @@ void System::step_awake() {
     batch.velocity = v.data();
     batch.angular_velocity = w.data();
     batch.box = box_;
-    for (const std::uint32_t c : awake_contacts_) model_.pair_forces(batch, c, c + 1, dt);
+    for (const auto& [first, end] : awake_runs_) model_.pair_forces(batch, first, end, dt);
     // Sleepers hit by an awake sphere faster than the wake speed wake now (ascending index), so
     // they are summed and kicked with the awake ones from this step on.
     std::vector<std::uint32_t> woken;
     const double wake2 = wake_speed_ * wake_speed_;
-    for (const std::uint32_t c : awake_contacts_) {
-        if (pairs_.touching[c] == 0.0) continue;
-        const std::uint32_t i = pairs_.i[c], j = pairs_.j[c];
-        if (asleep_[i] && p.velocity[j].squaredNorm() > wake2) woken.push_back(i);
-        if (asleep_[j] && p.velocity[i].squaredNorm() > wake2) woken.push_back(j);
-    }
+    for (const auto& [first, end] : awake_runs_)
+        for (std::uint32_t c = first; c < end; ++c) {
+            if (pairs_.touching[c] == 0.0) continue;
+            const std::uint32_t i = pairs_.i[c], j = pairs_.j[c];
+            if (asleep_[i] && p.velocity[j].squaredNorm() > wake2) woken.push_back(i);
+            if (asleep_[j] && p.velocity[i].squaredNorm() > wake2) woken.push_back(j);
+        }
     if (!woken.empty()) {
         std::sort(woken.begin(), woken.end());
         woken.erase(std::unique(woken.begin(), woken.end()), woken.end());

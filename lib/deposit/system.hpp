@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "dem/contact_model.hpp"
@@ -146,12 +147,13 @@ private:
     std::vector<std::uint32_t> as_j_start_, as_j_contact_, as_i_start_, as_i_contact_;
     std::vector<std::uint16_t> contact_count_;
     std::vector<Vec3> sync_v_, sync_w_;
-    // Sleeping: flags per particle, their count, the awake particles and the table indices of the
-    // contacts with an awake end (both ascending), valid while !awake_stale_.
+    // Sleeping: flags per particle, their count, the awake particles (ascending) and the runs
+    // [first, second) of table indices whose contacts have an awake end, valid while !awake_stale_.
     std::vector<std::uint8_t> asleep_;
     std::size_t sleeping_ = 0;
     double wake_speed_ = std::numeric_limits<double>::infinity();
-    std::vector<std::uint32_t> awake_, awake_contacts_;
+    std::vector<std::uint32_t> awake_;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> awake_runs_;
     bool awake_stale_ = true;
 };
 

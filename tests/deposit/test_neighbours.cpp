@@ -51,6 +51,41 @@ TEST(VerletList, EqualsBruteForceWithMinimumImageAtSizeRatioTen) {
     EXPECT_GT(wrapped, 0);
 }
 
+TEST(VerletList, RebuildAroundTheMovedEqualsAFullBuild) {
+    // Sleeping's partial rebuild: a fifth of the spheres move (awake), the others are kept, one
+    // of which moved all the same (it fell asleep after moving): the list equals a full build
+    // at the new positions, in the same order.
+    Rng rng(11, 2);
+    const PeriodicBox box{12.0, 9.0};
+    std::vector<Vec3> x;
+    std::vector<double> r;
+    for (int k = 0; k < 600; ++k) {
+        x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
+        r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
+    }
+    const double skin = 0.3;
+    VerletList partial;
+    partial.build(box, x, r, skin);
+    std::vector<std::uint8_t> kept(x.size(), 1);
+    for (std::size_t k = 0; k < x.size(); k += 5) {
+        kept[k] = 0;
+        x[k] += Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+        box.wrap(x[k]);
+    }
+    x[7] += Vec3(0.4, 0, 0);  // kept, but moved since the build
+    for (int round = 0; round < 2; ++round) {
+        partial.rebuild_around(box, x, r, kept);
+        VerletList full;
+        full.build(box, x, r, skin);
+        ASSERT_EQ(partial.pairs().size(), full.pairs().size()) << "round " << round;
+        for (std::size_t k = 0; k < full.pairs().size(); ++k) {
+            EXPECT_EQ(partial.pairs()[k].i, full.pairs()[k].i) << k;
+            EXPECT_EQ(partial.pairs()[k].j, full.pairs()[k].j) << k;
+        }
+        for (std::size_t k = 0; k < x.size(); k += 5) x[k].z() += 0.2;  // the awake move on
+    }
+}
+
 TEST(VerletList, RebuildIsDueOnlyAfterHalfTheSkin) {
     const PeriodicBox box{10, 10};
     std::vector<Vec3> x{{1, 1, 1}, {5, 5, 5}};
