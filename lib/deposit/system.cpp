@@ -174,20 +174,30 @@ void System::rebuild() {
     awake_stale_ = true;
 }
 
-void System::compute_forces(double dt, bool finish_step) {
+System::ContactState System::contact_state() {
     auto& p = particles_;
-    const bool sync = model_.options().synchronized_history;
-    if (sync) integrator_.synchronized_velocities(p, sync_v_, sync_w_);
-    const auto& v = sync ? sync_v_ : p.velocity;
-    const auto& w = sync ? sync_w_ : p.angular_velocity;
-    const std::size_t m = pairs_.size(), n = p.size();
+    ContactState s{{}, &p.velocity, &p.angular_velocity};
+    if (model_.options().synchronized_history) {
+        integrator_.synchronized_velocities(p, sync_v_, sync_w_);
+        for (std::size_t k = 0; k < p.size(); ++k)
+            if (asleep_[k]) sync_v_[k].setZero(), sync_w_[k].setZero();  // a sleeper is at rest
+        s.v = &sync_v_;
+        s.w = &sync_w_;
+    }
+    s.batch.table = &pairs_;
+    s.batch.position = p.position.data();
+    s.batch.velocity = s.v->data();
+    s.batch.angular_velocity = s.w->data();
+    s.batch.box = box_;
+    return s;
+}
+
+void System::compute_forces(double dt, bool finish_step) {
+    const auto state = contact_state();
+    const auto& batch = state.batch;
+    const auto &v = *state.v, &w = *state.w;
+    const std::size_t m = pairs_.size(), n = particles_.size();
     // Pass 1, per contact: each writes only its own slots (zero when inactive).
-    dem::PairBatch batch;
-    batch.table = &pairs_;
-    batch.position = p.position.data();
-    batch.velocity = v.data();
-    batch.angular_velocity = w.data();
-    batch.box = box_;
     // Each thread takes the same share of both runs (bonded contacts cost a law each, far ones a
     // distance), each share contiguous: a thread then keeps its contacts, and mostly those of the
     // particles it sums in pass 2, in its own cache from step to step (measured on this 2-core VM:
@@ -253,6 +263,20 @@ void System::start() {
     compute_forces(0.0, false);
 }
 
+bool System::advance(std::size_t k, bool checkable) {
+    auto& p = particles_;
+    auto& x = p.position;
+    integrator_.first_half(p, k);
+    box_.wrap(x[k]);
+    // The lid: mirror image of the drift across the plane, with v_z reversed (elastic).
+    const double above = x[k].z() + p.radius[k] - lid_;
+    if (above > 0.0 && p.velocity[k].z() > 0.0) {
+        x[k].z() -= 2.0 * above;
+        p.velocity[k].z() = -p.velocity[k].z();
+    }
+    return checkable && list_.moved_far(box_, k, x[k]);
+}
+
 void System::step() {
     if (sleeping_ > 0) return step_awake();
     auto& p = particles_;
@@ -262,17 +286,8 @@ void System::step() {
     bool moved = false;
     // Kick–drift, wrap, lid and the list's displacement test in one pass over the particles.
 #pragma omp parallel for schedule(static) reduction(|| : moved) if (n > dem::parallel_threshold)
-    for (std::size_t k = 0; k < n; ++k) {
-        integrator_.first_half(p, k);
-        box_.wrap(x[k]);
-        // The lid: mirror image of the drift across the plane, with v_z reversed (elastic).
-        const double above = x[k].z() + p.radius[k] - lid_;
-        if (above > 0.0 && p.velocity[k].z() > 0.0) {
-            x[k].z() -= 2.0 * above;
-            p.velocity[k].z() = -p.velocity[k].z();
-        }
-        if (checkable && list_.moved_far(box_, k, x[k])) moved = true;
-    }
+    for (std::size_t k = 0; k < n; ++k)
+        if (advance(k, checkable)) moved = true;
     if (!checkable || moved) rebuild();
     compute_forces(integrator_.dt(), true);  // and the second kick, particle by particle
 }
@@ -346,33 +361,14 @@ void System::step_awake() {
     if (awake_stale_) update_awake();
     const bool checkable = !list_stale_ && list_.covers(n);
     bool moved = false;
-    for (const std::uint32_t k : awake_) {
-        integrator_.first_half(p, k);
-        box_.wrap(x[k]);
-        const double above = x[k].z() + p.radius[k] - lid_;
-        if (above > 0.0 && p.velocity[k].z() > 0.0) {
-            x[k].z() -= 2.0 * above;
-            p.velocity[k].z() = -p.velocity[k].z();
-        }
-        if (checkable && list_.moved_far(box_, k, x[k])) moved = true;
-    }
+    for (const std::uint32_t k : awake_)
+        if (advance(k, checkable)) moved = true;
     if (!checkable || moved) rebuild();
     if (awake_stale_) update_awake();
     const double dt = integrator_.dt();
-    const bool sync = model_.options().synchronized_history;
-    if (sync) {
-        integrator_.synchronized_velocities(p, sync_v_, sync_w_);
-        for (std::size_t k = 0; k < n; ++k)
-            if (asleep_[k]) sync_v_[k].setZero(), sync_w_[k].setZero();
-    }
-    const auto& v = sync ? sync_v_ : p.velocity;
-    const auto& w = sync ? sync_w_ : p.angular_velocity;
-    dem::PairBatch batch;
-    batch.table = &pairs_;
-    batch.position = p.position.data();
-    batch.velocity = v.data();
-    batch.angular_velocity = w.data();
-    batch.box = box_;
+    const auto state = contact_state();
+    const auto& batch = state.batch;
+    const auto &v = *state.v, &w = *state.w;
     for (const auto& [first, end] : awake_runs_) model_.pair_forces(batch, first, end, dt);
     // Sleepers hit by an awake sphere faster than the wake speed wake now (ascending index), so
     // they are summed and kicked with the awake ones from this step on.

@@ -115,6 +115,17 @@ private:
     /// finish_step, its settling damping and second kick (pass 2 of a step).
     void sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
                       bool finish_step);
+    /// The velocities the contacts see (the half-step ones, or with synchronized_history the
+    /// full-step estimates, sleepers at rest) and the batch of the pair table over them.
+    struct ContactState {
+        dem::PairBatch batch;
+        const std::vector<Vec3>* v;
+        const std::vector<Vec3>* w;
+    };
+    ContactState contact_state();
+    /// Particle k's kick–drift, wrap and lid (pass 1 of a step); true when it has moved far enough
+    /// since the last build to need a rebuild (tested only when `checkable`).
+    bool advance(std::size_t k, bool checkable);
     /// A step while some spheres sleep: the awake ones and the contacts involving one.
     void step_awake();
     /// The awake spheres and the contacts involving one, after a rebuild or a change of who sleeps.
