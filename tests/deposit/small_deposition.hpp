@@ -2,6 +2,10 @@
 #pragma once
 #include <cstdint>
 
+#include <set>
+#include <utility>
+
+#include "deposit/deposition.hpp"
 #include "deposit/parameters.hpp"
 
 namespace sizetopo::deposit::fixtures {
@@ -24,6 +28,13 @@ inline Parameters small_adhesive(std::int64_t n, double footprint) {
     p.rest_checks = 5;
     p.bulk_margin = 2;
     return p;
+}
+
+/// The (i, j) of a deposition's touching contacts (j = UINT32_MAX: the floor).
+inline std::set<std::pair<std::uint32_t, std::uint32_t>> contact_pairs(const Deposition& d) {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    for (const auto& c : d.system().report_contacts()) pairs.emplace(c.i, c.j);
+    return pairs;
 }
 
 }  // namespace sizetopo::deposit::fixtures

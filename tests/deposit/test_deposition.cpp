@@ -16,6 +16,7 @@
 
 using namespace sizetopo;
 using namespace sizetopo::deposit;
+using fixtures::contact_pairs;
 using fixtures::small_adhesive;
 
 TEST(Measure, SphereSlabVolumeIsExact) {
@@ -133,12 +134,7 @@ TEST(Deposition, SettlingDampsTheRingingWithoutChangingTheStructure) {
     EXPECT_EQ(ringing.run(control), StopReason::interrupted);
     EXPECT_FALSE(ringing.at_rest());
     EXPECT_LT(ringing.settling_start_si(), 0);
-    auto pairs = [](const Deposition& d) {
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> v;
-        for (const auto& c : d.system().report_contacts()) v.emplace_back(c.i, c.j);
-        return v;
-    };
-    EXPECT_EQ(pairs(settled), pairs(ringing));
+    EXPECT_EQ(contact_pairs(settled), contact_pairs(ringing));
     // Positions: the ringing bed's time average over a window (at 200-step samples) against the
     // settled bed, measured against the ringing's own half-range.
     const auto& a = settled.system().particles();
@@ -186,12 +182,7 @@ TEST(Deposition, TheFillGateSettlesAtTheLastLandingWithNearlyTheSameContacts) {
     EXPECT_GT(fill.settling_start_si(), last_insertion);
     EXPECT_LT(fill.settling_start_si(), last_insertion + fall);
     EXPECT_LT(fill.settling_start_si(), network.settling_start_si());
-    auto pairs = [](const Deposition& d) {
-        std::set<std::pair<std::uint32_t, std::uint32_t>> v;
-        for (const auto& c : d.system().report_contacts()) v.emplace(c.i, c.j);
-        return v;
-    };
-    const auto a = pairs(fill), b = pairs(network);
+    const auto a = contact_pairs(fill), b = contact_pairs(network);
     std::size_t shared = 0;
     for (const auto& c : a) shared += b.count(c);
     // Measured: 92 contacts against 94, all 92 shared.

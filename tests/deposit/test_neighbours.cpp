@@ -18,6 +18,14 @@ dem::Material scaled_glass(const dem::ScaledUnits& u) {
     dem::Material m;  // dem-model.md §6: E = 1e8, ν = 0.33, γ = 0.015, ρ = 2500
     return u.scale(m);
 }
+
+/// 600 spheres at random in a 12 × 9 × 30 periodic box, radii 0.2 … 2.0 (ratio 10, as σ = 0.4).
+void random_spheres(Rng& rng, const PeriodicBox& box, std::vector<Vec3>& x, std::vector<double>& r) {
+    for (int k = 0; k < 600; ++k) {
+        x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
+        r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
+    }
+}
 }  // namespace
 
 TEST(VerletList, EqualsBruteForceWithMinimumImageAtSizeRatioTen) {
@@ -25,10 +33,7 @@ TEST(VerletList, EqualsBruteForceWithMinimumImageAtSizeRatioTen) {
     const PeriodicBox box{12.0, 9.0};
     std::vector<Vec3> x;
     std::vector<double> r;
-    for (int k = 0; k < 600; ++k) {
-        x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
-        r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());  // 0.2 … 2.0: ratio 10 (σ = 0.4)
-    }
+    random_spheres(rng, box, x, r);
     const double skin = 0.3;
     VerletList list;
     list.build(box, x, r, skin);
@@ -59,10 +64,7 @@ TEST(VerletList, RebuildAroundTheMovedEqualsAFullBuild) {
     const PeriodicBox box{12.0, 9.0};
     std::vector<Vec3> x;
     std::vector<double> r;
-    for (int k = 0; k < 600; ++k) {
-        x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
-        r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
-    }
+    random_spheres(rng, box, x, r);
     const double skin = 0.3;
     VerletList partial;
     partial.build(box, x, r, skin);

@@ -15,6 +15,7 @@
 
 using namespace sizetopo;
 using namespace sizetopo::deposit;
+using fixtures::contact_pairs;
 using fixtures::small_adhesive;
 
 namespace {
@@ -85,12 +86,7 @@ TEST(Sleeping, ADepositionThatSleepsEndsWithTheSameContacts) {
     Deposition awake(q);
     ASSERT_EQ(awake.run(RunControl{}), StopReason::rest);
     EXPECT_EQ(awake.system().sleeping(), 0u);
-    auto pairs = [](const Deposition& d) {
-        std::set<std::pair<std::uint32_t, std::uint32_t>> v;
-        for (const auto& c : d.system().report_contacts()) v.emplace(c.i, c.j);
-        return v;
-    };
-    EXPECT_EQ(pairs(sleeping), pairs(awake));
+    EXPECT_EQ(contact_pairs(sleeping), contact_pairs(awake));
     const auto& a = sleeping.system().particles();
     const auto& b = awake.system().particles();
     double worst = 0;
