@@ -46,8 +46,8 @@ struct Parameters {
     int rest_checks = 10;                  ///< consecutive passing checks that mean "at rest" (§4.5)
     double rest_kinetic = 1e-8;            ///< KE < this × N ½ m̄ U0²
     double rest_speed = 1e-4;              ///< max |v| < this × U0
-    /// λ of Cundall's local damping (dem::Integrator::local_damping) applied once every sphere is
-    /// inserted and touches something, until rest (0: none, the model's own dissipation only).
+    /// λ of Cundall's local damping (dem::Integrator::local_damping) applied from settling_gate
+    /// on, until rest (0: none, the model's own dissipation only).
     /// Not in the seed: the bed's slowest collective modes (the whole bed swaying on its floor
     /// contacts, stiffened by the rolling springs) have damping ratios ~4e-3 in the contact
     /// model, so they ring for tens of ms (docs/deposit.md, "Settling"). 0.7 is PFC's default
