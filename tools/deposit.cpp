@@ -91,9 +91,9 @@ int main(int argc, char** argv) {
             app.add_option("--rest-speed", p.rest_speed, "rest: max|v| < this x U0 (default 1e-4)")->group(n);
             settling_opt = app.add_option("--settling-damping", p.settling_damping, "lambda of Cundall's local damping from --settling-gate on, until rest (default 0.7; 0: none; with --from: 0 unless given)")->group(n);
             app.add_option("--settling-gate", p.settling_gate, "when the settling damping starts: network (once everything landed and the contact network stayed fixed for --rest-checks checks) or fill (as soon as the last sphere reached the bed; default)")->check(CLI::IsMember({"network", "fill"}))->group(n);
-            app.add_option("--sleeping", sleeping, "on: once settling has started, a sphere of the bed stops being integrated when it and everything within --sleep-hops contacts of it have been below --rest-speed for --rest-checks checks, until something faster than --wake-speed touches it; off: integrate everything to the end (default on)")->check(CLI::IsMember({"on", "off"}))->group(n);
+            app.add_option("--sleeping", sleeping, "on: once settling has started, a sphere of the bed stops being integrated when it and everything within --sleep-hops contacts of it have been below --rest-speed for --rest-checks checks, until one of its contacts forms or breaks or a touching sphere is faster than --wake-speed; off: integrate everything to the end (default on)")->check(CLI::IsMember({"on", "off"}))->group(n);
             app.add_option("--sleep-hops", p.sleep_hops, "a quiet sphere sleeps only when everything within this many contacts of it is quiet too (default 3)")->group(n);
-            app.add_option("--wake-speed", p.wake_speed, "a sleeping sphere wakes when an awake sphere faster than this x U0 touches it (default 1e-2)")->group(n);
+            app.add_option("--wake-speed", p.wake_speed, "a sleeping sphere wakes when an awake sphere touching it is faster than this x U0 (default 1e-2)")->group(n);
             app.add_option("--max-time", p.max_time, "limit on simulated time, s")->group(n);
             app.add_option("--max-wall", p.max_wall, "limit on wall-clock time, s")->group(n);
             app.add_option("--max-steps", p.max_steps, "limit on steps")->group(n);

@@ -64,8 +64,8 @@ struct Parameters {
     /// Sleeping (System::sleep; docs/deposit.md, "Sleeping"): once settling has started, a sphere
     /// of the bed that has been below the rest speed (rest_speed U0, for v and for Ω r) for
     /// rest_checks consecutive checks, with every sphere within sleep_hops contacts of it, stops
-    /// being integrated; spheres aloft stay awake. A sleeper touched by an awake sphere faster
-    /// than wake_speed U0 wakes.
+    /// being integrated; spheres aloft stay awake. A sleeper wakes when a contact of it with an
+    /// awake sphere forms or breaks, or an awake sphere touching it is faster than wake_speed U0.
     bool sleeping = true;
     int sleep_hops = 3;
     double wake_speed = 1e-2;              ///< in U0

@@ -369,17 +369,24 @@ void System::step_awake() {
     const auto state = contact_state();
     const auto& batch = state.batch;
     const auto &v = *state.v, &w = *state.w;
+    touching_before_.clear();
+    for (const auto& [first, end] : awake_runs_)
+        touching_before_.insert(touching_before_.end(), pairs_.touching.begin() + first, pairs_.touching.begin() + end);
     for (const auto& [first, end] : awake_runs_) model_.pair_forces(batch, first, end, dt);
-    // Sleepers hit by an awake sphere faster than the wake speed wake now (ascending index), so
-    // they are summed and kicked with the awake ones from this step on.
+    // Sleepers wake now (ascending index), to be summed and kicked with the awake ones from this
+    // step on, when an awake sphere touching them is faster than the wake speed, or when one of
+    // their contacts with an awake sphere forms or breaks (their contact set is no longer the
+    // one they fell asleep with, e.g. the sphere under them rolled away).
     std::vector<std::uint32_t> woken;
     const double wake2 = wake_speed_ * wake_speed_;
+    std::size_t e = 0;
     for (const auto& [first, end] : awake_runs_)
-        for (std::uint32_t c = first; c < end; ++c) {
-            if (pairs_.touching[c] == 0.0) continue;
+        for (std::uint32_t c = first; c < end; ++c, ++e) {
+            const bool now = pairs_.touching[c] != 0.0, changed = now != (touching_before_[e] != 0.0);
+            if (!now && !changed) continue;
             const std::uint32_t i = pairs_.i[c], j = pairs_.j[c];
-            if (asleep_[i] && p.velocity[j].squaredNorm() > wake2) woken.push_back(i);
-            if (asleep_[j] && p.velocity[i].squaredNorm() > wake2) woken.push_back(j);
+            if (asleep_[i] && (changed || p.velocity[j].squaredNorm() > wake2)) woken.push_back(i);
+            if (asleep_[j] && (changed || p.velocity[i].squaredNorm() > wake2)) woken.push_back(j);
         }
     if (!woken.empty()) {
         std::sort(woken.begin(), woken.end());

@@ -58,8 +58,9 @@ public:
     /// are no longer integrated, and a contact between two sleepers is no longer evaluated (it
     /// keeps its force and history, which two spheres at rest would not change). While any sphere
     /// sleeps, a step works on the awake spheres and the contacts that involve one (serially: the
-    /// awake set is the few spheres still aloft or disturbed). A sleeper touching an awake sphere
-    /// faster than the wake speed wakes in that step.
+    /// awake set is the few spheres still aloft or disturbed). A sleeper wakes in the step one of
+    /// its contacts with an awake sphere forms or breaks, or an awake sphere touching it is faster
+    /// than the wake speed.
     void sleep(const std::vector<std::uint32_t>& which);
     /// Scaled speed above which an awake sphere wakes the sleepers it touches.
     void set_wake_speed(double speed) { wake_speed_ = speed; }
@@ -165,6 +166,7 @@ private:
     double wake_speed_ = std::numeric_limits<double>::infinity();
     std::vector<std::uint32_t> awake_;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> awake_runs_;
+    std::vector<double> touching_before_;  ///< step_awake's scratch: touching of the runs before the step
     bool awake_stale_ = true;
 };
 

@@ -1,6 +1,7 @@
-// Sleeping (System::sleep, Parameters::sleeping): a sleeper stays exactly where it is, wakes
-// when something faster than the wake speed touches it and not when something slower does; a
-// deposition that sleeps ends with the structure of one that integrates everything to the end.
+// Sleeping (System::sleep, Parameters::sleeping): a sleeper stays exactly where it is; it wakes
+// when one of its contacts with an awake sphere forms or breaks, or when an awake sphere touching
+// it is faster than the wake speed, and not when a slower one keeps touching it; a deposition
+// that sleeps ends with the structure of one that integrates everything to the end.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,29 +47,67 @@ TEST(Sleeping, ASleeperStaysBitForBitWhereItIs) {
     EXPECT_EQ(s.contact_count()[0], 1u);
 }
 
-TEST(Sleeping, AFastSphereWakesTheSleeperItHitsAndASlowOneDoesNot) {
+namespace {
+/// The sleeper of sleeping_sphere_on_the_floor() with a second sphere stuck on its top (awake),
+/// the sleeper put back to sleep after the new contact formed.
+System sleeper_under_an_awake_sphere() {
+    auto s = sleeping_sphere_on_the_floor();
+    s.set_wake_speed(0.1);
+    const Vec3 x = s.particles().position[0];
+    s.add_particle(x + Vec3(0, 0, 1.999), Vec3::Zero(), Vec3::Zero(), 1.0);
+    for (int k = 0; k < 5000; ++k) s.step();
+    s.sleep({0});
+    return s;
+}
+}  // namespace
+
+TEST(Sleeping, AContactFormingWakesTheSleeper) {
+    // A sphere landing on the sleeper, even slower than the wake speed, changes its contacts.
+    auto s = sleeping_sphere_on_the_floor();
+    s.set_wake_speed(0.1);
+    const Vec3 x = s.particles().position[0];
+    s.add_particle(x + Vec3(0, 0, 2.5), {0, 0, -0.02}, Vec3::Zero(), 1.0);
+    while (s.contact_count()[1] == 0) {
+        ASSERT_EQ(s.asleep()[0], 1);
+        ASSERT_EQ(s.particles().position[0], x);
+        s.step();
+    }
+    EXPECT_EQ(s.asleep()[0], 0);
+}
+
+TEST(Sleeping, AFastNeighbourWakesTheSleeperAndASlowOneDoesNot) {
     for (const double speed : {0.5, 0.02}) {
-        auto s = sleeping_sphere_on_the_floor();
-        s.set_wake_speed(0.1);
+        auto s = sleeper_under_an_awake_sphere();
+        ASSERT_EQ(s.contact_count()[1], 1u);
         const Vec3 x = s.particles().position[0];
-        // A second sphere falls straight onto the sleeper's top from 0.5 above it.
-        s.add_particle(x + Vec3(0, 0, 2.5), {0, 0, -speed}, Vec3::Zero(), 1.0);
-        bool touched = false;
-        for (int k = 0; k < 200000 && !touched; ++k) {
+        for (int k = 0; k < 20; ++k) {  // the neighbour slides across the sleeper's top
+            s.particles().velocity[1] = Vec3(speed, 0, 0);
             s.step();
-            touched = s.contact_count()[1] > 0;
         }
-        ASSERT_TRUE(touched) << "speed " << speed;
-        for (int k = 0; k < 2000; ++k) s.step();
+        ASSERT_EQ(s.contact_count()[1], 1u) << "speed " << speed;
         if (speed > 0.1) {
-            EXPECT_EQ(s.asleep()[0], 0) << "hit at " << speed;
-            EXPECT_GT((s.particles().position[0] - x).norm(), 0.0);
+            EXPECT_EQ(s.asleep()[0], 0) << "neighbour at " << speed;
         } else {
-            EXPECT_EQ(s.asleep()[0], 1) << "hit at " << speed;
+            EXPECT_EQ(s.asleep()[0], 1) << "neighbour at " << speed;
             EXPECT_EQ(s.particles().position[0], x);
         }
-        EXPECT_EQ(s.asleep()[1], 0);
     }
+}
+
+TEST(Sleeping, ASleeperWakesWhenAContactWithAnAwakeSphereBreaks) {
+    // The sphere stuck on the sleeper's top is pulled away slower than the wake speed: when the
+    // neck breaks, the sleeper's contacts are no longer those it fell asleep with, and it wakes.
+    auto s = sleeper_under_an_awake_sphere();
+    ASSERT_EQ(s.contact_count()[1], 1u);
+    bool broke = false;
+    for (int k = 0; k < 200000 && !broke; ++k) {
+        ASSERT_EQ(s.asleep()[0], 1);
+        s.particles().velocity[1] = Vec3(0, 0, 0.02);
+        s.step();
+        broke = s.contact_count()[1] == 0;
+    }
+    ASSERT_TRUE(broke);
+    EXPECT_EQ(s.asleep()[0], 0);
 }
 
 TEST(Sleeping, ADepositionThatSleepsEndsWithTheSameContacts) {
