@@ -29,15 +29,23 @@ void VerletList::build(const PeriodicBox& box, const std::vector<Vec3>& position
 }
 
 void VerletList::rebuild_around(const PeriodicBox& box, const std::vector<Vec3>& position,
-                                const std::vector<double>& radius, const std::vector<std::uint8_t>& kept) {
-    const std::size_t n = position.size();
-    if (!covers(n) || kept.size() != n) internal_error("VerletList::rebuild_around without a build of these particles");
+                                const std::vector<double>& radius, double keep_within) {
+    const std::size_t n = position.size(), old = reference_.size();
+    if (old > n) internal_error("VerletList::rebuild_around: fewer particles than at the last build");
     ++builds_;
-    std::vector<std::uint8_t> searched(n);
-    for (std::size_t k = 0; k < n; ++k) searched[k] = !kept[k] || position[k] != reference_[k];
-    auto found = search(box, position, radius, &searched);
-    // The kept pairs (both ends kept and unmoved) and the found ones (an end searched) are
-    // disjoint and each in (i, j) order: one merge.
+    // Every pair is decided at the reference positions of its two particles: a kept particle
+    // keeps its reference, the others (and new ones) get their current position as reference.
+    // A pair left out is then at least r_i + r_j + skin apart at the references, and each
+    // particle triggers a rebuild before it is skin/2 from its own: no contact can be missed.
+    std::vector<std::uint8_t> searched(n, 1);
+    for (std::size_t k = 0; k < old; ++k)
+        searched[k] = box.separation(reference_[k], position[k]).squaredNorm() > keep_within * keep_within;
+    reference_.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+        if (searched[k]) reference_[k] = position[k];
+    auto found = search(box, reference_, radius, &searched);
+    // The kept pairs (both ends kept) and the found ones (an end searched) are disjoint and each
+    // in (i, j) order: one merge.
     std::vector<Pair> merged;
     merged.reserve(pairs_.size() + found.size());
     auto less = [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); };
@@ -49,8 +57,6 @@ void VerletList::rebuild_around(const PeriodicBox& box, const std::vector<Vec3>&
     }
     merged.insert(merged.end(), found.begin() + std::ptrdiff_t(f), found.end());
     pairs_ = std::move(merged);
-    for (std::size_t k = 0; k < n; ++k)
-        if (searched[k]) reference_[k] = position[k];
 }
 
 std::vector<VerletList::Pair> VerletList::search(const PeriodicBox& box, const std::vector<Vec3>& position,

@@ -20,13 +20,15 @@ public:
     /// the result does not depend on the number of threads.
     void build(const PeriodicBox& box, const std::vector<Vec3>& position, const std::vector<double>& radius,
                double skin);
-    /// The same list, searching again only around the particles that are not `kept`: a kept
-    /// particle (e.g. asleep) that has not moved since the last build keeps its pairs with other
-    /// such particles and its reference position, so every pair is still decided at the
-    /// reference positions of both its particles. Needs a previous build of the same particles.
-    /// O(N) for the cell list plus the search around the others, instead of the search around all.
+    /// A valid list again, searching only around the particles that moved more than keep_within
+    /// since their reference position (and those added since the last build): the others keep
+    /// their references and their pairs with each other, and every pair is decided at the
+    /// references of its two particles, so the displacement test stays the rebuild criterion.
+    /// O(N) for the cell list plus the search around the moved, instead of around all (sleepers
+    /// do not move; in a fill most of the bed creeps while the falling spheres trigger the
+    /// rebuilds). Needs a previous build.
     void rebuild_around(const PeriodicBox& box, const std::vector<Vec3>& position, const std::vector<double>& radius,
-                        const std::vector<std::uint8_t>& kept);
+                        double keep_within);
     /// True when some particle has moved more than skin/2 since the last build (or the particle
     /// count changed).
     bool needs_rebuild(const PeriodicBox& box, const std::vector<Vec3>& position) const;

@@ -40,10 +40,12 @@ std::size_t System::add_particle(const Vec3& x, const Vec3& v, const Vec3& w, do
 }
 
 void System::rebuild() {
-    // While spheres sleep, only the awake ones (and sleepers that moved since the last build)
-    // are searched again; the list is the one a full build would give.
-    if (sleeping_ > 0 && list_.covers(particles_.size()))
-        list_.rebuild_around(box_, particles_.position, particles_.radius, asleep_);
+    // Only the spheres that moved more than a quarter of the skin since their reference (and new
+    // ones) are searched again: the falling and rebounding ones, not the bed (asleep, or creeping).
+    // The candidate set then depends on the rebuild history, the results do not: only touching
+    // contacts enter the sums, in partner order.
+    if (list_.builds() > 0)
+        list_.rebuild_around(box_, particles_.position, particles_.radius, 0.25 * skin_);
     else
         list_.build(box_, particles_.position, particles_.radius, skin_);
     const auto& candidates = list_.pairs();

@@ -56,10 +56,9 @@ TEST(VerletList, EqualsBruteForceWithMinimumImageAtSizeRatioTen) {
     EXPECT_GT(wrapped, 0);
 }
 
-TEST(VerletList, RebuildAroundTheMovedEqualsAFullBuild) {
-    // Sleeping's partial rebuild: a fifth of the spheres move (awake), the others are kept, one
-    // of which moved all the same (it fell asleep after moving): the list equals a full build
-    // at the new positions, in the same order.
+TEST(VerletList, RebuildAroundTheMovedEqualsAFullBuildWhenTheOthersStayPut) {
+    // Sleeping's case: a fifth of the spheres move, the others (asleep) do not: the partial
+    // rebuild equals a full build at the new positions, in the same order, twice in a row.
     Rng rng(11, 2);
     const PeriodicBox box{12.0, 9.0};
     std::vector<Vec3> x;
@@ -68,15 +67,12 @@ TEST(VerletList, RebuildAroundTheMovedEqualsAFullBuild) {
     const double skin = 0.3;
     VerletList partial;
     partial.build(box, x, r, skin);
-    std::vector<std::uint8_t> kept(x.size(), 1);
-    for (std::size_t k = 0; k < x.size(); k += 5) {
-        kept[k] = 0;
-        x[k] += Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
-        box.wrap(x[k]);
-    }
-    x[7] += Vec3(0.4, 0, 0);  // kept, but moved since the build
     for (int round = 0; round < 2; ++round) {
-        partial.rebuild_around(box, x, r, kept);
+        for (std::size_t k = 0; k < x.size(); k += 5) {
+            x[k] += Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+            box.wrap(x[k]);
+        }
+        partial.rebuild_around(box, x, r, 0.25 * skin);
         VerletList full;
         full.build(box, x, r, skin);
         ASSERT_EQ(partial.pairs().size(), full.pairs().size()) << "round " << round;
@@ -84,7 +80,75 @@ TEST(VerletList, RebuildAroundTheMovedEqualsAFullBuild) {
             EXPECT_EQ(partial.pairs()[k].i, full.pairs()[k].i) << k;
             EXPECT_EQ(partial.pairs()[k].j, full.pairs()[k].j) << k;
         }
-        for (std::size_t k = 0; k < x.size(); k += 5) x[k].z() += 0.2;  // the awake move on
+    }
+}
+
+TEST(VerletList, RebuildAroundKeepsEveryPairThatCanTouchBeforeTheNextRebuild) {
+    // A fill's case: a fifth of the spheres move far, the others creep by less than keep_within
+    // (θ), and 50 new spheres are added. Every pair is decided at its references, each within θ
+    // of the current positions, so the list holds every pair closer than r_i + r_j + skin − 2θ
+    // now and none farther than r_i + r_j + skin + 2θ; sorted, no duplicates.
+    Rng rng(13, 3);
+    const PeriodicBox box{12.0, 9.0};
+    std::vector<Vec3> x;
+    std::vector<double> r;
+    random_spheres(rng, box, x, r);
+    const double skin = 0.3, keep = 0.25 * skin;
+    VerletList list;
+    list.build(box, x, r, skin);
+    for (int round = 0; round < 3; ++round) {
+        for (std::size_t k = 0; k < x.size(); ++k) {
+            const double step = k % 5 == 0 ? 1.0 : 0.5 * keep / std::sqrt(3.0) / 3.0;  // creepers: θ/6 a round
+            x[k] += step * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5) * 2.0;
+            box.wrap(x[k]);
+        }
+        for (int k = 0; k < 50; ++k) {
+            x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
+            r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
+        }
+        list.rebuild_around(box, x, r, keep);
+        std::set<std::pair<std::uint32_t, std::uint32_t>> got;
+        for (std::size_t k = 0; k < list.pairs().size(); ++k) {
+            const auto& p = list.pairs()[k];
+            EXPECT_TRUE(got.insert({p.i, p.j}).second) << "duplicate pair";
+            if (k > 0) {
+                const auto& q = list.pairs()[k - 1];
+                EXPECT_TRUE(q.i < p.i || (q.i == p.i && q.j < p.j)) << "not sorted";
+            }
+        }
+        std::size_t near = 0;
+        for (std::uint32_t i = 0; i < x.size(); ++i)
+            for (std::uint32_t j = i + 1; j < x.size(); ++j) {
+                const double d = box.separation(x[i], x[j]).norm();
+                if (d < r[i] + r[j] + skin - 2 * keep) {
+                    ++near;
+                    EXPECT_TRUE(got.count({i, j})) << "missing " << i << " " << j << " round " << round;
+                }
+                if (d >= r[i] + r[j] + skin + 2 * keep) EXPECT_FALSE(got.count({i, j})) << "far " << i << " " << j;
+            }
+        EXPECT_GT(near, 100u);
+        // The guarantee itself: any later positions that do not trigger a rebuild (each within
+        // skin/2 of its reference) bring no pair outside the list into contact. Each sphere is
+        // pushed towards its nearest neighbour by as much as the test allows.
+        std::vector<Vec3> y = x;
+        for (std::size_t k = 0; k < x.size(); ++k) {
+            std::size_t nearest = k;
+            double best = 1e300;
+            for (std::size_t j = 0; j < x.size(); ++j) {
+                const double d = box.separation(x[k], x[j]).norm() - r[k] - r[j];
+                if (j != k && d < best && !got.count({std::min<std::uint32_t>(k, j), std::max<std::uint32_t>(k, j)}))
+                    best = d, nearest = j;
+            }
+            if (nearest == k) continue;
+            const Vec3 towards = box.separation(x[k], x[nearest]).normalized();
+            double s = 0.5 * skin + keep;
+            while (s > 0 && list.moved_far(box, k, x[k] + s * towards)) s -= 0.005;
+            y[k] = x[k] + s * towards;
+        }
+        for (std::uint32_t i = 0; i < y.size(); ++i)
+            for (std::uint32_t j = i + 1; j < y.size(); ++j)
+                if (box.separation(y[i], y[j]).norm() < r[i] + r[j])
+                    EXPECT_TRUE(got.count({i, j})) << "contact outside the list " << i << " " << j << " round " << round;
     }
 }
 
