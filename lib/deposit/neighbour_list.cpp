@@ -121,20 +121,31 @@ std::vector<VerletList::Pair> VerletList::search(const PeriodicBox& box, const s
             }
         }
     };
+    // Each thread takes a contiguous block of i and keeps its pairs; blocks are joined in order
+    // (and, around searched particles only, sorted), so the list is the same for any thread count.
+    const int n_threads = n > dem::parallel_threshold ? omp_get_max_threads() : 1;
+    std::vector<std::vector<Pair>> block_pairs(n_threads);
     if (searched) {
-        // Around the searched particles only (few: one thread), each pair once.
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!(*searched)[i]) continue;
-            near(i, [&](std::uint32_t j) { return !(*searched)[j] || j > i; },
-                 [&](std::uint32_t j) { pairs.push_back({std::min(std::uint32_t(i), j), std::max(std::uint32_t(i), j)}); });
+        // Around the searched particles only, each pair once; the threads share them equally (they
+        // are mostly the newest, highest indices).
+        std::vector<std::uint32_t> around;
+        for (std::size_t i = 0; i < n; ++i)
+            if ((*searched)[i]) around.push_back(std::uint32_t(i));
+        const std::size_t m = around.size();
+#pragma omp parallel num_threads(m > 64 ? n_threads : 1)
+        {
+            const std::size_t t = std::size_t(omp_get_thread_num()), nt = std::size_t(omp_get_num_threads());
+            auto& out = block_pairs[t];
+            for (std::size_t s = m * t / nt, end = m * (t + 1) / nt; s < end; ++s) {
+                const std::uint32_t i = around[s];
+                near(i, [&](std::uint32_t j) { return !(*searched)[j] || j > i; },
+                     [&](std::uint32_t j) { out.push_back({std::min(i, j), std::max(i, j)}); });
+            }
         }
+        for (auto& b : block_pairs) pairs.insert(pairs.end(), b.begin(), b.end());
         std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); });
         return pairs;
     }
-    // Each thread takes a contiguous block of i and keeps its pairs; blocks are joined in order,
-    // so the list is the same for any thread count.
-    const int n_threads = n > dem::parallel_threshold ? omp_get_max_threads() : 1;
-    std::vector<std::vector<Pair>> block_pairs(n_threads);
 #pragma omp parallel num_threads(n_threads)
     {
         const int t = omp_get_thread_num(), nt = omp_get_num_threads();
