@@ -215,8 +215,8 @@ void Deposition::put_quiet_bed_to_sleep() {
     std::vector<std::uint32_t> quiet;
     for (std::size_t k = 0; k < n; ++k)
         if (!asleep[k] && !near_motion[k]) quiet.push_back(std::uint32_t(k));
-    // A step with sleepers works serially on the awake spheres, one contact at a time; while
-    // more than an eighth of the spheres would stay awake, the full parallel SIMD step is faster.
+    // A step with sleepers works serially on the awake spheres (System::step_awake); while more
+    // than an eighth of the spheres would stay awake, the full parallel step is faster.
     const std::size_t awake = n - system_->sleeping() - quiet.size();
     if (!quiet.empty() && (system_->sleeping() > 0 || awake <= n / 8)) system_->sleep(quiet);
 }

@@ -14,6 +14,8 @@ namespace sizetopo::deposit {
 namespace {
 /// Cells along one periodic axis: at least `cutoff` wide; fewer than 3 cells would visit a
 /// neighbour cell twice through the wrap, so then the whole axis is one cell.
+bool in_pair_order(const VerletList::Pair& a, const VerletList::Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); }
+
 int periodic_cells(double length, double cutoff) {
     const int n = int(std::floor(length / cutoff));
     return n >= 3 ? n : 1;
@@ -48,11 +50,10 @@ void VerletList::rebuild_around(const PeriodicBox& box, const std::vector<Vec3>&
     // in (i, j) order: one merge.
     std::vector<Pair> merged;
     merged.reserve(pairs_.size() + found.size());
-    auto less = [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); };
     std::size_t f = 0;
     for (const auto& pair : pairs_) {
         if (searched[pair.i] || searched[pair.j]) continue;
-        while (f < found.size() && less(found[f], pair)) merged.push_back(found[f++]);
+        while (f < found.size() && in_pair_order(found[f], pair)) merged.push_back(found[f++]);
         merged.push_back(pair);
     }
     merged.insert(merged.end(), found.begin() + std::ptrdiff_t(f), found.end());
@@ -143,7 +144,7 @@ std::vector<VerletList::Pair> VerletList::search(const PeriodicBox& box, const s
             }
         }
         for (auto& b : block_pairs) pairs.insert(pairs.end(), b.begin(), b.end());
-        std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); });
+        std::sort(pairs.begin(), pairs.end(), in_pair_order);
         return pairs;
     }
 #pragma omp parallel num_threads(n_threads)
