@@ -89,7 +89,7 @@ void BM_DepositSteps(benchmark::State& state) {
     std::int64_t particle_steps = 0;
     const auto start = std::chrono::steady_clock::now();
     for (auto _ : state) {
-        for (int k = 0; k < 50; ++k) s.step();
+        s.steps(50);
         particle_steps += 50 * std::int64_t(s.particles().size());
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

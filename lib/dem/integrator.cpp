@@ -22,18 +22,9 @@ void Integrator::second_half(Particles& p) const {
 }
 
 void Integrator::synchronized_velocities(const Particles& p, std::vector<Vec3>& v, std::vector<Vec3>& w) const {
-    const double half = 0.5 * dt_;
     v.resize(p.size());
     w.resize(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.fixed[i]) {
-            v[i] = p.velocity[i];
-            w[i] = p.angular_velocity[i];
-            continue;
-        }
-        v[i] = p.velocity[i] + half * (p.force[i] * p.inverse_mass[i] + gravity_);
-        w[i] = p.angular_velocity[i] + (half * p.inverse_inertia[i]) * p.torque[i];
-    }
+    for (std::size_t i = 0; i < p.size(); ++i) synchronized_velocity(p, i, v[i], w[i]);
 }
 
 void Integrator::local_damping(Particles& p, double lambda, const std::vector<std::uint16_t>& engaged) const {

@@ -23,14 +23,17 @@ public:
     void second_half(Particles& p) const;
     /// The same for particle i alone, for a caller that fuses them with its own per-particle loop
     /// (deposit's System: one pass over the particles instead of two). Fixed particles stay.
-    void first_half(Particles& p, std::size_t i) const {
+    /// (Always inlined, each value loaded and stored once: they are most of a step's per-particle
+    /// pass, and the compiler otherwise reloads what it cannot prove unaliased.)
+    [[gnu::always_inline]] void first_half(Particles& p, std::size_t i) const {
         if (p.fixed[i]) return;
         const double half = 0.5 * dt_;
-        p.velocity[i] += half * (p.force[i] * p.inverse_mass[i] + gravity_);
+        const Vec3 v = p.velocity[i] + half * (p.force[i] * p.inverse_mass[i] + gravity_);
+        p.velocity[i] = v;
         p.angular_velocity[i] += (half * p.inverse_inertia[i]) * p.torque[i];
-        p.position[i] += dt_ * p.velocity[i];
+        p.position[i] += dt_ * v;
     }
-    void second_half(Particles& p, std::size_t i) const {
+    [[gnu::always_inline]] void second_half(Particles& p, std::size_t i) const {
         if (p.fixed[i]) return;
         const double half = 0.5 * dt_;
         p.velocity[i] += half * (p.force[i] * p.inverse_mass[i] + gravity_);
@@ -42,6 +45,17 @@ public:
     /// velocities synchronous with the positions (the inconsistency of LAMMPS PR #4351 and Vyas
     /// et al. 2025; reference §2.6). Fixed particles keep their velocities.
     void synchronized_velocities(const Particles& p, std::vector<Vec3>& v, std::vector<Vec3>& w) const;
+    /// The same for particle i alone.
+    void synchronized_velocity(const Particles& p, std::size_t i, Vec3& v, Vec3& w) const {
+        if (p.fixed[i]) {
+            v = p.velocity[i];
+            w = p.angular_velocity[i];
+            return;
+        }
+        const double half = 0.5 * dt_;
+        v = p.velocity[i] + half * (p.force[i] * p.inverse_mass[i] + gravity_);
+        w = p.angular_velocity[i] + (half * p.inverse_inertia[i]) * p.torque[i];
+    }
 
     /// Cundall's local non-viscous damping (Cundall 1987; Itasca PFC "local damping"; Yade
     /// NewtonIntegrator `damping`, after Chareyre 2005; Aspherix `cundall_damping`), in the

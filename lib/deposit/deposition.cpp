@@ -263,6 +263,26 @@ std::size_t Deposition::slipping_contacts() const {
     return n;
 }
 
+bool Deposition::due_after(std::int64_t step, const RunControl& control) const {
+    // Everything run() does between two steps, in the order it does it: checks, frames,
+    // checkpoints, progress (and with it the wall-clock tests and signals, every 64 steps), the
+    // step limits, an insertion, and the damping of the network gate (which follows landed()).
+    const double time = double(step) * system_->dt();
+    return step % params_.check_every == 0 || step % 64 == 0 ||
+           (control.trajectory && control.trajectory->due(step)) ||
+           (!control.checkpoint.empty() && control.checkpoint_every > 0 && step % control.checkpoint_every == 0) ||
+           step == control.stop_after_step || (continue_mode_ && step >= step_limit_) || step >= params_.max_steps ||
+           time * units_.time() >= params_.max_time ||
+           (!continue_mode_ && inserted_ < params_.n && time >= double(inserted_) * insertion_interval_) ||
+           (settling_start_ >= 0 && params_.settling_gate != "fill");
+}
+
+std::int64_t Deposition::quiet_steps(const RunControl& control) const {
+    std::int64_t k = 1;
+    while (!due_after(step_ + k, control)) ++k;  // ends within 64 steps
+    return k;
+}
+
 StopReason Deposition::run(const RunControl& control) {
     using Clock = std::chrono::steady_clock;
     const auto wall_start = Clock::now();
@@ -301,8 +321,9 @@ StopReason Deposition::run(const RunControl& control) {
             if (inserted_ == before) break;
         }
         if (settling_start_ >= 0) system_->set_settling_damping(settling() ? params_.settling_damping : 0.0);
-        system_->step();
-        ++step_;
+        const std::int64_t quiet = quiet_steps(control);
+        system_->steps(std::size_t(quiet));
+        step_ += quiet;
         time_ = double(step_) * dt;
         if (step_ % params_.check_every == 0) sample_and_check_rest();
         frame();

@@ -88,6 +88,12 @@ private:
     /// Settling damping (Parameters::settling_damping) acts in the next step: it has started
     /// (sample_and_check_rest) and, with the "network" gate, everything is still landed.
     bool settling() const;
+    /// Whether run() has anything to do after `step` (a check, a frame, a checkpoint, progress,
+    /// a limit, an insertion...) before the next step.
+    bool due_after(std::int64_t step, const RunControl& control) const;
+    /// The steps from now up to the next one with something due after it (1 to 64): they run
+    /// as one System::steps() call.
+    std::int64_t quiet_steps(const RunControl& control) const;
     /// Contacts at a sliding, twisting or rolling limit now (within 0.1 %).
     std::size_t slipping_contacts() const;
 

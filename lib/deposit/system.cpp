@@ -4,9 +4,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/shared_work.hpp"
 #include "dem/material.hpp"
 
 namespace sizetopo::deposit {
@@ -194,34 +196,35 @@ System::ContactState System::contact_state() {
     return s;
 }
 
-void System::compute_forces(double dt, bool finish_step) {
+void System::evaluate_forces() {
     const auto state = contact_state();
-    const auto& batch = state.batch;
-    const auto &v = *state.v, &w = *state.w;
-    const std::size_t m = pairs_.size(), n = particles_.size();
-    // Pass 1, per contact: each writes only its own slots (zero when inactive).
-    // Each thread takes the same share of both runs (bonded contacts cost a law each, far ones a
-    // distance), each share contiguous: a thread then keeps its contacts, and mostly those of the
-    // particles it sums in pass 2, in its own cache from step to step (measured on this 2-core VM:
-    // dealing 256-contact chunks round-robin instead halves the two-thread speed). Shares start on
-    // multiples of 8 contacts, so no two threads write one cache line (pair_table.hpp).
-    const std::size_t runs[3] = {0, touching_end_, m};
-#pragma omp parallel if (m > 2 * dem::parallel_threshold)
+    const std::size_t n = particles_.size();
+    SharedWork contacts, particles;
+#pragma omp parallel if (n > dem::parallel_threshold)
     {
-        const std::size_t t = std::size_t(omp_get_thread_num()), nt = std::size_t(omp_get_num_threads());
-        auto cut = [](std::size_t begin, std::size_t end, std::size_t k, std::size_t parts) {
-            if (k == 0) return begin;
-            if (k == parts) return end;
-            return std::clamp((begin + (end - begin) * k / parts) & ~std::size_t(7), begin, end);
-        };
-        for (int r = 0; r < 2; ++r) {
-            const std::size_t lo = cut(runs[r], runs[r + 1], t, nt), hi = cut(runs[r], runs[r + 1], t + 1, nt);
-            if (lo < hi) model_.pair_forces(batch, lo, hi, dt);
-        }
+        const int t = omp_get_thread_num();
+        plan_passes(contacts, particles);
+        contacts.run(t, [&](std::size_t lo, std::size_t hi) { model_.pair_forces(state.batch, lo, hi, 0.0); });
+#pragma omp barrier
+        particles.run(t, [&](std::size_t lo, std::size_t hi) {
+            for (std::size_t k = lo; k < hi; ++k) sum_particle(k, *state.v, *state.w, 0.0, false);
+        });
     }
-    // Pass 2, per particle: its contacts in partner order, then the floor.
-#pragma omp parallel for schedule(static) if (n > dem::parallel_threshold)
-    for (std::size_t k = 0; k < n; ++k) sum_particle(k, v, w, dt, finish_step);
+}
+
+void System::plan_passes(SharedWork& contacts, SharedWork& particles) const {
+    // Pass 1 (contacts): each thread owns the same share of both runs of the table (bonded
+    // contacts cost a law each, far ones a distance), so it keeps its contacts, and mostly those
+    // of the particles it sums in pass 2, in its own cache from step to step. Chunk boundaries on
+    // multiples of 8 contacts (one cache line of each output array, pair_table.hpp) and of 8
+    // particles. Chunks of 512 contacts and 128 particles: a few per thread and step for a
+    // slower thread to hand over, each far longer than a claim.
+#pragma omp single
+    {
+        const int team = omp_get_num_threads();
+        contacts.plan({0, touching_end_, pairs_.size()}, team, 512, 8);
+        particles.plan({0, particles_.size()}, team, 128, 8);
+    }  // (the single's barrier: the plans are ready for every thread)
 }
 
 void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
@@ -262,7 +265,7 @@ void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::
 
 void System::start() {
     rebuild();
-    compute_forces(0.0, false);
+    evaluate_forces();
 }
 
 bool System::advance(std::size_t k, bool checkable) {
@@ -279,19 +282,75 @@ bool System::advance(std::size_t k, bool checkable) {
     return checkable && list_.moved_far(box_, k, x[k]);
 }
 
-void System::step() {
-    if (sleeping_ > 0) return step_awake();
-    auto& p = particles_;
-    auto& x = p.position;
-    const std::size_t n = x.size();
-    const bool checkable = !list_stale_ && list_.covers(n);
-    bool moved = false;
-    // Kick–drift, wrap, lid and the list's displacement test in one pass over the particles.
+void System::step() { steps(1); }
+
+void System::steps(std::size_t count) {
+    const std::size_t n = particles_.size();
+    bool advanced = false;  // the next step's kick–drift is done (fused into the last pass)
+    while (count > 0) {
+        if (sleeping_ > 0) {  // sleepers are only put to sleep between calls, so nothing is advanced
+            step_awake();
+            --count;
+            continue;
+        }
+        const bool checkable = !list_stale_ && list_.covers(n);
+        bool moved = advanced;  // a fused pass stops early only when a sphere moved far
+        if (!advanced) {
+            // Kick–drift, wrap, lid and the list's displacement test in one pass over the particles.
 #pragma omp parallel for schedule(static) reduction(|| : moved) if (n > dem::parallel_threshold)
-    for (std::size_t k = 0; k < n; ++k)
-        if (advance(k, checkable)) moved = true;
-    if (!checkable || moved) rebuild();
-    compute_forces(integrator_.dt(), true);  // and the second kick, particle by particle
+            for (std::size_t k = 0; k < n; ++k)
+                if (advance(k, checkable)) moved = true;
+        }
+        if (!checkable || moved) rebuild();
+        const std::size_t done = finish_steps(count);
+        count -= done;
+        advanced = count > 0;
+    }
+}
+
+std::size_t System::finish_steps(std::size_t count) {
+    auto& p = particles_;
+    const std::size_t n = p.size();
+    const double dt = integrator_.dt();
+    const bool synchronized = model_.options().synchronized_history;
+    const auto state = contact_state();
+    SharedWork contacts, particles;
+    std::atomic<std::size_t> moved{0};
+    std::size_t finished = 0;
+    // One parallel region for all of them: per step, a barrier after the contacts (pass 1) and one
+    // after the particles (pass 2, fused with the next kick–drift), instead of three regions.
+#pragma omp parallel if (n > dem::parallel_threshold)
+    {
+        const int t = omp_get_thread_num();
+        plan_passes(contacts, particles);
+        for (std::size_t s = 0;; ++s) {
+            contacts.run(t, [&](std::size_t lo, std::size_t hi) { model_.pair_forces(state.batch, lo, hi, dt); });
+#pragma omp barrier
+            // Pass 2, per particle: its sum, settling damping and second kick, and unless this is
+            // the last step the next one's kick–drift (and full-step velocity estimate) right
+            // away; in each particle's own order, so the bits are those of separate passes.
+            const bool last = s + 1 == count;
+            std::size_t far = 0;
+            particles.run(t, [&](std::size_t lo, std::size_t hi) {
+                for (std::size_t k = lo; k < hi; ++k) {
+                    sum_particle(k, *state.v, *state.w, dt, true);
+                    if (last) continue;
+                    if (advance(k, true)) ++far;
+                    if (synchronized) integrator_.synchronized_velocity(p, k, sync_v_[k], sync_w_[k]);
+                }
+            });
+            if (far > 0) moved.fetch_add(far, std::memory_order_relaxed);
+#pragma omp barrier
+            // Every thread reads `moved` after this barrier, and it changes again only after the
+            // next one, so all leave together.
+            if (last || moved.load(std::memory_order_relaxed) > 0) {
+#pragma omp master
+                finished = s + 1;
+                break;
+            }
+        }
+    }
+    return finished;
 }
 
 void System::sleep(const std::vector<std::uint32_t>& which) {

@@ -13,6 +13,10 @@
 #include "dem/particles.hpp"
 #include "deposit/neighbour_list.hpp"
 
+namespace sizetopo {
+class SharedWork;
+}
+
 namespace sizetopo::deposit {
 
 /// A touching contact's history, as stored in checkpoints (everything else is recomputed).
@@ -53,6 +57,10 @@ public:
     /// One velocity-Verlet step: kick–drift, wrap, lid, rebuild if needed, forces, (settling
     /// damping), kick.
     void step();
+    /// `count` steps, bit for bit the same as `count` calls of step(), faster: between two steps
+    /// each particle's second kick and the next kick–drift are one pass, and the steps between
+    /// two rebuilds run in one parallel region.
+    void steps(std::size_t count);
 
     /// Sleeping (docs/deposit.md, "Sleeping"). Puts the spheres `which` to sleep: v = Ω = 0, they
     /// are no longer integrated, and a contact between two sleepers is no longer evaluated (it
@@ -109,9 +117,15 @@ public:
 
 private:
     void rebuild();
-    /// Forces and torques of the current state; with finish_step, also each particle's settling
-    /// damping and second kick right after its sum (the rest of the step, fused into the pass).
-    void compute_forces(double dt, bool finish_step);
+    /// Forces and torques of the current state with Δt = 0 (no spring advances).
+    void evaluate_forces();
+    /// Inside a parallel region: plans a force evaluation's two passes, over the contacts and
+    /// over the particles, for its team.
+    void plan_passes(SharedWork& contacts, SharedWork& particles) const;
+    /// The forces and second kicks of up to `count` steps whose kick–drift (and rebuild) is done,
+    /// each but the last fused with the next step's kick–drift. Returns how many steps were
+    /// finished: fewer than `count` when a sphere moved far enough to need a rebuild.
+    std::size_t finish_steps(std::size_t count);
     /// Particle k's force and torque from its contacts in partner order and the floor; with
     /// finish_step, its settling damping and second kick (pass 2 of a step).
     void sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,

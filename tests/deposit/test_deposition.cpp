@@ -227,6 +227,26 @@ TEST(Deposition, InterruptedThenResumedEndsBitwiseIdentical) {
     EXPECT_TRUE(same_state(whole, *resumed));
 }
 
+// run() hands the steps between two things due (checks, frames, checkpoints, insertions...) to
+// System::steps() at once; where those fall cannot change a result. Checkpoints every 37 steps cut
+// the run into other chunks than the plain run's.
+TEST(Deposition, WhereTheRunIsCutIntoChunksChangesNoBit) {
+    auto p = small_adhesive(40, 8);
+    p.max_steps = 12000;
+    Deposition plain(p);
+    plain.run(RunControl{});
+    const std::string path = testing::TempDir() + "deposit_chunks_test.ckpt.h5";
+    RunControl cut;
+    cut.checkpoint = path;
+    cut.checkpoint_every = 37;
+    Deposition other(p);
+    other.run(cut);
+    std::remove(path.c_str());
+    EXPECT_EQ(plain.step(), other.step());
+    EXPECT_GT(plain.system().pair_contacts(), 10u);
+    EXPECT_TRUE(same_state(plain, other));
+}
+
 TEST(Deposition, CorruptCheckpointIsABadDataError) {
     const std::string path = testing::TempDir() + "deposit_not_a_checkpoint.h5";
     io::Packing packing;  // a valid packing.h5 is still not a checkpoint

@@ -2,6 +2,9 @@
 // system against the DEM core's all-pairs FewBodySystem, bit for bit, across periodic wraps.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <algorithm>
 #include <set>
 
 #include "core/rng.hpp"
@@ -124,7 +127,9 @@ TEST(VerletList, RebuildAroundKeepsEveryPairThatCanTouchBeforeTheNextRebuild) {
                     ++near;
                     EXPECT_TRUE(got.count({i, j})) << "missing " << i << " " << j << " round " << round;
                 }
-                if (d >= r[i] + r[j] + skin + 2 * keep) EXPECT_FALSE(got.count({i, j})) << "far " << i << " " << j;
+                if (d >= r[i] + r[j] + skin + 2 * keep) {
+                    EXPECT_FALSE(got.count({i, j})) << "far " << i << " " << j;
+                }
             }
         EXPECT_GT(near, 100u);
         // The guarantee itself: any later positions that do not trigger a rebuild (each within
@@ -147,8 +152,9 @@ TEST(VerletList, RebuildAroundKeepsEveryPairThatCanTouchBeforeTheNextRebuild) {
         }
         for (std::uint32_t i = 0; i < y.size(); ++i)
             for (std::uint32_t j = i + 1; j < y.size(); ++j)
-                if (box.separation(y[i], y[j]).norm() < r[i] + r[j])
+                if (box.separation(y[i], y[j]).norm() < r[i] + r[j]) {
                     EXPECT_TRUE(got.count({i, j})) << "contact outside the list " << i << " " << j << " round " << round;
+                }
     }
 }
 
@@ -264,4 +270,49 @@ TEST(System, LidReflectsRisingSpheresElastically) {
     EXPECT_DOUBLE_EQ(p.velocity[0].x(), 0.1);
     // 4 time units of flight at |v_z| = 1 from z = 8: up 1 to the lid, then down 3 to z = 6.
     EXPECT_NEAR(p.position[0].z(), 6.0, 1e-9);
+}
+
+// steps(K) fuses each step's second kick with the next kick–drift and runs the steps between two
+// rebuilds in one parallel region: on two threads, in chunks of any length, it gives the bits of
+// one step() at a time, also through rebuilds and with full-step (synchronized) velocities.
+TEST(System, StepsInChunksEqualOneStepAtATime) {
+    const auto units = dem::ScaledUnits::for_particles(10e-6, dem::Material{});
+    const std::size_t saved = dem::parallel_threshold;
+    dem::parallel_threshold = 0;  // every loop on the team, even at this size
+    for (const bool synchronized : {false, true}) {
+        dem::ContactOptions options;
+        options.synchronized_history = synchronized;
+        const dem::ContactModel model(options, scaled_glass(units));
+        auto cloud = [&] {
+            System s(model, PeriodicBox{10, 10}, 0.002, Vec3(0, 0, -0.1), 0.1, true);
+            Rng rng(5, 2);
+            for (int k = 0; k < 64; ++k) {
+                const Vec3 x(1.25 + 2.5 * (k % 4), 1.25 + 2.5 * ((k / 4) % 4), 1.2 + 2.4 * (k / 16));
+                const Vec3 v(0.1 * rng.uniform() - 0.05, 0.1 * rng.uniform() - 0.05, -0.05 * rng.uniform());
+                s.add_particle(x, v, Vec3::Zero(), 0.8 + 0.3 * rng.uniform());
+            }
+            s.start();
+            return s;
+        };
+        omp_set_num_threads(1);
+        System one = cloud();
+        for (int k = 0; k < 4000; ++k) one.step();
+        omp_set_num_threads(2);
+        System chunked = cloud();
+        for (std::size_t done = 0, k = 0; done < 4000; ++k) {
+            const std::size_t chunk = std::min<std::size_t>(std::size_t{1} + (k * 37) % 64, 4000 - done);
+            chunked.steps(chunk);
+            done += chunk;
+        }
+        EXPECT_GT(one.list().builds(), 10u);
+        EXPECT_GT(one.pair_contacts(), 20u);
+        EXPECT_EQ(one.list().builds(), chunked.list().builds());
+        const auto &a = one.particles(), &b = chunked.particles();
+        int differ = 0;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            differ += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
+                      a.angular_velocity[i] != b.angular_velocity[i] || a.force[i] != b.force[i];
+        EXPECT_EQ(differ, 0) << "synchronized " << synchronized;
+    }
+    dem::parallel_threshold = saved;
 }
