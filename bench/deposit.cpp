@@ -60,7 +60,28 @@ deposit::System make_system(const Lattice& l, const dem::ContactModel& model) {
     return s;
 }
 
+// The reported repetitions (not the runs that size the iteration counts), from the reporter below.
 std::map<std::pair<int, int>, std::vector<double>> ours;  // (N, threads) → particle-steps/s of each repetition
+std::map<int, std::vector<double>> theirs;                 // LAMMPS: ranks → particle-steps/s of each run
+
+/// The console's report, and each reported repetition's particle-steps/s kept for the summary.
+class Collector : public benchmark::ConsoleReporter {
+public:
+    Collector() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& r : runs) {
+            if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+            const auto rate = r.counters.find("particle_steps_per_s");
+            if (rate == r.counters.end()) continue;
+            const std::string& args = r.run_name.args;  // "N/threads" or "ranks"
+            if (r.run_name.function_name == "BM_DepositSteps")
+                ours[{int(r.counters.at("N").value), std::atoi(args.c_str() + args.find('/') + 1)}].push_back(rate->second.value);
+            else if (r.run_name.function_name == "BM_Lammps")
+                theirs[std::atoi(args.c_str())].push_back(rate->second.value);
+        }
+        ConsoleReporter::ReportRuns(runs);
+    }
+};
 
 /// Median of a few noisy figures (the machine is shared: quote medians, not means).
 double median(std::vector<double> v) {
@@ -87,18 +108,19 @@ void BM_DepositSteps(benchmark::State& state) {
     auto s = make_system(l, model);
     for (int k = 0; k < 20; ++k) s.step();  // warm-up: contacts formed, list built
     std::int64_t particle_steps = 0;
-    const auto start = std::chrono::steady_clock::now();
     for (auto _ : state) {
         s.steps(50);
         particle_steps += 50 * std::int64_t(s.particles().size());
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     state.counters["particle_steps_per_s"] = benchmark::Counter(double(particle_steps), benchmark::Counter::kIsRate);
     state.counters["N"] = double(s.particles().size());
     state.counters["contacts"] = double(s.pair_contacts());
-    ours[{int(s.particles().size()), threads}].push_back(double(particle_steps) / seconds);
 }
-BENCHMARK(BM_DepositSteps)->Args({5000, 1})->Args({5000, 2})->Args({1000, 1})->Args({20000, 1})->Args({50000, 1})->Args({50000, 2})
+// The side-by-side pairs run 5 times each; with --benchmark_enable_random_interleaving (make
+// bench-deposit) their repetitions and LAMMPS's runs are shuffled together, so both tools see the
+// same states of this noisy machine.
+BENCHMARK(BM_DepositSteps)->Args({5000, 1})->Args({5000, 2})->Repetitions(5)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DepositSteps)->Args({1000, 1})->Args({20000, 1})->Args({50000, 1})->Args({50000, 2})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Writes the lattice as a LAMMPS data file (atom_style sphere, SI) and returns N.
@@ -135,54 +157,76 @@ double run_lammps(const std::string& input, const std::string& data, int n, int 
         }
     return 0;
 }
+std::string lammps_input = "bench/lammps/deposit_lattice.in", lammps_data;
+bool have_lmp = false;
+
+/// One LAMMPS run of 1000 steps on the 5000-sphere lattice on `ranks` ranks (the figure is its own
+/// loop time, without start-up).
+void BM_Lammps(benchmark::State& state) {
+    const int ranks = int(state.range(0));
+    if (!have_lmp) {
+        state.SkipWithError("lmp not found");
+        return;
+    }
+    const Lattice l = lattice(5000);
+    const int n = l.nx * l.nx * l.nz;
+    for (auto _ : state) {
+        const double rate = run_lammps(lammps_input, lammps_data, n, ranks, 1000);
+        if (rate <= 0) {
+            state.SkipWithError(("LAMMPS run failed (see " + lammps_input + ")").c_str());
+            return;
+        }
+        state.SetIterationTime(double(n) * 1000 / rate);
+        state.counters["particle_steps_per_s"] = rate;
+    }
+}
+BENCHMARK(BM_Lammps)->Arg(1)->Arg(2)->Repetitions(5)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string input = "bench/lammps/deposit_lattice.in";
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
-        if (a.rfind("--lammps-input=", 0) == 0) input = a.substr(15);
+        if (a.rfind("--lammps-input=", 0) == 0) lammps_input = a.substr(15);
         if (a.rfind("--simd=", 0) == 0)  // baseline | avx2 | avx512 (default: the best the CPU has)
             simd::set_level(a == "--simd=baseline" ? simd::Level::baseline
                             : a == "--simd=avx2"   ? simd::Level::avx2
                                                    : simd::Level::avx512);
     }
     std::printf("bench-deposit: contact kernels at SIMD level %s\n", simd::name(simd::level()));
+    const Lattice l = lattice(5000);
+    const int n = l.nx * l.nx * l.nz;
+    have_lmp = std::system("command -v lmp > /dev/null 2>&1") == 0;
+    lammps_data = "/tmp/sizetopo_bench_deposit_" + std::to_string(getpid()) + ".data";
+    if (have_lmp) write_lammps_data(l, lammps_data);
     benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
+    Collector collector;
+    benchmark::RunSpecifiedBenchmarks(&collector);
+    if (have_lmp) {
+        std::remove(lammps_data.c_str());
+        for (int ranks : {1, 2}) std::remove((lammps_data + ".log" + std::to_string(ranks)).c_str());
+    }
     struct rusage usage;
     getrusage(RUSAGE_SELF, &usage);
     std::printf("\nbench-deposit: peak memory %.1f MB (whole run, up to N = 50 000)\n", usage.ru_maxrss / 1024.0);
     std::printf("scaling (medians): ");
     for (auto& [key, rates] : ours) std::printf("N=%d, %d thread(s): %.3g  ", key.first, key.second, median(rates));
     std::printf("particle-steps/s\n");
-    const Lattice l = lattice(5000);
-    const int n = l.nx * l.nx * l.nz;
-    const bool have_lmp = std::system("command -v lmp > /dev/null 2>&1") == 0;
-    constexpr int lammps_runs = 3;
     std::printf("side by side, N = %d touching JKR spheres, dt = %g s, skin = %g r (medians; each run in brackets):\n", n,
                 dt_si, skin_over_r);
     for (int threads : {1, 2}) {
         const auto& mine = ours[{n, threads}];
-        if (!have_lmp) {
+        const auto& lmp = theirs[threads];
+        if (mine.empty()) continue;
+        if (!have_lmp)
             std::printf("  %d core(s): sizetopo %.3g [%s] particle-steps/s; LAMMPS skipped (lmp not found)\n", threads,
                         median(mine), figures(mine).c_str());
-            continue;
-        }
-        const std::string data = "/tmp/sizetopo_bench_deposit_" + std::to_string(getpid()) + ".data";
-        write_lammps_data(l, data);
-        std::vector<double> theirs;
-        for (int r = 0; r < lammps_runs; ++r)
-            if (const double rate = run_lammps(input, data, n, threads, 1000); rate > 0) theirs.push_back(rate);
-        std::remove(data.c_str());
-        std::remove((data + ".log" + std::to_string(threads)).c_str());
-        if (!theirs.empty())
-            std::printf("  %d core(s): sizetopo %.3g [%s], LAMMPS %.3g [%s] particle-steps/s, ratio %.2f\n", threads,
-                        median(mine), figures(mine).c_str(), median(theirs), figures(theirs).c_str(),
-                        median(mine) / median(theirs));
+        else if (lmp.empty())
+            std::printf("  %d core(s): sizetopo %.3g particle-steps/s; LAMMPS not run or failed (see %s)\n", threads,
+                        median(mine), lammps_input.c_str());
         else
-            std::printf("  %d core(s): sizetopo %.3g particle-steps/s; LAMMPS run failed (see %s)\n", threads,
-                        median(mine), input.c_str());
+            std::printf("  %d core(s): sizetopo %.3g [%s], LAMMPS %.3g [%s] particle-steps/s, ratio %.2f\n", threads,
+                        median(mine), figures(mine).c_str(), median(lmp), figures(lmp).c_str(),
+                        median(mine) / median(lmp));
     }
     return 0;
 }
