@@ -34,16 +34,16 @@ void Integrator::local_damping(Particles& p, double lambda, const std::vector<st
         if (engaged[i] != 0) local_damping(p, i, lambda);
 }
 
-void Integrator::local_damping(Particles& p, std::size_t i, double lambda) const {
+void Integrator::local_damping(const Particles& p, std::size_t i, double lambda, Vec3& f, Vec3& t) const {
     if (p.fixed[i]) return;
     const double half = 0.5 * dt_;
     const Vec3 weight = p.mass[i] * gravity_;
-    const Vec3 unbalanced = p.force[i] + weight;
+    const Vec3 unbalanced = f + weight;
     const double power = unbalanced.dot(p.velocity[i] + (half * p.inverse_mass[i]) * unbalanced);
-    if (power != 0.0) p.force[i] = unbalanced * (1.0 - std::copysign(lambda, power)) - weight;
-    const Vec3& torque = p.torque[i];
+    if (power != 0.0) f = unbalanced * (1.0 - std::copysign(lambda, power)) - weight;
+    const Vec3 torque = t;
     const double spin_power = torque.dot(p.angular_velocity[i] + (half * p.inverse_inertia[i]) * torque);
-    if (spin_power != 0.0) p.torque[i] = torque * (1.0 - std::copysign(lambda, spin_power));
+    if (spin_power != 0.0) t = torque * (1.0 - std::copysign(lambda, spin_power));
 }
 
 }  // namespace sizetopo::dem

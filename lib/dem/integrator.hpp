@@ -23,21 +23,39 @@ public:
     void second_half(Particles& p) const;
     /// The same for particle i alone, for a caller that fuses them with its own per-particle loop
     /// (deposit's System: one pass over the particles instead of two). Fixed particles stay.
-    /// (Always inlined, each value loaded and stored once: they are most of a step's per-particle
-    /// pass, and the compiler otherwise reloads what it cannot prove unaliased.)
+    /// The same with the force f and torque t given (the caller's registers, not reloaded).
+    /// Always inlined: they are most of a step's per-particle pass.
     [[gnu::always_inline]] void first_half(Particles& p, std::size_t i) const {
-        if (p.fixed[i]) return;
-        const double half = 0.5 * dt_;
-        const Vec3 v = p.velocity[i] + half * (p.force[i] * p.inverse_mass[i] + gravity_);
-        p.velocity[i] = v;
-        p.angular_velocity[i] += (half * p.inverse_inertia[i]) * p.torque[i];
-        p.position[i] += dt_ * v;
+        first_half(p, i, p.force[i], p.torque[i]);
     }
     [[gnu::always_inline]] void second_half(Particles& p, std::size_t i) const {
+        second_half(p, i, p.force[i], p.torque[i]);
+    }
+    [[gnu::always_inline]] void first_half(Particles& p, std::size_t i, const Vec3& f, const Vec3& t) const {
         if (p.fixed[i]) return;
         const double half = 0.5 * dt_;
-        p.velocity[i] += half * (p.force[i] * p.inverse_mass[i] + gravity_);
-        p.angular_velocity[i] += (half * p.inverse_inertia[i]) * p.torque[i];
+        const Vec3 v = p.velocity[i] + half * (f * p.inverse_mass[i] + gravity_);
+        p.velocity[i] = v;
+        p.angular_velocity[i] += (half * p.inverse_inertia[i]) * t;
+        p.position[i] += dt_ * v;
+    }
+    [[gnu::always_inline]] void second_half(Particles& p, std::size_t i, const Vec3& f, const Vec3& t) const {
+        if (p.fixed[i]) return;
+        const double half = 0.5 * dt_;
+        p.velocity[i] += half * (f * p.inverse_mass[i] + gravity_);
+        p.angular_velocity[i] += (half * p.inverse_inertia[i]) * t;
+    }
+    /// second_half then the next step's first_half with the same f and t, each value loaded and
+    /// stored once; the same operations in the same order, so the same bits.
+    [[gnu::always_inline]] void between_steps(Particles& p, std::size_t i, const Vec3& f, const Vec3& t) const {
+        if (p.fixed[i]) return;
+        const double half = 0.5 * dt_;
+        const Vec3 kick = half * (f * p.inverse_mass[i] + gravity_);
+        const Vec3 spin = (half * p.inverse_inertia[i]) * t;
+        const Vec3 v = (p.velocity[i] + kick) + kick;
+        p.velocity[i] = v;
+        p.angular_velocity[i] = (p.angular_velocity[i] + spin) + spin;
+        p.position[i] += dt_ * v;
     }
 
     /// Full-step estimates v(t+Δt) ≈ v(t+½Δt) + ½Δt(F(t)/m + g) (and Ω likewise), computed after
@@ -70,7 +88,11 @@ public:
     /// modes of a bed as strongly as the fast ones.
     void local_damping(Particles& p, double lambda, const std::vector<std::uint16_t>& engaged) const;
     /// The same for particle i (engaged).
-    void local_damping(Particles& p, std::size_t i, double lambda) const;
+    void local_damping(Particles& p, std::size_t i, double lambda) const {
+        local_damping(p, i, lambda, p.force[i], p.torque[i]);
+    }
+    /// The same on the force f and torque t given (particle i's, not yet stored).
+    void local_damping(const Particles& p, std::size_t i, double lambda, Vec3& f, Vec3& t) const;
 
 private:
     double dt_;

@@ -207,7 +207,12 @@ void System::evaluate_forces() {
         contacts.run(t, [&](std::size_t lo, std::size_t hi) { model_.pair_forces(state.batch, lo, hi, 0.0); });
 #pragma omp barrier
         particles.run(t, [&](std::size_t lo, std::size_t hi) {
-            for (std::size_t k = lo; k < hi; ++k) sum_particle(k, *state.v, *state.w, 0.0, false);
+            for (std::size_t k = lo; k < hi; ++k) {
+                Vec3 f, t;
+                contact_sums(k, *state.v, *state.w, 0.0, f, t);
+                particles_.force[k] = f;
+                particles_.torque[k] = t;
+            }
         });
     }
 }
@@ -227,10 +232,10 @@ void System::plan_passes(SharedWork& contacts, SharedWork& particles) const {
     }  // (the single's barrier: the plans are ready for every thread)
 }
 
-void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
-                          bool finish_step) {
-    auto& p = particles_;
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+unsigned System::contact_sums(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
+                              Vec3& f, Vec3& t) {
+    f.setZero();
+    t.setZero();
     unsigned count = 0;
     const auto& pairs = pairs_;
     for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
@@ -248,19 +253,31 @@ void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::
         t += pairs.torque_i(c);
     }
     dem::ContactForces r;
-    if (floor_ && floor_model_.wall_forces(floor_coefficients_[k], floor_wall_, p.position[k], v[k], w[k],
+    if (floor_ && floor_model_.wall_forces(floor_coefficients_[k], floor_wall_, particles_.position[k], v[k], w[k],
                                            floor_history_[k], dt, r)) {
         ++count;
         f += r.force_i;
         t += r.torque_i;
     }
+    contact_count_[k] = std::uint16_t(count);
+    return count;
+}
+
+bool System::finish_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
+                             bool next) {
+    auto& p = particles_;
+    Vec3 f, t;
+    const unsigned count = contact_sums(k, v, w, dt, f, t);
+    if (settling_damping_ > 0.0 && count > 0) integrator_.local_damping(p, k, settling_damping_, f, t);
     p.force[k] = f;
     p.torque[k] = t;
-    contact_count_[k] = std::uint16_t(count);
-    if (finish_step) {  // this particle's forces are final: settle (if on) and kick it now
-        if (settling_damping_ > 0.0 && count > 0) integrator_.local_damping(p, k, settling_damping_);
-        integrator_.second_half(p, k);
+    // The kicks take f and t as computed, not reloaded: reading back a vector just stored stalls.
+    if (!next) {
+        integrator_.second_half(p, k, f, t);
+        return false;
     }
+    integrator_.between_steps(p, k, f, t);
+    return place(k, true);
 }
 
 void System::start() {
@@ -269,9 +286,13 @@ void System::start() {
 }
 
 bool System::advance(std::size_t k, bool checkable) {
+    integrator_.first_half(particles_, k);
+    return place(k, checkable);
+}
+
+bool System::place(std::size_t k, bool checkable) {
     auto& p = particles_;
     auto& x = p.position;
-    integrator_.first_half(p, k);
     box_.wrap(x[k]);
     // The lid: mirror image of the drift across the plane, with v_z reversed (elastic).
     const double above = x[k].z() + p.radius[k] - lid_;
@@ -333,9 +354,8 @@ std::size_t System::finish_steps(std::size_t count) {
             std::size_t far = 0;
             particles.run(t, [&](std::size_t lo, std::size_t hi) {
                 for (std::size_t k = lo; k < hi; ++k) {
-                    sum_particle(k, *state.v, *state.w, dt, true);
+                    if (finish_particle(k, *state.v, *state.w, dt, !last)) ++far;
                     if (last) continue;
-                    if (advance(k, true)) ++far;
                     if (synchronized) integrator_.synchronized_velocity(p, k, sync_v_[k], sync_w_[k]);
                 }
             });
@@ -471,7 +491,7 @@ void System::step_awake() {
         sleeping_ -= woken.size();
         update_awake();
     }
-    for (const std::uint32_t k : awake_) sum_particle(k, v, w, dt, true);
+    for (const std::uint32_t k : awake_) finish_particle(k, v, w, dt, false);
 }
 
 std::vector<std::uint32_t> System::contacts_in_pair_order() const {

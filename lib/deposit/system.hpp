@@ -126,10 +126,13 @@ private:
     /// each but the last fused with the next step's kick–drift. Returns how many steps were
     /// finished: fewer than `count` when a sphere moved far enough to need a rebuild.
     std::size_t finish_steps(std::size_t count);
-    /// Particle k's force and torque from its contacts in partner order and the floor; with
-    /// finish_step, its settling damping and second kick (pass 2 of a step).
-    void sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
-                      bool finish_step);
+    /// Particle k's force f and torque t from its contacts in partner order and the floor; sets
+    /// its contact count and returns it.
+    unsigned contact_sums(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt, Vec3& f,
+                          Vec3& t);
+    /// Pass 2 of a step for particle k: its sums, settling damping (if on) and second kick; with
+    /// `next`, also the next step's kick–drift and place(), whose answer it returns.
+    bool finish_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt, bool next);
     /// The velocities the contacts see (the half-step ones, or with synchronized_history the
     /// full-step estimates, sleepers at rest) and the batch of the pair table over them.
     struct ContactState {
@@ -141,6 +144,8 @@ private:
     /// Particle k's kick–drift, wrap and lid (pass 1 of a step); true when it has moved far enough
     /// since the last build to need a rebuild (tested only when `checkable`).
     bool advance(std::size_t k, bool checkable);
+    /// After a drift: particle k's wrap and lid, and (when `checkable`) whether it moved far.
+    bool place(std::size_t k, bool checkable);
     /// A step while some spheres sleep: the awake ones and the contacts involving one.
     void step_awake();
     /// The awake spheres and the contacts involving one, after a rebuild or a change of who sleeps.
