@@ -207,12 +207,7 @@ void System::evaluate_forces() {
         contacts.run(t, [&](std::size_t lo, std::size_t hi) { model_.pair_forces(state.batch, lo, hi, 0.0); });
 #pragma omp barrier
         particles.run(t, [&](std::size_t lo, std::size_t hi) {
-            for (std::size_t k = lo; k < hi; ++k) {
-                Vec3 f, t;
-                contact_sums(k, *state.v, *state.w, 0.0, f, t);
-                particles_.force[k] = f;
-                particles_.torque[k] = t;
-            }
+            for (std::size_t k = lo; k < hi; ++k) sum_particle(k, *state.v, *state.w, 0.0);
         });
     }
 }
@@ -232,26 +227,37 @@ void System::plan_passes(SharedWork& contacts, SharedWork& particles) const {
     }  // (the single's barrier: the plans are ready for every thread)
 }
 
-unsigned System::contact_sums(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
-                              Vec3& f, Vec3& t) {
-    f.setZero();
-    t.setZero();
-    unsigned count = 0;
+void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt) {
+    // Scalar accumulators and the table's arrays as raw pointers held in registers: through
+    // Eigen temporaries and the vectors' members, GCC spilled the sums and reloaded every array's
+    // address at each contact (this pass was a fifth of a step).
     const auto& pairs = pairs_;
-    for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
-        const std::uint32_t c = as_j_contact_[e];
-        if (pairs.touching[c] == 0.0) continue;  // out of reach: zero force (most candidates)
-        ++count;
-        f -= pairs.force(c);
-        t += pairs.torque_j(c);
+    const double *touching = pairs.touching.data(), *fx = pairs.force_x.data(), *fy = pairs.force_y.data(),
+                 *fz = pairs.force_z.data();
+    const std::uint32_t *as_j = as_j_contact_.data(), *as_i = as_i_contact_.data();
+    double f0 = 0, f1 = 0, f2 = 0, t0 = 0, t1 = 0, t2 = 0;
+    unsigned count = 0;
+    {
+        const double *tx = pairs.torque_j_x.data(), *ty = pairs.torque_j_y.data(), *tz = pairs.torque_j_z.data();
+        for (std::uint32_t e = as_j_start_[k], end = as_j_start_[k + 1]; e < end; ++e) {
+            const std::uint32_t c = as_j[e];
+            if (touching[c] == 0.0) continue;  // out of reach: zero force (most candidates)
+            ++count;
+            f0 -= fx[c], f1 -= fy[c], f2 -= fz[c];
+            t0 += tx[c], t1 += ty[c], t2 += tz[c];
+        }
     }
-    for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
-        const std::uint32_t c = as_i_contact_[e];
-        if (pairs.touching[c] == 0.0) continue;
-        ++count;
-        f += pairs.force(c);
-        t += pairs.torque_i(c);
+    {
+        const double *tx = pairs.torque_i_x.data(), *ty = pairs.torque_i_y.data(), *tz = pairs.torque_i_z.data();
+        for (std::uint32_t e = as_i_start_[k], end = as_i_start_[k + 1]; e < end; ++e) {
+            const std::uint32_t c = as_i[e];
+            if (touching[c] == 0.0) continue;
+            ++count;
+            f0 += fx[c], f1 += fy[c], f2 += fz[c];
+            t0 += tx[c], t1 += ty[c], t2 += tz[c];
+        }
     }
+    Vec3 f(f0, f1, f2), t(t0, t1, t2);
     dem::ContactForces r;
     if (floor_ && floor_model_.wall_forces(floor_coefficients_[k], floor_wall_, particles_.position[k], v[k], w[k],
                                            floor_history_[k], dt, r)) {
@@ -259,19 +265,19 @@ unsigned System::contact_sums(std::size_t k, const std::vector<Vec3>& v, const s
         f += r.force_i;
         t += r.torque_i;
     }
+    particles_.force[k] = f;
+    particles_.torque[k] = t;
     contact_count_[k] = std::uint16_t(count);
-    return count;
 }
 
-bool System::finish_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt,
-                             bool next) {
+bool System::finish_particle(std::size_t k, bool next) {
     auto& p = particles_;
-    Vec3 f, t;
-    const unsigned count = contact_sums(k, v, w, dt, f, t);
-    if (settling_damping_ > 0.0 && count > 0) integrator_.local_damping(p, k, settling_damping_, f, t);
-    p.force[k] = f;
-    p.torque[k] = t;
-    // The kicks take f and t as computed, not reloaded: reading back a vector just stored stalls.
+    Vec3 f = p.force[k], t = p.torque[k];
+    if (settling_damping_ > 0.0 && contact_count_[k] > 0) {
+        integrator_.local_damping(p, k, settling_damping_, f, t);
+        p.force[k] = f;
+        p.torque[k] = t;
+    }
     if (!next) {
         integrator_.second_half(p, k, f, t);
         return false;
@@ -353,8 +359,11 @@ std::size_t System::finish_steps(std::size_t count) {
             const bool last = s + 1 == count;
             std::size_t far = 0;
             particles.run(t, [&](std::size_t lo, std::size_t hi) {
+                // Two loops over the chunk (it stays in L1): the sums of one particle do not wait
+                // for the kicks of the one before.
+                for (std::size_t k = lo; k < hi; ++k) sum_particle(k, *state.v, *state.w, dt);
                 for (std::size_t k = lo; k < hi; ++k) {
-                    if (finish_particle(k, *state.v, *state.w, dt, !last)) ++far;
+                    if (finish_particle(k, !last)) ++far;
                     if (last) continue;
                     if (synchronized) integrator_.synchronized_velocity(p, k, sync_v_[k], sync_w_[k]);
                 }
@@ -491,7 +500,10 @@ void System::step_awake() {
         sleeping_ -= woken.size();
         update_awake();
     }
-    for (const std::uint32_t k : awake_) finish_particle(k, v, w, dt, false);
+    for (const std::uint32_t k : awake_) {
+        sum_particle(k, v, w, dt);
+        finish_particle(k, false);
+    }
 }
 
 std::vector<std::uint32_t> System::contacts_in_pair_order() const {

@@ -126,13 +126,12 @@ private:
     /// each but the last fused with the next step's kick–drift. Returns how many steps were
     /// finished: fewer than `count` when a sphere moved far enough to need a rebuild.
     std::size_t finish_steps(std::size_t count);
-    /// Particle k's force f and torque t from its contacts in partner order and the floor; sets
-    /// its contact count and returns it.
-    unsigned contact_sums(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt, Vec3& f,
-                          Vec3& t);
-    /// Pass 2 of a step for particle k: its sums, settling damping (if on) and second kick; with
-    /// `next`, also the next step's kick–drift and place(), whose answer it returns.
-    bool finish_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt, bool next);
+    /// Particle k's force and torque from its contacts in partner order and the floor, and its
+    /// contact count (pass 2 of a step, or of evaluate_forces).
+    void sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt);
+    /// The rest of a step for particle k after its sum: settling damping (if on) and the second
+    /// kick; with `next`, also the next step's kick–drift and place(), whose answer it returns.
+    bool finish_particle(std::size_t k, bool next);
     /// The velocities the contacts see (the half-step ones, or with synchronized_history the
     /// full-step estimates, sleepers at rest) and the batch of the pair table over them.
     struct ContactState {
