@@ -124,7 +124,7 @@ bench-dem: $(BUILD)/bench/dem_contacts
 .PHONY: bench-deposit
 bench: bench-deposit
 bench-deposit: $(BUILD)/bench/deposit
-	$(BUILD)/bench/deposit --benchmark_min_time=0.5 --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true \
+	$(BUILD)/bench/deposit --benchmark_min_time=0.5 --benchmark_repetitions=3 \
 	  --lammps-input=bench/lammps/deposit_lattice.in
 
 # bench-deposit-lammps (issue 5): a whole N = 1000 deposition by deposit (LAMMPS-compatible mode)

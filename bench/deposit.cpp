@@ -62,7 +62,6 @@ deposit::System make_system(const Lattice& l, const dem::ContactModel& model) {
 
 // The reported repetitions (not the runs that size the iteration counts), from the reporter below.
 std::map<std::pair<int, int>, std::vector<double>> ours;  // (N, threads) → particle-steps/s of each repetition
-std::map<int, std::vector<double>> theirs;                 // LAMMPS: ranks → particle-steps/s of each run
 
 /// The console's report, and each reported repetition's particle-steps/s kept for the summary.
 class Collector : public benchmark::ConsoleReporter {
@@ -73,11 +72,8 @@ public:
             if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
             const auto rate = r.counters.find("particle_steps_per_s");
             if (rate == r.counters.end()) continue;
-            const std::string& args = r.run_name.args;  // "N/threads" or "ranks"
-            if (r.run_name.function_name == "BM_DepositSteps")
-                ours[{int(r.counters.at("N").value), std::atoi(args.c_str() + args.find('/') + 1)}].push_back(rate->second.value);
-            else if (r.run_name.function_name == "BM_Lammps")
-                theirs[std::atoi(args.c_str())].push_back(rate->second.value);
+            const std::string& args = r.run_name.args;  // "N/threads"
+            ours[{int(r.counters.at("N").value), std::atoi(args.c_str() + args.find('/') + 1)}].push_back(rate->second.value);
         }
         ConsoleReporter::ReportRuns(runs);
     }
@@ -100,13 +96,19 @@ std::string figures(const std::vector<double>& v) {
     return s;
 }
 
+/// The lattice's system after 20 warm-up steps (contacts formed, list built).
+deposit::System warmed_up(const Lattice& l, const dem::ContactModel& model) {
+    auto s = make_system(l, model);
+    for (int k = 0; k < 20; ++k) s.step();
+    return s;
+}
+
 void BM_DepositSteps(benchmark::State& state) {
     const int n_target = int(state.range(0)), threads = int(state.range(1));
     omp_set_num_threads(threads);
     const Lattice l = lattice(n_target);
     const dem::ContactModel model(dem::ContactOptions{}, l.material);
-    auto s = make_system(l, model);
-    for (int k = 0; k < 20; ++k) s.step();  // warm-up: contacts formed, list built
+    auto s = warmed_up(l, model);
     std::int64_t particle_steps = 0;
     for (auto _ : state) {
         s.steps(50);
@@ -116,12 +118,24 @@ void BM_DepositSteps(benchmark::State& state) {
     state.counters["N"] = double(s.particles().size());
     state.counters["contacts"] = double(s.pair_contacts());
 }
-// The side-by-side pairs run 5 times each; with --benchmark_enable_random_interleaving (make
-// bench-deposit) their repetitions and LAMMPS's runs are shuffled together, so both tools see the
-// same states of this noisy machine.
-BENCHMARK(BM_DepositSteps)->Args({5000, 1})->Args({5000, 2})->Repetitions(5)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_DepositSteps)->Args({1000, 1})->Args({20000, 1})->Args({50000, 1})->Args({50000, 2})
+BENCHMARK(BM_DepositSteps)->Args({5000, 1})->Args({5000, 2})->Args({1000, 1})->Args({20000, 1})->Args({50000, 1})->Args({50000, 2})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Our particle-steps/s on the lattice over about `seconds` of 50-step calls, after the warm-up.
+double our_rate(const Lattice& l, int threads, double seconds) {
+    omp_set_num_threads(threads);
+    const dem::ContactModel model(dem::ContactOptions{}, l.material);
+    auto s = warmed_up(l, model);
+    std::int64_t particle_steps = 0;
+    const auto start = std::chrono::steady_clock::now();
+    double elapsed = 0;
+    while (elapsed < seconds) {
+        s.steps(50);
+        particle_steps += 50 * std::int64_t(s.particles().size());
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    return double(particle_steps) / elapsed;
+}
 
 /// Writes the lattice as a LAMMPS data file (atom_style sphere, SI) and returns N.
 int write_lammps_data(const Lattice& l, const std::string& path) {
@@ -160,27 +174,38 @@ double run_lammps(const std::string& input, const std::string& data, int n, int 
 std::string lammps_input = "bench/lammps/deposit_lattice.in", lammps_data;
 bool have_lmp = false;
 
-/// One LAMMPS run of 1000 steps on the 5000-sphere lattice on `ranks` ranks (the figure is its own
-/// loop time, without start-up).
-void BM_Lammps(benchmark::State& state) {
-    const int ranks = int(state.range(0));
-    if (!have_lmp) {
-        state.SkipWithError("lmp not found");
-        return;
-    }
-    const Lattice l = lattice(5000);
+/// The side by side: `pairs` times, for 1 and 2 cores, our run and LAMMPS's back to back (about
+/// 1.5 s each), so that the two runs of a pair see the same state of this noisy VM, whose
+/// throughput drifts by ±20 % over seconds and minutes; the ratio of each pair, and the median
+/// of those ratios.
+void side_by_side(const Lattice& l, int pairs) {
     const int n = l.nx * l.nx * l.nz;
-    for (auto _ : state) {
-        const double rate = run_lammps(lammps_input, lammps_data, n, ranks, 1000);
-        if (rate <= 0) {
-            state.SkipWithError(("LAMMPS run failed (see " + lammps_input + ")").c_str());
-            return;
+    std::printf("side by side, N = %d touching JKR spheres, dt = %g s, skin = %g r; %d pairs, each our run then "
+                "LAMMPS's (1000 steps, its loop time):\n", n, dt_si, skin_over_r, pairs);
+    std::map<int, std::vector<double>> mine, theirs, ratios;
+    for (int p = 0; p < pairs; ++p)
+        for (int cores : {1, 2}) {
+            const double rate = our_rate(l, cores, 1.5);
+            mine[cores].push_back(rate);
+            if (!have_lmp) continue;
+            const double lmp = run_lammps(lammps_input, lammps_data, n, cores, 1000);
+            if (lmp <= 0) continue;
+            theirs[cores].push_back(lmp);
+            ratios[cores].push_back(rate / lmp);
         }
-        state.SetIterationTime(double(n) * 1000 / rate);
-        state.counters["particle_steps_per_s"] = rate;
+    for (int cores : {1, 2}) {
+        if (!have_lmp)
+            std::printf("  %d core(s): sizetopo %.3g [%s] particle-steps/s; LAMMPS skipped (lmp not found)\n", cores,
+                        median(mine[cores]), figures(mine[cores]).c_str());
+        else if (theirs[cores].empty())
+            std::printf("  %d core(s): sizetopo %.3g particle-steps/s; LAMMPS failed (see %s)\n", cores,
+                        median(mine[cores]), lammps_input.c_str());
+        else
+            std::printf("  %d core(s): sizetopo %.3g [%s], LAMMPS %.3g [%s] particle-steps/s; ratio per pair [%s], "
+                        "median %.2f\n", cores, median(mine[cores]), figures(mine[cores]).c_str(), median(theirs[cores]),
+                        figures(theirs[cores]).c_str(), figures(ratios[cores]).c_str(), median(ratios[cores]));
     }
 }
-BENCHMARK(BM_Lammps)->Arg(1)->Arg(2)->Repetitions(5)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -194,39 +219,22 @@ int main(int argc, char** argv) {
     }
     std::printf("bench-deposit: contact kernels at SIMD level %s\n", simd::name(simd::level()));
     const Lattice l = lattice(5000);
-    const int n = l.nx * l.nx * l.nz;
     have_lmp = std::system("command -v lmp > /dev/null 2>&1") == 0;
     lammps_data = "/tmp/sizetopo_bench_deposit_" + std::to_string(getpid()) + ".data";
     if (have_lmp) write_lammps_data(l, lammps_data);
     benchmark::Initialize(&argc, argv);
     Collector collector;
     benchmark::RunSpecifiedBenchmarks(&collector);
-    if (have_lmp) {
-        std::remove(lammps_data.c_str());
-        for (int ranks : {1, 2}) std::remove((lammps_data + ".log" + std::to_string(ranks)).c_str());
-    }
     struct rusage usage;
     getrusage(RUSAGE_SELF, &usage);
     std::printf("\nbench-deposit: peak memory %.1f MB (whole run, up to N = 50 000)\n", usage.ru_maxrss / 1024.0);
     std::printf("scaling (medians): ");
     for (auto& [key, rates] : ours) std::printf("N=%d, %d thread(s): %.3g  ", key.first, key.second, median(rates));
     std::printf("particle-steps/s\n");
-    std::printf("side by side, N = %d touching JKR spheres, dt = %g s, skin = %g r (medians; each run in brackets):\n", n,
-                dt_si, skin_over_r);
-    for (int threads : {1, 2}) {
-        const auto& mine = ours[{n, threads}];
-        const auto& lmp = theirs[threads];
-        if (mine.empty()) continue;
-        if (!have_lmp)
-            std::printf("  %d core(s): sizetopo %.3g [%s] particle-steps/s; LAMMPS skipped (lmp not found)\n", threads,
-                        median(mine), figures(mine).c_str());
-        else if (lmp.empty())
-            std::printf("  %d core(s): sizetopo %.3g particle-steps/s; LAMMPS not run or failed (see %s)\n", threads,
-                        median(mine), lammps_input.c_str());
-        else
-            std::printf("  %d core(s): sizetopo %.3g [%s], LAMMPS %.3g [%s] particle-steps/s, ratio %.2f\n", threads,
-                        median(mine), figures(mine).c_str(), median(lmp), figures(lmp).c_str(),
-                        median(mine) / median(lmp));
+    side_by_side(l, 5);
+    if (have_lmp) {
+        std::remove(lammps_data.c_str());
+        for (int ranks : {1, 2}) std::remove((lammps_data + ".log" + std::to_string(ranks)).c_str());
     }
     return 0;
 }
