@@ -23,20 +23,23 @@ dem::Material scaled_glass(const dem::ScaledUnits& u) {
 }
 
 /// 600 spheres at random in a 12 × 9 × 30 periodic box, radii 0.2 … 2.0 (ratio 10, as σ = 0.4).
-void random_spheres(Rng& rng, const PeriodicBox& box, std::vector<Vec3>& x, std::vector<double>& r) {
-    for (int k = 0; k < 600; ++k) {
-        x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
-        r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
+struct RandomSpheres {
+    PeriodicBox box{12.0, 9.0};
+    std::vector<Vec3> x;
+    std::vector<double> r;
+    explicit RandomSpheres(Rng& rng) {
+        for (int k = 0; k < 600; ++k) {
+            x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
+            r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
+        }
     }
-}
+};
 }  // namespace
 
 TEST(VerletList, EqualsBruteForceWithMinimumImageAtSizeRatioTen) {
     Rng rng(7, 1);
-    const PeriodicBox box{12.0, 9.0};
-    std::vector<Vec3> x;
-    std::vector<double> r;
-    random_spheres(rng, box, x, r);
+    RandomSpheres spheres(rng);
+    auto& [box, x, r] = spheres;
     const double skin = 0.3;
     VerletList list;
     list.build(box, x, r, skin);
@@ -63,10 +66,8 @@ TEST(VerletList, RebuildAroundTheMovedEqualsAFullBuildWhenTheOthersStayPut) {
     // Sleeping's case: a fifth of the spheres move, the others (asleep) do not: the partial
     // rebuild equals a full build at the new positions, in the same order, twice in a row.
     Rng rng(11, 2);
-    const PeriodicBox box{12.0, 9.0};
-    std::vector<Vec3> x;
-    std::vector<double> r;
-    random_spheres(rng, box, x, r);
+    RandomSpheres spheres(rng);
+    auto& [box, x, r] = spheres;
     const double skin = 0.3;
     VerletList partial;
     partial.build(box, x, r, skin);
@@ -92,10 +93,8 @@ TEST(VerletList, RebuildAroundKeepsEveryPairThatCanTouchBeforeTheNextRebuild) {
     // of the current positions, so the list holds every pair closer than r_i + r_j + skin − 2θ
     // now and none farther than r_i + r_j + skin + 2θ; sorted, no duplicates.
     Rng rng(13, 3);
-    const PeriodicBox box{12.0, 9.0};
-    std::vector<Vec3> x;
-    std::vector<double> r;
-    random_spheres(rng, box, x, r);
+    RandomSpheres spheres(rng);
+    auto& [box, x, r] = spheres;
     const double skin = 0.3, keep = 0.25 * skin;
     VerletList list;
     list.build(box, x, r, skin);
