@@ -23,7 +23,6 @@ public:
     void second_half(Particles& p) const;
     /// The same for particle i alone, for a caller that fuses them with its own per-particle loop
     /// (deposit's System: one pass over the particles instead of two). Fixed particles stay.
-    /// The same with the force f and torque t given (the caller's registers, not reloaded).
     /// Always inlined: they are most of a step's per-particle pass.
     [[gnu::always_inline]] void first_half(Particles& p, std::size_t i) const {
         first_half(p, i, p.force[i], p.torque[i]);
@@ -31,6 +30,7 @@ public:
     [[gnu::always_inline]] void second_half(Particles& p, std::size_t i) const {
         second_half(p, i, p.force[i], p.torque[i]);
     }
+    /// The same with the force f and torque t given (the caller's registers, not reloaded).
     [[gnu::always_inline]] void first_half(Particles& p, std::size_t i, const Vec3& f, const Vec3& t) const {
         if (p.fixed[i]) return;
         const double half = 0.5 * dt_;
