@@ -33,7 +33,7 @@ struct PairTable {
 
     std::size_t size() const { return i.size(); }
     void clear() { resize(0); }
-    /// Contacts 0 .. n−1 (new ones unset: fill them with set() or copy()).
+    /// Contacts 0 .. n−1 (new ones unset, not even zeroed: fill them with set() or copy()).
     void resize(std::size_t n) { for_each_array([n](auto& a) { a.resize(n); }); }
     /// Contact k joins pi < pj with these coefficients and history; results zero.
     void set(std::size_t k, std::uint32_t pi, std::uint32_t pj, const PairCoefficients& c, const ContactHistory& h) {

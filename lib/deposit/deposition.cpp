@@ -455,7 +455,8 @@ std::string Deposition::summary() const {
     s << "; bulk z in [" << fmt(b.slab_low * units_.length) << ", " << fmt(b.slab_high * units_.length) << "] m: phi = "
       << fmt(b.phi) << ", Z = " << fmt(b.z_mean) << " (+" << fmt(b.neck_mean) << " JKR necks) over "
       << b.bulk_particles << " particles; " << system_->pair_contacts() << " contacts, "
-      << system_->floor_contacts() << " on the floor; wall time " << fmt(elapsed_wall_, 3) << " s ("
+      << system_->floor_contacts() << " on the floor; " << system_->list_builds()
+      << " neighbour-list builds; wall time " << fmt(elapsed_wall_, 3) << " s ("
       << fmt(elapsed_wall_ > 0 ? double(step_) / elapsed_wall_ : 0, 3) << " steps/s).";
     return s.str();
 }

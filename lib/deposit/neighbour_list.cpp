@@ -31,7 +31,8 @@ void VerletList::build(const PeriodicBox& box, const std::vector<Vec3>& position
 }
 
 void VerletList::rebuild_around(const PeriodicBox& box, const std::vector<Vec3>& position,
-                                const std::vector<double>& radius, double keep_within) {
+                                const std::vector<double>& radius, double keep_within,
+                                const std::vector<Vec3>* velocity, double horizon) {
     const std::size_t n = position.size(), old = reference_.size();
     if (old > n) internal_error("VerletList::rebuild_around: fewer particles than at the last build");
     ++builds_;
@@ -40,8 +41,10 @@ void VerletList::rebuild_around(const PeriodicBox& box, const std::vector<Vec3>&
     // A pair left out is then at least r_i + r_j + skin apart at the references, and each
     // particle triggers a rebuild before it is skin/2 from its own: no contact can be missed.
     std::vector<std::uint8_t> searched(n, 1);
-    for (std::size_t k = 0; k < old; ++k)
-        searched[k] = box.separation(reference_[k], position[k]).squaredNorm() > keep_within * keep_within;
+    for (std::size_t k = 0; k < old; ++k) {
+        const double moved = box.separation(reference_[k], position[k]).norm();
+        searched[k] = moved + (velocity ? (*velocity)[k].norm() * horizon : 0.0) > keep_within;
+    }
     reference_.resize(n);
     for (std::size_t k = 0; k < n; ++k)
         if (searched[k]) reference_[k] = position[k];
@@ -58,6 +61,20 @@ void VerletList::rebuild_around(const PeriodicBox& box, const std::vector<Vec3>&
     }
     merged.insert(merged.end(), found.begin() + std::ptrdiff_t(f), found.end());
     pairs_ = std::move(merged);
+}
+
+bool VerletList::add_if_isolated(const PeriodicBox& box, const Vec3& x, const std::vector<double>& radius) {
+    const std::size_t k = radius.size() - 1;
+    if (radius.empty() || !covers(k)) return false;
+    // Every pair (k, j) is then at least r_k + r_j + skin apart at the references, the invariant
+    // a build or rebuild_around leaves for every pair outside the list.
+    for (std::size_t j = 0; j < k; ++j) {
+        const double reach = radius[k] + radius[j] + skin_;
+        if (std::abs(reference_[j].z() - x.z()) < reach && box.separation(reference_[j], x).squaredNorm() < reach * reach)
+            return false;
+    }
+    reference_.push_back(x);
+    return true;
 }
 
 std::vector<VerletList::Pair> VerletList::search(const PeriodicBox& box, const std::vector<Vec3>& position,

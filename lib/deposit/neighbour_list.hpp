@@ -27,8 +27,18 @@ public:
     /// O(N) for the cell list plus the search around the moved, instead of around all (sleepers
     /// do not move; in a fill most of the bed creeps while the falling spheres trigger the
     /// rebuilds). Needs a previous build.
+    /// With `velocity`, a particle that at its speed would be keep_within from its reference
+    /// `horizon` later is searched too (the time since the last build is the caller's estimate of
+    /// the next interval): all the falling spheres then get new references together, so the next
+    /// rebuild waits for them to fall skin/2, not for the one that was kept.
     void rebuild_around(const PeriodicBox& box, const std::vector<Vec3>& position, const std::vector<double>& radius,
-                        double keep_within);
+                        double keep_within, const std::vector<Vec3>* velocity = nullptr, double horizon = 0.0);
+    /// Adds particle `radius.size() − 1` (just appended at `x`) without a search when it is at
+    /// least r + r_j + skin from every other particle's reference: the list then holds all its
+    /// pairs (none), x becomes its reference, and the list stays valid, so an insertion need not
+    /// cost a rebuild. False (nothing changed) when it is nearer, or the list does not cover
+    /// the particles before it. O(N).
+    bool add_if_isolated(const PeriodicBox& box, const Vec3& x, const std::vector<double>& radius);
     /// True when some particle has moved more than skin/2 since the last build (or the particle
     /// count changed).
     bool needs_rebuild(const PeriodicBox& box, const std::vector<Vec3>& position) const;

@@ -36,7 +36,15 @@ std::size_t System::add_particle(const Vec3& x, const Vec3& v, const Vec3& w, do
     floor_history_.push_back(dem::ContactHistory{});
     contact_count_.push_back(0);
     asleep_.push_back(0);
-    list_stale_ = true;
+    // A sphere inserted out of everybody's reach joins the list with no pairs, and the list stays
+    // valid: in a fill that saves most of the rebuilds the insertions would cost (one every ~150
+    // steps at a dense pour, as often as the falling spheres trigger one).
+    if (!list_stale_ && list_.add_if_isolated(box_, position, particles_.radius)) {
+        as_i_start_.push_back(as_i_start_.back());
+        as_j_start_.push_back(as_j_start_.back());
+    } else {
+        list_stale_ = true;
+    }
     awake_stale_ = true;
     return index;
 }
@@ -47,7 +55,8 @@ void System::rebuild() {
     // The candidate set then depends on the rebuild history, the results do not: only touching
     // contacts enter the sums, in partner order.
     if (list_.builds() > 0)
-        list_.rebuild_around(box_, particles_.position, particles_.radius, 0.25 * skin_);
+        list_.rebuild_around(box_, particles_.position, particles_.radius, 0.25 * skin_, &particles_.velocity,
+                             double(steps_since_build_) * integrator_.dt());
     else
         list_.build(box_, particles_.position, particles_.radius, skin_);
     const auto& candidates = list_.pairs();
@@ -69,7 +78,7 @@ void System::rebuild() {
     std::vector<std::vector<std::uint32_t>> j_counts(threads);  // per share: contacts per particle as j
     as_i_start_.assign(n + 1, 0);
     as_j_start_.assign(n + 1, 0);
-    dem::PairTable merged;
+    dem::PairTable& merged = previous_pairs_;
 #pragma omp parallel num_threads(threads)
     {
         const int t = omp_get_thread_num();
@@ -173,7 +182,8 @@ void System::rebuild() {
             as_j_contact_[as_j_fill[o.j]++] = slot;
         }
     }
-    pairs_ = std::move(merged);
+    std::swap(pairs_, previous_pairs_);
+    steps_since_build_ = 0;
     list_stale_ = false;
     awake_stale_ = true;
 }
@@ -379,6 +389,7 @@ std::size_t System::finish_steps(std::size_t count) {
             }
         }
     }
+    steps_since_build_ += finished;
     return finished;
 }
 
@@ -504,6 +515,7 @@ void System::step_awake() {
         sum_particle(k, v, w, dt);
         finish_particle(k, false);
     }
+    ++steps_since_build_;
 }
 
 std::vector<std::uint32_t> System::contacts_in_pair_order() const {

@@ -108,6 +108,9 @@ public:
     /// floor contacts, as of the last force evaluation.
     std::size_t pair_contacts() const;
     std::size_t floor_contacts() const;
+    /// Verlet-list builds and rebuilds since this System was made (in this process: a resumed
+    /// run counts from its resume).
+    std::size_t list_builds() const { return list_.builds(); }
     /// Per particle: number of touching contacts (pairs and floor) at the last evaluation.
     const std::vector<std::uint16_t>& contact_count() const { return contact_count_; }
     /// Σ ½ m v² + ½ I Ω², summed in index order.
@@ -166,6 +169,10 @@ private:
     // The candidate pairs of the Verlet list with their coefficients, the history that must
     // survive rebuilds and the last evaluation's results.
     dem::PairTable pairs_;
+    // The table before the last rebuild, kept for its memory: the next rebuild writes into it,
+    // so a fill (a rebuild every ~100 steps) does not map and fault in ~7 MB each time.
+    dem::PairTable previous_pairs_;
+    std::size_t steps_since_build_ = 0;  ///< the partial rebuild's estimate of the next interval
     bool list_stale_ = true;
     double lid_ = std::numeric_limits<double>::infinity();
     double settling_damping_ = 0.0;

@@ -109,6 +109,21 @@ TEST(VerletList, RebuildAroundKeepsEveryPairThatCanTouchBeforeTheNextRebuild) {
             r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
         }
         list.rebuild_around(box, x, r, keep);
+        // Insertions between rebuilds, above the spheres as in a fill: one out of everybody's reach
+        // joins without a search (the others are refused here; the System rebuilds for them).
+        std::size_t isolated = 0;
+        for (int k = 0; k < 50; ++k) {
+            x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 + 20.0 * rng.uniform());
+            r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
+            if (list.add_if_isolated(box, x.back(), r)) {
+                ++isolated;
+            } else {
+                x.pop_back();
+                r.pop_back();
+            }
+        }
+        EXPECT_GT(isolated, 5u);
+        EXPECT_TRUE(list.covers(x.size()));
         std::set<std::pair<std::uint32_t, std::uint32_t>> got;
         for (std::size_t k = 0; k < list.pairs().size(); ++k) {
             const auto& p = list.pairs()[k];
@@ -154,6 +169,47 @@ TEST(VerletList, RebuildAroundKeepsEveryPairThatCanTouchBeforeTheNextRebuild) {
                 if (box.separation(y[i], y[j]).norm() < r[i] + r[j]) {
                     EXPECT_TRUE(got.count({i, j})) << "contact outside the list " << i << " " << j << " round " << round;
                 }
+    }
+}
+
+TEST(VerletList, AddsOnlyASphereOutOfEverybodysReach) {
+    const PeriodicBox box{10, 10};
+    std::vector<Vec3> x{{1, 1, 1}, {5, 5, 5}};
+    std::vector<double> r{1, 1};
+    VerletList list;
+    list.build(box, x, r, 0.4);
+    // 2.41 from sphere 0 through the periodic boundary (reach r + r + skin = 2.4): added.
+    x.push_back({8.59, 1, 1});
+    r.push_back(1);
+    EXPECT_TRUE(list.add_if_isolated(box, x.back(), r));
+    EXPECT_TRUE(list.covers(3));
+    EXPECT_TRUE(list.pairs().empty());
+    // 2.39 from sphere 1: within reach, refused, and the list still covers only three.
+    x.push_back({5, 5, 7.39});
+    r.push_back(1);
+    EXPECT_FALSE(list.add_if_isolated(box, x.back(), r));
+    EXPECT_FALSE(list.covers(4));
+    // A list that does not cover the spheres before it (the refused one) refuses the next.
+    x.push_back({1, 9, 9});
+    r.push_back(0.5);
+    EXPECT_FALSE(list.add_if_isolated(box, x.back(), r));
+}
+
+TEST(VerletList, RebuildAroundSearchesASphereThatWouldSoonMoveFar) {
+    // Sphere 0 has crept 0.2 skin, under keep_within (0.25 skin); at its speed it would pass
+    // keep_within within the horizon, so it gets its current position as reference: from there
+    // another 0.35 skin is not yet a rebuild (0.55 skin from the old reference would be).
+    const PeriodicBox box{10, 10};
+    const double skin = 0.4, horizon = 2.0;
+    std::vector<Vec3> x{{1, 1, 1}, {5, 5, 5}};
+    const std::vector<double> r{1, 1};
+    for (const double speed : {0.0, 0.1 * skin / horizon}) {
+        VerletList list;
+        list.build(box, {{1, 1, 1}, {5, 5, 5}}, r, skin);
+        x[0] = {1 + 0.2 * skin, 1, 1};
+        const std::vector<Vec3> v{{speed, 0, 0}, {0, 0, 0}};
+        list.rebuild_around(box, x, r, 0.25 * skin, &v, horizon);
+        EXPECT_EQ(list.moved_far(box, 0, {1 + 0.55 * skin, 1, 1}), speed == 0.0) << "speed " << speed;
     }
 }
 
@@ -313,5 +369,49 @@ TEST(System, StepsInChunksEqualOneStepAtATime) {
                       a.angular_velocity[i] != b.angular_velocity[i] || a.force[i] != b.force[i];
         EXPECT_EQ(differ, 0) << "synchronized " << synchronized;
     }
+    dem::parallel_threshold = saved;
+}
+
+// Spheres inserted one by one above a layer, as in a fill: with a thin skin those high up join the
+// list without a rebuild (out of everybody's reach), with a thick one each costs a rebuild; those
+// inserted just above a sphere of the layer (within either skin) cost one in both. The list never
+// changes a result, so both runs must agree bit for bit, through the impacts.
+TEST(System, AnInsertionOutOfReachNeedsNoRebuildAndChangesNoBit) {
+    const auto units = dem::ScaledUnits::for_particles(10e-6, dem::Material{});
+    const dem::ContactModel model(dem::ContactOptions{}, scaled_glass(units));
+    const std::size_t saved = dem::parallel_threshold;
+    dem::parallel_threshold = 0;  // the team's paths too
+    omp_set_num_threads(2);
+    System thin(model, PeriodicBox{10, 10}, 0.002, Vec3(0, 0, -0.1), 0.1, true);
+    System thick(model, PeriodicBox{10, 10}, 0.002, Vec3(0, 0, -0.1), 2.5, true);
+    for (System* s : {&thin, &thick}) {
+        for (int k = 0; k < 16; ++k)
+            s->add_particle({1.25 + 2.5 * (k % 4), 1.25 + 2.5 * (k / 4), 1.0}, Vec3::Zero(), Vec3::Zero(), 1.0);
+        s->start();
+    }
+    Rng rng(8, 1);
+    std::size_t joined_without_rebuild = 0;
+    for (int k = 0; k < 14; ++k) {
+        const double r = 0.7 + 0.5 * rng.uniform();
+        // First 0.03 above six spheres of the layer (they touch within 100 steps), then high up.
+        const std::size_t under = std::size_t(k * 3) % 16;
+        const Vec3 x = k < 6 ? thin.particles().position[under] + Vec3(0.2 * rng.uniform() - 0.1, 0, 1.0 + r + 0.03)
+                             : Vec3(10 * rng.uniform(), 10 * rng.uniform(), 4.5 + 0.4 * k);
+        for (System* s : {&thin, &thick}) s->add_particle(x, {0, 0, -0.15}, Vec3::Zero(), r);
+        const std::size_t builds = thin.list().builds();
+        thin.step();
+        thick.step();
+        joined_without_rebuild += thin.list().builds() == builds;
+        for (int s = 0; s < 400; ++s) thin.step(), thick.step();
+    }
+    for (int s = 0; s < 6000; ++s) thin.step(), thick.step();
+    EXPECT_GE(joined_without_rebuild, 6u);
+    EXPECT_GT(thin.pair_contacts(), 10u);
+    const auto &a = thin.particles(), &b = thick.particles();
+    int differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        differ += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] ||
+                  a.angular_velocity[i] != b.angular_velocity[i];
+    EXPECT_EQ(differ, 0);
     dem::parallel_threshold = saved;
 }
