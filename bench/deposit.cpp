@@ -118,7 +118,7 @@ void BM_DepositSteps(benchmark::State& state) {
     state.counters["N"] = double(s.particles().size());
     state.counters["contacts"] = double(s.pair_contacts());
 }
-BENCHMARK(BM_DepositSteps)->Args({5000, 1})->Args({5000, 2})->Args({1000, 1})->Args({20000, 1})->Args({50000, 1})->Args({50000, 2})
+BENCHMARK(BM_DepositSteps)->Args({5000, 1})->Args({5000, 2})->Args({1000, 1})->Args({1000, 2})->Args({20000, 1})->Args({50000, 1})->Args({50000, 2})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Our particle-steps/s on the lattice over about `seconds` of 50-step calls, after the warm-up.

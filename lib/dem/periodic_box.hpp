@@ -17,6 +17,16 @@ struct PeriodicBox {
         if (d.y() > 0.5 * ly) d.y() -= ly; else if (d.y() < -0.5 * ly) d.y() += ly;
         return d;
     }
+    /// |x_j − x_i|² under the same minimum image, in scalars: through separation()'s Vec3, GCC
+    /// stored the corrected x and y to the stack one by one and reloaded them as a pair (a failed
+    /// store forward, ~13 % of the displacement test in the per-particle pass).
+    double squared_distance(const Vec3& xi, const Vec3& xj) const {
+        double dx = xj.x() - xi.x(), dy = xj.y() - xi.y();
+        const double dz = xj.z() - xi.z();
+        if (dx > 0.5 * lx) dx -= lx; else if (dx < -0.5 * lx) dx += lx;
+        if (dy > 0.5 * ly) dy -= ly; else if (dy < -0.5 * ly) dy += ly;
+        return dx * dx + dy * dy + dz * dz;
+    }
     /// Maps x and y into [0, lx) × [0, ly). Done every step, so positions never depend on when
     /// the list was rebuilt (a condition of bitwise resume identity).
     void wrap(Vec3& x) const {

@@ -135,7 +135,7 @@ void Deposition::try_insert() {
         bool free = true;
         for (std::size_t i = 0; i < p.size() && free; ++i) {
             const double reach = p.radius[i] + r;
-            if (std::abs(p.position[i].z() - z) < reach && box.separation(x, p.position[i]).squaredNorm() < reach * reach)
+            if (std::abs(p.position[i].z() - z) < reach && box.squared_distance(x, p.position[i]) < reach * reach)
                 free = false;
         }
         if (!free) continue;

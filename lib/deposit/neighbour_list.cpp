@@ -42,7 +42,7 @@ void VerletList::rebuild_around(const PeriodicBox& box, const std::vector<Vec3>&
     // particle triggers a rebuild before it is skin/2 from its own: no contact can be missed.
     std::vector<std::uint8_t> searched(n, 1);
     for (std::size_t k = 0; k < old; ++k) {
-        const double moved = box.separation(reference_[k], position[k]).norm();
+        const double moved = std::sqrt(box.squared_distance(reference_[k], position[k]));
         searched[k] = moved + (velocity ? (*velocity)[k].norm() * horizon : 0.0) > keep_within;
     }
     reference_.resize(n);
@@ -70,7 +70,7 @@ bool VerletList::add_if_isolated(const PeriodicBox& box, const Vec3& x, const st
     // a build or rebuild_around leaves for every pair outside the list.
     for (std::size_t j = 0; j < k; ++j) {
         const double reach = radius[k] + radius[j] + skin_;
-        if (std::abs(reference_[j].z() - x.z()) < reach && box.separation(reference_[j], x).squaredNorm() < reach * reach)
+        if (std::abs(reference_[j].z() - x.z()) < reach && box.squared_distance(reference_[j], x) < reach * reach)
             return false;
     }
     reference_.push_back(x);
@@ -133,7 +133,7 @@ std::vector<VerletList::Pair> VerletList::search(const PeriodicBox& box, const s
                         const std::uint32_t j = cell_particles[k];
                         if (j == i || !wanted(j)) continue;
                         const double reach = radius[i] + radius[j] + skin;
-                        if (box.separation(position[i], position[j]).squaredNorm() < reach * reach) visit(j);
+                        if (box.squared_distance(position[i], position[j]) < reach * reach) visit(j);
                     }
                 }
             }

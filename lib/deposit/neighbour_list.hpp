@@ -45,7 +45,7 @@ public:
     /// The same test for one particle (i < the count at the last build), for callers that fuse it
     /// into their own per-particle loop.
     bool moved_far(const PeriodicBox& box, std::size_t i, const Vec3& x) const {
-        return box.separation(reference_[i], x).squaredNorm() > 0.25 * skin_ * skin_;
+        return box.squared_distance(reference_[i], x) > 0.25 * skin_ * skin_;
     }
     /// Whether the last build covered `n` particles.
     bool covers(std::size_t n) const { return reference_.size() == n; }

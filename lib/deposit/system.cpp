@@ -223,12 +223,11 @@ void System::evaluate_forces() {
 }
 
 void System::plan_passes(SharedWork& contacts, SharedWork& particles) const {
-    // Pass 1 (contacts): each thread owns the same share of both runs of the table (bonded
+    // Pass 1 (contacts): each thread owns the same fraction of both runs of the table (bonded
     // contacts cost a law each, far ones a distance), so it keeps its contacts, and mostly those
-    // of the particles it sums in pass 2, in its own cache from step to step. Chunk boundaries on
-    // multiples of 8 contacts (one cache line of each output array, pair_table.hpp) and of 8
-    // particles. Chunks of 512 contacts and 128 particles: a few per thread and step for a
-    // slower thread to hand over, each far longer than a claim.
+    // of the particles it sums in pass 2, in its own cache from step to step. Bounds on multiples
+    // of 8 contacts (one cache line of each output array, pair_table.hpp) and of 8 particles.
+    // Pass 2 goes in chunks of 128 particles: a chunk's sums, then its kicks, while it is in L1.
 #pragma omp single
     {
         const int team = omp_get_num_threads();
@@ -351,7 +350,8 @@ std::size_t System::finish_steps(std::size_t count) {
     const double dt = integrator_.dt();
     const bool synchronized = model_.options().synchronized_history;
     const auto state = contact_state();
-    SharedWork contacts, particles;
+    // The team's shares persist from call to call (they follow the cores' speeds).
+    SharedWork &contacts = contact_work_, &particles = particle_work_;
     std::atomic<std::size_t> moved{0};
     std::size_t finished = 0;
     // One parallel region for all of them: per step, a barrier after the contacts (pass 1) and one

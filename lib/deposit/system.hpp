@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/shared_work.hpp"
 #include "dem/contact_model.hpp"
 #include "dem/integrator.hpp"
 #include "dem/parallel.hpp"
@@ -14,7 +15,6 @@
 #include "deposit/neighbour_list.hpp"
 
 namespace sizetopo {
-class SharedWork;
 }
 
 namespace sizetopo::deposit {
@@ -173,6 +173,7 @@ private:
     // so a fill (a rebuild every ~100 steps) does not map and fault in ~7 MB each time.
     dem::PairTable previous_pairs_;
     std::size_t steps_since_build_ = 0;  ///< the partial rebuild's estimate of the next interval
+    SharedWork contact_work_, particle_work_;  ///< the step's two passes, shared by the team
     bool list_stale_ = true;
     double lid_ = std::numeric_limits<double>::infinity();
     double settling_damping_ = 0.0;

@@ -1,5 +1,5 @@
-// SharedWork: every item is done exactly once per pass for any team size, chunk boundaries fall
-// where they were asked to, and a slow thread's share is taken over by the others.
+// SharedWork: every item is done exactly once per pass for any team size while the shares move,
+// bounds fall where they were asked to, and a slow thread's share shrinks to its speed.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -14,7 +14,7 @@ using namespace sizetopo;
 
 TEST(SharedWork, EveryItemOnceAPassForAnyTeam) {
     const std::vector<std::size_t> runs = {0, 37, 1000, 1003};
-    constexpr int passes = 6;
+    constexpr int passes = 30;  // the shares move between passes (the threads' speeds differ)
     for (int team : {1, 2, 3, 4}) {
         std::vector<std::atomic<int>> done(runs.back());
         std::atomic<int> misaligned{0};
@@ -44,27 +44,39 @@ TEST(SharedWork, EveryItemOnceAPassForAnyTeam) {
     }
 }
 
-TEST(SharedWork, ASlowThreadsShareIsTakenOver) {
-    // Thread 0 takes 5 ms a chunk, thread 1 no time: thread 1 must do most of thread 0's share
-    // (items below 800), which an equal static split would leave to thread 0 alone.
+TEST(SharedWork, ASlowThreadsShareShrinksToItsSpeedAndStaysAcrossPlans) {
+    // Thread 0 takes 3 µs an item, thread 1 1 µs: the shares must go from 1/2 each to about 1/4
+    // and 3/4 (equal times), and a new plan of the same team keeps them.
+    if (omp_get_max_threads() < 2) GTEST_SKIP() << "no second thread";
     SharedWork work;
     std::vector<int> by(1600, -1);
+    auto busy = [](double microseconds) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double, std::micro>(microseconds);
+        while (std::chrono::steady_clock::now() < until) {
+        }
+    };
+    for (int plan = 0; plan < 2; ++plan) {
 #pragma omp parallel num_threads(2)
-    {
+        {
 #pragma omp single
-        work.plan({0, 1600}, omp_get_num_threads(), 100, 1);
-        const int t = omp_get_thread_num();
-        work.run(t, [&](std::size_t lo, std::size_t hi) {
-            if (t == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-            for (std::size_t k = lo; k < hi; ++k) by[k] = t;
-        });
+            work.plan({0, 1600}, omp_get_num_threads(), 100, 8);
+            const int t = omp_get_thread_num();
+            for (int pass = 0; pass < 40; ++pass) {
+                work.run(t, [&](std::size_t lo, std::size_t hi) {
+                    for (std::size_t k = lo; k < hi; ++k) busy(t == 0 ? 3.0 : 1.0), by[k] = t;
+                });
+#pragma omp barrier
+            }
+        }
+        int first = 0, undone = 0;
+        for (const int t : by) first += t == 0, undone += t < 0;
+        EXPECT_EQ(undone, 0);
+        EXPECT_GT(work.share(0), 0.12) << "plan " << plan;
+        EXPECT_LT(work.share(0), 0.38) << "plan " << plan;
+        EXPECT_LT(first, 640) << "plan " << plan;  // 400 expected, 800 for an equal split
     }
-    if (omp_get_max_threads() < 2) GTEST_SKIP() << "no second thread";
-    int taken = 0, undone = 0;
-    for (std::size_t k = 0; k < by.size(); ++k) {
-        undone += by[k] < 0;
-        taken += k < 800 && by[k] == 1;
-    }
-    EXPECT_EQ(undone, 0);
-    EXPECT_GE(taken, 400);  // of thread 0's 8 chunks, thread 1 takes all but the one or two thread 0 is on
+    // A team of another size starts again from equal shares.
+#pragma omp parallel num_threads(1)
+    work.plan({0, 1600}, omp_get_num_threads(), 100, 8);
+    EXPECT_EQ(work.share(0), 1.0);
 }
