@@ -14,9 +14,6 @@
 #include "dem/particles.hpp"
 #include "deposit/neighbour_list.hpp"
 
-namespace sizetopo {
-}
-
 namespace sizetopo::deposit {
 
 /// A touching contact's history, as stored in checkpoints (everything else is recomputed).

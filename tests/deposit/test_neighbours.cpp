@@ -172,12 +172,21 @@ TEST(VerletList, RebuildAroundKeepsEveryPairThatCanTouchBeforeTheNextRebuild) {
     }
 }
 
-TEST(VerletList, AddsOnlyASphereOutOfEverybodysReach) {
-    const PeriodicBox box{10, 10};
+namespace {
+/// Two unit spheres far apart in a 10 × 10 periodic box, listed with a skin of 0.4.
+struct TwoSpheres {
+    PeriodicBox box{10, 10};
     std::vector<Vec3> x{{1, 1, 1}, {5, 5, 5}};
     std::vector<double> r{1, 1};
+    double skin = 0.4;
     VerletList list;
-    list.build(box, x, r, 0.4);
+    TwoSpheres() { list.build(box, x, r, skin); }
+};
+}  // namespace
+
+TEST(VerletList, AddsOnlyASphereOutOfEverybodysReach) {
+    TwoSpheres spheres;
+    auto& [box, x, r, skin, list] = spheres;
     // 2.41 from sphere 0 through the periodic boundary (reach r + r + skin = 2.4): added.
     x.push_back({8.59, 1, 1});
     r.push_back(1);
@@ -199,13 +208,10 @@ TEST(VerletList, RebuildAroundSearchesASphereThatWouldSoonMoveFar) {
     // Sphere 0 has crept 0.2 skin, under keep_within (0.25 skin); at its speed it would pass
     // keep_within within the horizon, so it gets its current position as reference: from there
     // another 0.35 skin is not yet a rebuild (0.55 skin from the old reference would be).
-    const PeriodicBox box{10, 10};
-    const double skin = 0.4, horizon = 2.0;
-    std::vector<Vec3> x{{1, 1, 1}, {5, 5, 5}};
-    const std::vector<double> r{1, 1};
-    for (const double speed : {0.0, 0.1 * skin / horizon}) {
-        VerletList list;
-        list.build(box, {{1, 1, 1}, {5, 5, 5}}, r, skin);
+    const double horizon = 2.0;
+    for (const double speed : {0.0, 0.1 * 0.4 / horizon}) {
+        TwoSpheres spheres;
+        auto& [box, x, r, skin, list] = spheres;
         x[0] = {1 + 0.2 * skin, 1, 1};
         const std::vector<Vec3> v{{speed, 0, 0}, {0, 0, 0}};
         list.rebuild_around(box, x, r, 0.25 * skin, &v, horizon);
@@ -214,18 +220,15 @@ TEST(VerletList, RebuildAroundSearchesASphereThatWouldSoonMoveFar) {
 }
 
 TEST(VerletList, RebuildIsDueOnlyAfterHalfTheSkin) {
-    const PeriodicBox box{10, 10};
-    std::vector<Vec3> x{{1, 1, 1}, {5, 5, 5}};
-    std::vector<double> r{1, 1};
-    VerletList list;
-    list.build(box, x, r, 0.4);
+    TwoSpheres spheres;
+    auto& [box, x, r, skin, list] = spheres;
     x[0].x() += 0.19;
     EXPECT_FALSE(list.needs_rebuild(box, x));
     x[0].x() += 0.02;
     EXPECT_TRUE(list.needs_rebuild(box, x));
     // A wrap through the boundary is not a displacement.
     x[0] = {9.999, 1, 1};
-    list.build(box, x, r, 0.4);
+    list.build(box, x, r, skin);
     x[0] = {0.05, 1, 1};
     EXPECT_FALSE(list.needs_rebuild(box, x));
 }
