@@ -96,7 +96,8 @@ $(eval $(call study,$(PAPER_ROOT),$(PAPER_DISTS),$(PAPER_SIGMAS),$(PAPER_ADS),$(
 
 # The reduced study (docs/paper-small/ holds the report of one run): 8 cases of N = 1000 at
 # r_p0 = 10 um, one seed, in about half an hour on 2 cores. Its deposits trade accuracy for time,
-# and say so in their /parameters: radii truncated at r > 0.25 r_p0, a dense feed, a 5 ns step
+# and say so in their /parameters: radii truncated at r > 0.25 r_p0, a dense feed (at Ad = 12 it
+# makes the packing a third denser than the dilute feed: docs/deposit.md, the feed rate), a 5 ns step
 # (T_R/13 of the smallest pair, inside the stability bound; the default accuracy criterion is ~20x
 # smaller) and a limit of 4 ms simulated (fill 1.2-2.7 ms, then relaxation; at_rest=false when the
 # limit stops a run, which is reproducible, unlike a wall-clock limit).
