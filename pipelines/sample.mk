@@ -57,6 +57,8 @@ SAMPLE_STORED_ROOT := $(SAMPLE_OUT)/stored
 SAMPLE_STORED_MC_CELLS ?= 300000
 $(eval $(call study,$(SAMPLE_STORED_ROOT),gaussian,0.1 0.3,12 2.4,1,2000,$(SAMPLE_STORED_MC_CELLS)))
 $(SAMPLE_STORED_ROOT)/%: DEPOSIT := scripts/stored_deposit.sh $(SAMPLE_STORED_DIR)
+# Each copy is remade, and everything after it, when its stored packing changes.
+$(foreach r,$($(SAMPLE_STORED_ROOT)_RUNS),$(eval $(r)/packing.h5: $(SAMPLE_STORED_DIR)/$(subst /,_,$(patsubst $(SAMPLE_STORED_ROOT)/%,%,$(r))).h5))
 sample-stored: $(SAMPLE_STORED_ROOT)/compare/report.md
 	@echo "stored-deposit study report: $(SAMPLE_STORED_ROOT)/compare/report.md"
 
