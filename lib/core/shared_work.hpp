@@ -29,9 +29,10 @@ class SharedWork {
 public:
     /// Plans the items [runs[r], runs[r+1]) of each run r for a team of `threads`: thread t owns
     /// the same fraction of every run, done in chunks of `chunk` items (rounded to a multiple of
-    /// `align`; the last one shorter), all bounds on multiples of `align` (e.g. a cache line of outputs: no two threads write one line). The
-    /// shares learnt in earlier passes are kept while the team's size stays the same. Call it
-    /// from one thread, then a barrier, before the first pass.
+    /// `align`; those at a share's ends shorter). All bounds fall on multiples of `align` (e.g. a
+    /// cache line of outputs: no two threads write one line). The shares learnt in earlier passes
+    /// are kept while the team's size stays the same. Call it from one thread, then a barrier,
+    /// before the first pass.
     void plan(const std::vector<std::size_t>& runs, int threads, std::size_t chunk, std::size_t align) {
         runs_ = runs;
         align_ = std::max<std::size_t>(align, 1);
