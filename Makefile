@@ -135,6 +135,13 @@ bench-deposit: $(BUILD)/bench/deposit
 bench-deposit-lammps: tools
 	BIN=$(BIN) OUT=$(BUILD)/bench-deposit-lammps scripts/bench_deposit_lammps.sh
 
+# bench-deposit-whole (issue 5): the whole 5000-sphere deposition of the speed target (under 3 minutes
+# on 2 cores), timed; THREADS="2 1" and REPEAT=3 for more runs (scripts/bench_deposit_whole.sh).
+# About 2.5 minutes a run on 2 threads; not part of `make bench` or `make test`.
+.PHONY: bench-deposit-whole
+bench-deposit-whole: tools
+	BIN=$(BIN) OUT=$(BUILD)/bench-deposit-whole scripts/bench_deposit_whole.sh
+
 # --- granocentric-mc benchmark (issue 3): cells/s for 1e7 ad12 cells, lognormal sigma 0.4 ---------
 .PHONY: bench-model
 bench: bench-model
