@@ -15,7 +15,8 @@ namespace sizetopo {
 /// static split waits for the slower core. Handing chunks to whichever thread is free moves the
 /// chunks' data between the cores instead, and that costs more than it saves: a cache line
 /// travels from one core to the other in ~250 ns here (measured, a ping-pong of one line), and
-/// taking over one chunk of 512 contacts moved ~2800 lines, while a step of a 1000-sphere fill
+/// taking over one chunk of 512 contacts moves ~2200 (33 arrays of doubles the kernel reads or
+/// writes, 64 lines each, and the two index arrays), while a step of a 1000-sphere fill
 /// takes ~30 µs a thread (with such hand-overs two threads were no faster than one there).
 /// So each thread owns one contiguous share of every run, the same from pass to pass but for the
 /// items its bounds move over: after each pass every thread measures its speed (items per
