@@ -11,6 +11,8 @@ OUT=${OUT:-build/bench-deposit-whole}
 THREADS=${THREADS:-2}
 REPEAT=${REPEAT:-1}
 mkdir -p "$OUT"
+# h5diff calls datasets of different shapes "not comparable" and exits 0: compare shapes too.
+shapes() { h5ls "$1/particles/all/position" "$1/connectivity/normal_force" | sed 's/^[^ ]* *//'; }
 first=
 for threads in $THREADS; do
   for k in $(seq "$REPEAT"); do
@@ -24,8 +26,6 @@ for threads in $THREADS; do
     phi_z=$(grep -o 'phi = [0-9.]*, Z = [0-9.]*' <<<"$summary" || echo "no summary")
     same=first
     if [ -n "$first" ]; then
-      # h5diff calls datasets of different shapes "not comparable" and exits 0: compare shapes too.
-      shapes() { h5ls "$1/particles/all/position" "$1/connectivity/normal_force" | sed 's/^[^ ]* *//'; }
       if [ "$(shapes "$first")" = "$(shapes "$out")" ] && h5diff -q "$first" "$out" /particles/all/position &&
         h5diff -q "$first" "$out" /connectivity/normal_force; then
         same="same bits as the first"

@@ -12,21 +12,18 @@ struct PeriodicBox {
     /// apart along x and y (always true of wrapped positions): one compare per axis instead of a
     /// division and a rounding, in the innermost loop of every step.
     Vec3 separation(const Vec3& xi, const Vec3& xj) const {
-        Vec3 d = xj - xi;
-        if (d.x() > 0.5 * lx) d.x() -= lx; else if (d.x() < -0.5 * lx) d.x() += lx;
-        if (d.y() > 0.5 * ly) d.y() -= ly; else if (d.y() < -0.5 * ly) d.y() += ly;
-        return d;
+        return Vec3(nearest_image(xj.x() - xi.x(), lx), nearest_image(xj.y() - xi.y(), ly), xj.z() - xi.z());
     }
     /// |x_j − x_i|² under the same minimum image, in scalars: through separation()'s Vec3, GCC
     /// stored the corrected x and y to the stack one by one and reloaded them as a pair (a failed
     /// store forward, ~13 % of the displacement test in the per-particle pass).
     double squared_distance(const Vec3& xi, const Vec3& xj) const {
-        double dx = xj.x() - xi.x(), dy = xj.y() - xi.y();
-        const double dz = xj.z() - xi.z();
-        if (dx > 0.5 * lx) dx -= lx; else if (dx < -0.5 * lx) dx += lx;
-        if (dy > 0.5 * ly) dy -= ly; else if (dy < -0.5 * ly) dy += ly;
+        const double dx = nearest_image(xj.x() - xi.x(), lx), dy = nearest_image(xj.y() - xi.y(), ly),
+                     dz = xj.z() - xi.z();
         return dx * dx + dy * dy + dz * dz;
     }
+    /// A difference d along an axis of period l (|d| < 1.5 l) reduced to its minimum image.
+    static double nearest_image(double d, double l) { return d > 0.5 * l ? d - l : d < -0.5 * l ? d + l : d; }
     /// Maps x and y into [0, lx) × [0, ly). Done every step, so positions never depend on when
     /// the list was rebuilt (a condition of bitwise resume identity).
     void wrap(Vec3& x) const {

@@ -209,11 +209,11 @@ System::ContactState System::contact_state() {
 void System::evaluate_forces() {
     const auto state = contact_state();
     const std::size_t n = particles_.size();
-    SharedWork contacts, particles;
+    SharedWork &contacts = contact_work_, &particles = particle_work_;
 #pragma omp parallel if (n > dem::parallel_threshold)
     {
         const int t = omp_get_thread_num();
-        plan_passes(contacts, particles);
+        plan_passes();
         contacts.run(t, [&](std::size_t lo, std::size_t hi) { model_.pair_forces(state.batch, lo, hi, 0.0); });
 #pragma omp barrier
         particles.run(t, [&](std::size_t lo, std::size_t hi) {
@@ -222,7 +222,7 @@ void System::evaluate_forces() {
     }
 }
 
-void System::plan_passes(SharedWork& contacts, SharedWork& particles) const {
+void System::plan_passes() {
     // Pass 1 (contacts): each thread owns the same fraction of both runs of the table (bonded
     // contacts cost a law each, far ones a distance), so it keeps its contacts, and mostly those
     // of the particles it sums in pass 2, in its own cache from step to step. Bounds on multiples
@@ -231,8 +231,8 @@ void System::plan_passes(SharedWork& contacts, SharedWork& particles) const {
 #pragma omp single
     {
         const int team = omp_get_num_threads();
-        contacts.plan({0, touching_end_, pairs_.size()}, team, 512, 8);
-        particles.plan({0, particles_.size()}, team, 128, 8);
+        contact_work_.plan({0, touching_end_, pairs_.size()}, team, 512, 8);
+        particle_work_.plan({0, particles_.size()}, team, 128, 8);
     }  // (the single's barrier: the plans are ready for every thread)
 }
 
@@ -350,7 +350,6 @@ std::size_t System::finish_steps(std::size_t count) {
     const double dt = integrator_.dt();
     const bool synchronized = model_.options().synchronized_history;
     const auto state = contact_state();
-    // The team's shares persist from call to call (they follow the cores' speeds).
     SharedWork &contacts = contact_work_, &particles = particle_work_;
     std::atomic<std::size_t> moved{0};
     std::size_t finished = 0;
@@ -359,7 +358,7 @@ std::size_t System::finish_steps(std::size_t count) {
 #pragma omp parallel if (n > dem::parallel_threshold)
     {
         const int t = omp_get_thread_num();
-        plan_passes(contacts, particles);
+        plan_passes();
         for (std::size_t s = 0;; ++s) {
             contacts.run(t, [&](std::size_t lo, std::size_t hi) { model_.pair_forces(state.batch, lo, hi, dt); });
 #pragma omp barrier

@@ -119,9 +119,9 @@ private:
     void rebuild();
     /// Forces and torques of the current state with Δt = 0 (no spring advances).
     void evaluate_forces();
-    /// Inside a parallel region: plans a force evaluation's two passes, over the contacts and
-    /// over the particles, for its team.
-    void plan_passes(SharedWork& contacts, SharedWork& particles) const;
+    /// Inside a parallel region: plans a force evaluation's two passes (contact_work_ and
+    /// particle_work_) for its team, keeping the shares they learnt in earlier calls.
+    void plan_passes();
     /// The forces and second kicks of up to `count` steps whose kick–drift (and rebuild) is done,
     /// each but the last fused with the next step's kick–drift. Returns how many steps were
     /// finished: fewer than `count` when a sphere moved far enough to need a rebuild.

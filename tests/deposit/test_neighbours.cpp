@@ -28,10 +28,12 @@ struct RandomSpheres {
     std::vector<Vec3> x;
     std::vector<double> r;
     explicit RandomSpheres(Rng& rng) {
-        for (int k = 0; k < 600; ++k) {
-            x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
-            r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
-        }
+        for (int k = 0; k < 600; ++k) add(rng, 0.0, 30.0);
+    }
+    /// One more, at random with z in [z_low, z_high).
+    void add(Rng& rng, double z_low, double z_high) {
+        x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), z_low + (z_high - z_low) * rng.uniform());
+        r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
     }
 };
 }  // namespace
@@ -104,17 +106,13 @@ TEST(VerletList, RebuildAroundKeepsEveryPairThatCanTouchBeforeTheNextRebuild) {
             x[k] += step * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5) * 2.0;
             box.wrap(x[k]);
         }
-        for (int k = 0; k < 50; ++k) {
-            x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 * rng.uniform());
-            r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
-        }
+        for (int k = 0; k < 50; ++k) spheres.add(rng, 0.0, 30.0);
         list.rebuild_around(box, x, r, keep);
         // Insertions between rebuilds, above the spheres as in a fill: one out of everybody's reach
         // joins without a search (the others are refused here; the System rebuilds for them).
         std::size_t isolated = 0;
         for (int k = 0; k < 50; ++k) {
-            x.emplace_back(box.lx * rng.uniform(), box.ly * rng.uniform(), 30.0 + 20.0 * rng.uniform());
-            r.push_back(0.2 + 1.8 * rng.uniform() * rng.uniform());
+            spheres.add(rng, 30.0, 50.0);
             if (list.add_if_isolated(box, x.back(), r)) {
                 ++isolated;
             } else {
