@@ -142,6 +142,14 @@ bench-deposit-lammps: tools
 bench-deposit-whole: tools
 	BIN=$(BIN) OUT=$(BUILD)/bench-deposit-whole scripts/bench_deposit_whole.sh
 
+# bench-deposit-study (issue 16): one deposition per Ad of the study (N = 5000, Gaussian sigma = 0.4,
+# the study's options) to rest on 2 and 1 threads: wall time, particle-steps integrated against
+# those an integrate-everything code needs, and that code's time at LAMMPS's settled-bed rate
+# measured in the same run (scripts/bench_deposit_study.sh). Tens of minutes; not in `make bench`.
+.PHONY: bench-deposit-study
+bench-deposit-study: tools $(BUILD)/bench/deposit
+	BIN=$(BIN) BUILD=$(BUILD) STUDY_DEPOSIT_OPTS='$(PAPER_DEPOSIT_OPTS)' scripts/bench_deposit_study.sh
+
 # --- granocentric-mc benchmark (issue 3): cells/s for 1e7 ad12 cells, lognormal sigma 0.4 ---------
 .PHONY: bench-model
 bench: bench-model

@@ -209,13 +209,30 @@ void side_by_side(const Lattice& l, int pairs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    int rate_only = 0;  // --lammps-rate-only=N: LAMMPS's rate on the N-sphere lattice, 1 and 2 ranks, and exit
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
         if (a.rfind("--lammps-input=", 0) == 0) lammps_input = a.substr(15);
+        if (a.rfind("--lammps-rate-only=", 0) == 0) rate_only = std::atoi(a.c_str() + 19);
         if (a.rfind("--simd=", 0) == 0)  // baseline | avx2 | avx512 (default: the best the CPU has)
             simd::set_level(a == "--simd=baseline" ? simd::Level::baseline
                             : a == "--simd=avx2"   ? simd::Level::avx2
                                                    : simd::Level::avx512);
+    }
+    if (rate_only > 0) {  // for scripts/bench_deposit_study.sh
+        const Lattice l = lattice(rate_only);
+        const int n = l.nx * l.nx * l.nz;
+        lammps_data = "/tmp/sizetopo_bench_rate_" + std::to_string(getpid()) + ".data";
+        write_lammps_data(l, lammps_data);
+        for (int cores : {1, 2}) {
+            std::vector<double> rates;
+            for (int k = 0; k < 3; ++k) rates.push_back(run_lammps(lammps_input, lammps_data, n, cores, 1000));
+            std::printf("lammps %d core(s): %.4g particle-steps/s (median of [%s], N = %d settled lattice)\n", cores,
+                        median(rates), figures(rates).c_str(), n);
+            std::remove((lammps_data + ".log" + std::to_string(cores)).c_str());
+        }
+        std::remove(lammps_data.c_str());
+        return 0;
     }
     std::printf("bench-deposit: contact kernels at SIMD level %s\n", simd::name(simd::level()));
     const Lattice l = lattice(5000);

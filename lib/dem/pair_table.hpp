@@ -45,10 +45,11 @@ struct PairTable {
         set_history(k, h);
         clear_results(k);
     }
-    /// Contact k becomes contact `from` of `other` (history included; results zero).
+    /// Contact k becomes contact `from` of `other`, history and last results included: a
+    /// contact between two sleeping spheres is not evaluated again, and its force still counts
+    /// in the test that wakes them (deposit/system.hpp).
     void copy(std::size_t k, const PairTable& other, std::size_t from) {
         for_each_array_pair(other, [k, from](auto& mine, const auto& theirs) { mine[k] = theirs[from]; });
-        clear_results(k);
     }
     void push_back(std::uint32_t pi, std::uint32_t pj, const PairCoefficients& c, const ContactHistory& h) {
         resize(size() + 1);
@@ -89,7 +90,7 @@ private:
                         &torque_j_y, &torque_j_z})
             fn(*a);
     }
-    /// Indices, coefficients and history (not results) of this table beside `other`'s.
+    /// Every array of this table beside `other`'s.
     template <class Fn> void for_each_array_pair(const PairTable& other, Fn fn) {
         fn(i, other.i), fn(j, other.j);
 #define SIZETOPO_FIELD(name) fn(name, other.name);
@@ -98,6 +99,9 @@ private:
         fn(sliding_x, other.sliding_x), fn(sliding_y, other.sliding_y), fn(sliding_z, other.sliding_z);
         fn(rolling_x, other.rolling_x), fn(rolling_y, other.rolling_y), fn(rolling_z, other.rolling_z);
         fn(twist, other.twist), fn(jkr_guess, other.jkr_guess), fn(touching, other.touching);
+        fn(force_x, other.force_x), fn(force_y, other.force_y), fn(force_z, other.force_z);
+        fn(torque_i_x, other.torque_i_x), fn(torque_i_y, other.torque_i_y), fn(torque_i_z, other.torque_i_z);
+        fn(torque_j_x, other.torque_j_x), fn(torque_j_y, other.torque_j_y), fn(torque_j_z, other.torque_j_z);
     }
 };
 

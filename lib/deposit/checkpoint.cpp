@@ -1,5 +1,6 @@
 // Checkpoints of a deposition: everything that determines the future (state, contact
 // histories, RNG, step, insertion and rest bookkeeping), so a resumed run is bitwise identical.
+#include <algorithm>
 #include <cstring>
 
 #include "core/error.hpp"
@@ -12,7 +13,9 @@ namespace sizetopo::deposit {
 namespace {
 const std::string C = "/checkpoint";
 const std::string format_name = "sizetopo-deposit-checkpoint";
-constexpr double format_version = 1;
+// 2: spheres in closed-form flight, column heights, the sleepers' wake references, work counters
+// (a version-1 file has none of them and resumes without).
+constexpr double format_version = 2;
 }  // namespace
 
 void Deposition::write_checkpoint(const std::string& path, const TrajectoryRecord* trajectory) const {
@@ -33,6 +36,10 @@ void Deposition::write_checkpoint(const std::string& path, const TrajectoryRecor
     out.attr(C, "elapsed_wall", elapsed_wall_);
     out.attr(C, "box_lx", system_->box().lx);
     out.attr(C, "box_ly", system_->box().ly);
+    out.attr(C, "particle_steps", std::int64_t(particle_steps()));
+    out.attr(C, "released_particle_steps", std::int64_t(released_particle_steps_));
+    out.attr(C, "skipped_steps", std::int64_t(skipped_steps_));
+    out.attr(C, "fill_over", std::int64_t(fill_over_));
     io::ParameterSet record;
     params_.record(record);
     record.write(out, "/parameters");
@@ -49,6 +56,31 @@ void Deposition::write_checkpoint(const std::string& path, const TrajectoryRecor
         if (system_->asleep()[k]) asleep.push_back(std::int64_t(k));
     out.write(C + "/asleep", asleep);
     out.write(C + "/quiet_checks", std::vector<std::int64_t>(quiet_checks_.begin(), quiet_checks_.end()));
+    std::vector<Vec3> sleep_force;
+    std::vector<double> sleep_capacity;
+    for (const auto& r : system_->sleep_references()) {  // in the order of /asleep
+        sleep_force.push_back(r.force);
+        sleep_capacity.push_back(r.capacity);
+    }
+    out.write(C + "/sleep_force", sleep_force);
+    out.write(C + "/sleep_capacity", sleep_capacity);
+    std::vector<std::int64_t> falling_id, falling_step;
+    std::vector<Vec3> falling_start;
+    std::vector<double> falling_radius;
+    for (const auto& f : falling_.spheres()) {
+        falling_id.push_back(f.id);
+        falling_step.push_back(f.start_step);
+        falling_start.push_back(f.start);
+        falling_radius.push_back(f.radius);
+    }
+    out.write(C + "/falling_id", falling_id);
+    out.write(C + "/falling_step", falling_step);
+    out.write(C + "/falling_start", falling_start);
+    out.write(C + "/falling_radius", falling_radius);
+    out.write(C + "/column_centres", columns_.centres());
+    out.write(C + "/column_radii", columns_.radii());
+    const auto& undamped = system_->undamped_for();
+    out.write(C + "/undamped_for", std::vector<std::int64_t>(undamped.begin(), undamped.end()));
     std::vector<std::int64_t> rng(4);
     std::memcpy(rng.data(), insertion_rng_.state(), 4 * sizeof(std::uint64_t));
     out.write(C + "/rng_state", rng);
@@ -91,7 +123,8 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
     const auto in = io::H5In::open(path);
     if (in.attr_string(C, "format").value_or("") != format_name)
         data_error(in.where(C), "not a deposit checkpoint (attribute 'format' is not '" + format_name + "')");
-    if (in.attr_double(C, "format_version").value_or(-1) != format_version)
+    const double version = in.attr_double(C, "format_version").value_or(-1);
+    if (version != format_version && version != 1)
         data_error(in.where(C), "checkpoint format version " + std::to_string(in.attr_double(C, "format_version").value_or(-1)) +
                                     " is not the supported " + std::to_string(format_version));
     auto attr_int = [&](const char* name) {
@@ -132,7 +165,38 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
     if (d->step_ < 0 || d->inserted_ < 0 || d->inserted_ > p.n)
         data_error(in.where(C), "step or inserted count out of range");
     d->time_ = double(d->step_) * d->system_->dt();
-    const long m = long(d->inserted_);
+    d->closed_form_ = p.sleeping && !d->continue_mode_ && version >= 2;
+    d->particle_steps_ = std::int64_t(in.attr_double(C, "particle_steps").value_or(0));
+    d->released_particle_steps_ = std::int64_t(in.attr_double(C, "released_particle_steps").value_or(0));
+    d->skipped_steps_ = std::int64_t(in.attr_double(C, "skipped_steps").value_or(0));
+    // Version 1 slept only after the fill: as if it were over once settling had started.
+    d->fill_over_ = in.attr_double(C, "fill_over").value_or(d->settling_start_ >= 0 ? 1 : 0) != 0;
+    if (d->fill_over_) d->system_->set_quiet_damping(0.0, 0);
+    // The spheres still falling are the last ones released; the system holds the others.
+    const long falling = version >= 2 ? long(in.read_ints(C + "/falling_id", {-1}).size()) : 0;
+    if (falling > d->inserted_) data_error(in.where(C + "/falling_id"), "more falling spheres than released");
+    if (falling > 0) {
+        const auto id = in.read_ints(C + "/falling_id", {falling});
+        const auto step = in.read_ints(C + "/falling_step", {falling});
+        const auto start = in.read_vec3(C + "/falling_start", falling);
+        const auto radius = in.read_doubles(C + "/falling_radius", {falling});
+        for (long f = 0; f < falling; ++f) {
+            if (id[f] != d->inserted_ - falling + f || step[f] < 0 || step[f] > d->step_ || !start[f].allFinite() ||
+                radius[f] != d->radii_[std::size_t(id[f])])
+                data_error(in.where(C + "/falling_id"), "falling sphere " + std::to_string(f) + " is inconsistent with the release record");
+            d->falling_.release(id[f], start[f], radius[f], step[f]);
+        }
+    }
+    if (version >= 2) {
+        const auto radii = in.read_doubles(C + "/column_radii", {-1});
+        const auto centres = in.read_vec3(C + "/column_centres", long(radii.size()));
+        for (std::size_t k = 0; k < radii.size(); ++k) {
+            if (!centres[k].allFinite() || !(radii[k] > 0))
+                data_error(in.where(C + "/column_centres"), "sphere " + std::to_string(k) + " is not finite");
+            d->columns_.add(centres[k], radii[k]);
+        }
+    }
+    const long m = long(d->inserted_) - falling;
     const auto position = in.read_vec3(C + "/position", m);
     const auto velocity = in.read_vec3(C + "/velocity", m);
     const auto angular = in.read_vec3(C + "/angular_velocity", m);
@@ -147,6 +211,14 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
         parts.position[std::size_t(k)] = position[k];  // bit for bit (add_particle wraps)
         parts.force[std::size_t(k)] = force[k];
         parts.torque[std::size_t(k)] = torque[k];
+    }
+    if (version >= 2) {
+        std::vector<std::uint32_t> undamped;
+        for (const auto k : in.read_ints(C + "/undamped_for", {m})) {
+            if (k < 0 || k > std::int64_t(UINT32_MAX)) data_error(in.where(C + "/undamped_for"), "count out of range");
+            undamped.push_back(std::uint32_t(k));
+        }
+        d->system_->restore_undamped_for(undamped);
     }
     const auto rng = in.read_ints(C + "/rng_state", {4});
     std::uint64_t state[4];
@@ -184,6 +256,16 @@ std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {
             asleep.push_back(std::uint32_t(k));
         }
         d->system_->sleep(asleep);
+        if (version >= 2) {
+            const long sleepers = long(asleep.size());
+            const auto force = in.read_vec3(C + "/sleep_force", sleepers);
+            const auto capacity = in.read_doubles(C + "/sleep_capacity", {sleepers});
+            std::vector<System::SleepReference> references;
+            for (long k = 0; k < sleepers; ++k) references.push_back({asleep[std::size_t(k)], force[k], capacity[k]});
+            std::sort(references.begin(), references.end(),
+                      [](const auto& a, const auto& b) { return a.particle < b.particle; });
+            d->system_->restore_sleep_references(references);
+        }
         for (const auto q : in.read_ints(C + "/quiet_checks", {-1})) {
             if (q < 0 || q > 65535) data_error(in.where(C + "/quiet_checks"), "count out of range");
             d->quiet_checks_.push_back(std::uint16_t(q));

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -68,6 +69,16 @@ void Deposition::setup(const Parameters& p) {
     system_ = std::make_unique<System>(*model_, *floor_model_, box, time_step_.dt, Vec3(0, 0, -p.gravity / units_.acceleration()),
                                        p.skin, p.floor);
     system_->set_wake_speed(p.wake_speed * p.u0 / units_.velocity());
+    system_->set_wake_force(p.sleeping ? p.wake_force : std::numeric_limits<double>::infinity());
+    // Before the settling damping: the bed in place is damped, a sphere whose contacts changed in
+    // the window in which a sphere must stay quiet to sleep (rest_checks checks) is not.
+    system_->set_quiet_damping(p.sleeping ? p.fill_damping : 0.0, std::uint32_t(p.rest_checks * p.check_every));
+    // Closed-form flight: a released sphere joins the system once its bottom could come within
+    // the Verlet reach (the skin) of something; columns of half an r_p0 (a 20 r_p0 footprint:
+    // 1600 cells).
+    falling_ = Flights(u0, p.gravity / units_.acceleration(), time_step_.dt);
+    const double r_max = *std::max_element(radii_.begin(), radii_.end());
+    columns_ = ColumnHeights(box.lx, box.ly, 1.0, r_max);
     double volume = 0, mass = 0;
     for (double r : radii_) {
         volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -90,6 +101,7 @@ Deposition::Deposition(const Parameters& p) {
     setup(p);
     insertion_rng_ = Rng(p.seed, 2);
     step_limit_ = p.max_steps;
+    closed_form_ = p.sleeping;
     system_->start();
 }
 
@@ -130,16 +142,20 @@ void Deposition::try_insert() {
     const double lid = top + params_.insertion_gap + params_.lid_gap;
     if (std::isfinite(lid) && !(lid <= system_->lid() && std::isfinite(system_->lid()))) system_->set_lid(lid);
     const auto& box = system_->box();
+    auto overlaps = [&](const Vec3& x, const Vec3& y, double reach) {
+        return std::abs(y.z() - x.z()) < reach && box.squared_distance(x, y) < reach * reach;
+    };
     for (int attempt = 0; attempt < 100; ++attempt) {
         const Vec3 x(box.lx * insertion_rng_.uniform(), box.ly * insertion_rng_.uniform(), z);
         bool free = true;
-        for (std::size_t i = 0; i < p.size() && free; ++i) {
-            const double reach = p.radius[i] + r;
-            if (std::abs(p.position[i].z() - z) < reach && box.squared_distance(x, p.position[i]) < reach * reach)
-                free = false;
-        }
+        for (std::size_t i = 0; i < p.size() && free; ++i) free = !overlaps(x, p.position[i], p.radius[i] + r);
+        for (const auto& f : falling_.spheres())
+            if (free) free = !overlaps(x, falling_.position(f, step_), f.radius + r);
         if (!free) continue;
-        system_->add_particle(x, Vec3(0, 0, -params_.u0 / units_.velocity()), Vec3::Zero(), r);
+        if (closed_form_)
+            falling_.release(inserted_, x, r, step_);
+        else
+            system_->add_particle(x, Vec3(0, 0, -params_.u0 / units_.velocity()), Vec3::Zero(), r);
         ++inserted_;
         last_insertion_time_ = time_;
         return;
@@ -166,13 +182,22 @@ void Deposition::sample_and_check_rest() {
     // With the "fill" gate it starts as soon as the last sphere has reached the bed: the sway of
     // the whole bed, not the last spheres, is then most of what is left (docs/deposit.md).
     const bool all_landed = landed();
+    // The last sphere (the highest index) has reached the bed: it touches something, or it
+    // rebounded and is rising (checks are ~10 µs apart, an impact lasts a few µs).
+    const std::size_t last = p.size() - 1;
+    const bool fill_over = inserted_ == params_.n && falling_.empty() &&
+                           (system_->contact_count()[last] > 0 || p.velocity[last].z() > 0);
+    if (fill_over && !fill_over_) {
+        // The fill's sleepers were quiet at the sleep speed only: everything wakes, and from now
+        // on spheres sleep below the rest speed, so "at rest" keeps its meaning.
+        fill_over_ = true;
+        system_->wake_all();
+        system_->set_quiet_damping(0.0, 0);  // the settling damping, if any, takes over
+        std::fill(quiet_checks_.begin(), quiet_checks_.end(), 0);
+    }
     if (params_.settling_damping > 0 && settling_start_ < 0) {
         if (params_.settling_gate == "fill") {
-            // The last sphere (the highest index) has reached the bed: it touches something, or
-            // it rebounded and is rising (checks are ~10 µs apart, an impact lasts a few µs).
-            const std::size_t last = p.size() - 1;
-            if (inserted_ == params_.n && (system_->contact_count()[last] > 0 || p.velocity[last].z() > 0))
-                settling_start_ = time_;
+            if (fill_over) settling_start_ = time_;
         } else {
             const std::size_t n_obs = obs_contacts_.size();
             const bool same = n_obs >= 2 && obs_contacts_[n_obs - 1] == obs_contacts_[n_obs - 2];
@@ -197,11 +222,11 @@ void Deposition::put_quiet_bed_to_sleep() {
     // sleep_hops contacts of it is quiet or asleep too. A bed that still sways therefore does not
     // sleep at all (sleeping scattered quiet spheres would pin it), while the bulk of a bed whose
     // last spheres are still rolling into place on top sleeps around them.
-    if (!params_.sleeping || settling_start_ < 0 || inserted_ < params_.n) return;
+    if (!params_.sleeping) return;
     const auto& p = system_->particles();
     const auto& asleep = system_->asleep();
     const auto bed = system_->grounded();
-    const double limit = params_.rest_speed * params_.u0 / units_.velocity();
+    const double limit = (fill_over_ ? params_.rest_speed : params_.sleep_speed) * params_.u0 / units_.velocity();
     const std::size_t n = p.size();
     quiet_checks_.resize(n, 0);
     std::vector<std::uint8_t> restless(n, 0);
@@ -215,14 +240,13 @@ void Deposition::put_quiet_bed_to_sleep() {
     std::vector<std::uint32_t> quiet;
     for (std::size_t k = 0; k < n; ++k)
         if (!asleep[k] && !near_motion[k]) quiet.push_back(std::uint32_t(k));
-    // A step with sleepers works serially on the awake spheres (System::step_awake); while more
-    // than an eighth of the spheres would stay awake, the full parallel step is faster.
-    const std::size_t awake = n - system_->sleeping() - quiet.size();
-    if (!quiet.empty() && (system_->sleeping() > 0 || awake <= n / 8)) system_->sleep(quiet);
+    if (quiet.empty()) return;
+    system_->sleep(quiet);
+    for (const std::uint32_t k : quiet) columns_.add(p.position[k], p.radius[k]);
 }
 
 bool Deposition::landed() const {
-    if (inserted_ < params_.n) return false;
+    if (inserted_ < params_.n || !falling_.empty()) return false;
     for (auto c : system_->contact_count())
         if (c == 0) return false;
     return true;
@@ -263,24 +287,121 @@ std::size_t Deposition::slipping_contacts() const {
     return n;
 }
 
-bool Deposition::due_after(std::int64_t step, const RunControl& control) const {
-    // Everything run() does between two steps, in the order it does it: checks, frames,
-    // checkpoints, progress (and with it the wall-clock tests and signals, every 64 steps), the
-    // step limits, an insertion, and the damping of the network gate (which follows landed()).
-    const double time = double(step) * system_->dt();
-    return step % params_.check_every == 0 || step % 64 == 0 ||
-           (control.trajectory && control.trajectory->due(step)) ||
-           (!control.checkpoint.empty() && control.checkpoint_every > 0 && step % control.checkpoint_every == 0) ||
-           step == control.stop_after_step || (continue_mode_ && step >= step_limit_) || step >= params_.max_steps ||
-           time * units_.time() >= params_.max_time ||
-           (!continue_mode_ && inserted_ < params_.n && time >= double(inserted_) * insertion_interval_) ||
-           (settling_start_ >= 0 && params_.settling_gate != "fill");
+std::int64_t Deposition::first_step_at(double t) const {
+    const double dt = system_->dt();
+    const std::int64_t after = step_ + 1;
+    if (!(t < 4e18 * dt)) return std::numeric_limits<std::int64_t>::max();
+    std::int64_t s = std::max(after, std::int64_t(std::ceil(t / dt)));
+    // The same test as run()'s (double(step) · Δt ≥ t), whatever the rounding of t/Δt.
+    while (double(s) * dt < t) ++s;
+    while (s > after && double(s - 1) * dt >= t) --s;
+    return s;
 }
 
-std::int64_t Deposition::quiet_steps(const RunControl& control) const {
-    std::int64_t k = 1;
-    while (!due_after(step_ + k, control)) ++k;  // ends within 64 steps
-    return k;
+std::int64_t Deposition::next_due_step(const RunControl& control, bool idle) const {
+    const std::int64_t after = step_ + 1;
+    auto multiple = [&](std::int64_t every) { return (step_ / every + 1) * every; };
+    std::int64_t next = multiple(params_.check_every);
+    auto at = [&](std::int64_t s) { if (s >= after) next = std::min(next, s); };
+    if (!idle) at(multiple(64));  // progress, signals and the wall-clock limit
+    if (control.trajectory) at(multiple(control.trajectory->every()));
+    if (!control.checkpoint.empty() && control.checkpoint_every > 0) at(multiple(control.checkpoint_every));
+    at(control.stop_after_step);
+    at(continue_mode_ ? step_limit_ : params_.max_steps);
+    at(first_step_at(params_.max_time / units_.time()));
+    if (!continue_mode_ && inserted_ < params_.n) at(first_step_at(double(inserted_) * insertion_interval_));
+    if (settling_start_ >= 0 && params_.settling_gate != "fill") at(after);  // the gate follows landed()
+    if (idle) {
+        const auto& falling = falling_.spheres();
+        for (const auto& f : falling) at(admission_step(f));
+        // Two falling spheres of one column closing in (admit_falling): the last multiple of the
+        // horizon before their gap reaches the reach (it shrinks at a constant rate).
+        const auto& box = system_->box();
+        for (std::size_t f = 0; f < falling.size(); ++f)
+            for (std::size_t e = f + 1; e < falling.size(); ++e) {
+                const auto &a = falling[f], &b = falling[e];
+                const double near = a.radius + b.radius + params_.skin;
+                const double dx = dem::PeriodicBox::nearest_image(a.start.x() - b.start.x(), box.lx),
+                             dy = dem::PeriodicBox::nearest_image(a.start.y() - b.start.y(), box.ly);
+                if (dx * dx + dy * dy >= near * near) continue;
+                const double gap = std::abs(falling_.position(a, step_).z() - falling_.position(b, step_).z()) - near,
+                             closing = gap + near - std::abs(falling_.position(a, step_ + 1).z() - falling_.position(b, step_ + 1).z());
+                if (closing <= 0) continue;
+                const std::int64_t steps = std::int64_t(std::max(0.0, std::floor(gap / closing)));
+                at(std::max(after, (step_ + steps) / admission_horizon * admission_horizon));
+            }
+    }
+    return next;
+}
+
+void Deposition::admit_falling() {
+    // Tested at multiples of the horizon only, so where the run is cut (checkpoints, frames,
+    // checks) never changes the step a sphere joins at.
+    if (falling_.empty() || step_ % admission_horizon != 0) return;
+    const auto& box = system_->box();
+    const double reach = params_.skin, horizon = double(admission_horizon) * system_->dt();
+    const auto& awake = system_->awake();
+    const auto& p = system_->particles();
+    const auto& falling = falling_.spheres();
+    std::size_t join = 0;  // spheres [0, join) join now
+    for (std::size_t f = 0; f < falling.size(); ++f) {
+        const auto& s = falling[f];
+        // Below it: the column's spheres at rest, and any awake sphere whose axis is near enough,
+        // raised by what it can rise within the horizon (ColumnHeights::below's geometry).
+        double below = columns_.below(box, s.start, s.radius, reach);
+        for (const std::uint32_t k : awake) {
+            const double near = s.radius + p.radius[k] + reach;
+            const double dx = dem::PeriodicBox::nearest_image(p.position[k].x() - s.start.x(), box.lx),
+                         dy = dem::PeriodicBox::nearest_image(p.position[k].y() - s.start.y(), box.ly),
+                         d2 = dx * dx + dy * dy;
+            if (d2 < near * near)
+                below = std::max(below, p.position[k].z() + std::max(0.0, p.velocity[k].z()) * horizon +
+                                            std::sqrt(near * near - d2));
+        }
+        if (falling_.position(s, step_ + admission_horizon).z() <= below) join = f + 1;
+    }
+    // Two falling spheres in one column closing in on each other (the later one released lower,
+    // while the bed top was higher) both join before they could touch.
+    for (std::size_t f = join; f < falling.size(); ++f)
+        for (std::size_t e = 0; e < falling.size(); ++e) {
+            if (e == f) continue;
+            const auto &a = falling[f], &b = falling[e];
+            const double near = a.radius + b.radius + reach;
+            const double dx = dem::PeriodicBox::nearest_image(a.start.x() - b.start.x(), box.lx),
+                         dy = dem::PeriodicBox::nearest_image(a.start.y() - b.start.y(), box.ly);
+            if (dx * dx + dy * dy >= near * near) continue;
+            const double now = std::abs(falling_.position(a, step_).z() - falling_.position(b, step_).z()),
+                         then = std::abs(falling_.position(a, step_ + admission_horizon).z() -
+                                         falling_.position(b, step_ + admission_horizon).z());
+            // Their gap changes at a constant rate (the same g): if it does not shrink they never meet.
+            if (then < now && then - a.radius - b.radius <= reach) join = std::max(join, std::max(e, f) + 1);
+        }
+    for (std::size_t f = 0; f < join; ++f)
+        system_->add_particle(falling_.position(falling[f], step_), falling_.velocity(falling[f], step_), Vec3::Zero(),
+                              falling[f].radius);
+    falling_.spheres().erase(falling_.spheres().begin(), falling_.spheres().begin() + std::ptrdiff_t(join));
+}
+
+std::int64_t Deposition::admission_step(const FallingSphere& s) const {
+    // admit_falling()'s test with nothing awake, solved for the step.
+    const double below = columns_.below(system_->box(), s.start, s.radius, params_.skin);
+    auto joins = [&](std::int64_t step) { return falling_.position(s, step + admission_horizon).z() <= below; };
+    std::int64_t step = std::max(step_ + 1, falling_.step_reaching(s, below - s.radius, 0) - admission_horizon);
+    step = (step + admission_horizon - 1) / admission_horizon * admission_horizon;  // a multiple of the horizon
+    while (!joins(step)) step += admission_horizon;  // the solution's rounding: once at most
+    return step;
+}
+
+Deposition::SphereState Deposition::spheres() const {
+    const auto& p = system_->particles();
+    SphereState out{p.position, p.velocity, p.angular_velocity, p.radius};
+    for (const auto& f : falling_.spheres()) {
+        out.position.push_back(falling_.position(f, step_));
+        out.velocity.push_back(falling_.velocity(f, step_));
+        out.angular_velocity.push_back(Vec3::Zero());
+        out.radius.push_back(f.radius);
+    }
+    return out;
 }
 
 StopReason Deposition::run(const RunControl& control) {
@@ -320,10 +441,17 @@ StopReason Deposition::run(const RunControl& control) {
             try_insert();
             if (inserted_ == before) break;
         }
+        admit_falling();
         if (settling_start_ >= 0) system_->set_settling_damping(settling() ? params_.settling_damping : 0.0);
-        const std::int64_t quiet = quiet_steps(control);
-        system_->steps(std::size_t(quiet));
-        step_ += quiet;
+        // With nothing awake nothing moves until the next event: the clock jumps to it.
+        const bool idle = closed_form_ && system_->awake_count() == 0;
+        const std::int64_t span = next_due_step(control, idle) - step_;
+        if (idle)
+            skipped_steps_ += span;
+        else
+            system_->steps(std::size_t(span));
+        released_particle_steps_ += span * inserted_;
+        step_ += span;
         time_ = double(step_) * dt;
         if (step_ % params_.check_every == 0) sample_and_check_rest();
         frame();
@@ -336,7 +464,7 @@ StopReason Deposition::run(const RunControl& control) {
                 last_checkpoint = Clock::now();
             }
         }
-        if ((step_ & 63) == 0 && progress.due()) {
+        if (progress.due()) {
             const auto now = Clock::now();
             const double span = std::chrono::duration<double>(now - rate_time).count();
             if (span > 0) steps_per_second = double(step_ - rate_step) / span;
@@ -346,7 +474,9 @@ StopReason Deposition::run(const RunControl& control) {
             progress.update(counting_steps ? double(step_) : double(inserted_),
                             "inserted " + std::to_string(inserted_) + "/" + std::to_string(params_.n) + " t=" +
                                 fmt(time_si()) + " s KE=" + fmt(kinetic) + " J contacts=" +
-                                std::to_string(system_->pair_contacts()) + " steps/s=" + fmt(steps_per_second, 3));
+                                std::to_string(system_->pair_contacts()) + " awake=" +
+                                std::to_string(system_->awake_count()) + " falling=" +
+                                std::to_string(falling_.spheres().size()) + " steps/s=" + fmt(steps_per_second, 3));
         }
     }
     elapsed_wall_ += wall_seconds();
@@ -374,16 +504,17 @@ BulkMeasure Deposition::bulk() const {
 io::Packing Deposition::packing() const {
     io::Packing out;
     const auto& p = system_->particles();
+    const auto all = spheres();  // with any still falling (a run stopped by a limit)
     const double L = units_.length;
     double top = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+    for (std::size_t i = 0; i < all.radius.size(); ++i) top = std::max(top, all.position[i].z() + all.radius[i]);
     out.edges = {system_->box().lx * L, system_->box().ly * L, std::max(top, 1e-300) * L};
     out.periodic = {true, true, false};
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        out.position.push_back(p.position[i] * L);
-        out.radius.push_back(p.radius[i] * L);
-        out.velocity.push_back(p.velocity[i] * units_.velocity());
-        out.angular_velocity.push_back(p.angular_velocity[i] * units_.angular_velocity());
+    for (std::size_t i = 0; i < all.radius.size(); ++i) {
+        out.position.push_back(all.position[i] * L);
+        out.radius.push_back(all.radius[i] * L);
+        out.velocity.push_back(all.velocity[i] * units_.velocity());
+        out.angular_velocity.push_back(all.angular_velocity[i] * units_.angular_velocity());
         out.id.push_back(std::int64_t(i));
     }
     std::size_t floor_contacts = 0;
@@ -419,6 +550,9 @@ io::Packing Deposition::packing() const {
     q.set("insertion_interval", insertion_interval_ * units_.time());
     q.set("inserted", double(inserted_));
     q.set("wall_time", elapsed_wall_);
+    q.set("particle_steps", double(particle_steps()));
+    q.set("released_particle_steps", double(released_particle_steps_));
+    q.set("skipped_steps", double(skipped_steps_));
     const auto b = bulk();
     q.set("bed_top", b.bed_top * L);
     q.set("phi_bulk", b.phi);
@@ -456,8 +590,9 @@ std::string Deposition::summary() const {
       << fmt(b.phi) << ", Z = " << fmt(b.z_mean) << " (+" << fmt(b.neck_mean) << " JKR necks) over "
       << b.bulk_particles << " particles; " << system_->pair_contacts() << " contacts, "
       << system_->floor_contacts() << " on the floor; " << system_->list_builds()
-      << " neighbour-list builds; wall time " << fmt(elapsed_wall_, 3) << " s ("
-      << fmt(elapsed_wall_ > 0 ? double(step_) / elapsed_wall_ : 0, 3) << " steps/s).";
+      << " neighbour-list builds; " << fmt(double(particle_steps()), 3) << " particle-steps integrated of "
+      << fmt(double(released_particle_steps_), 3) << " (" << skipped_steps_ << " steps skipped with nothing awake); wall time "
+      << fmt(elapsed_wall_, 3) << " s (" << fmt(elapsed_wall_ > 0 ? double(step_) / elapsed_wall_ : 0, 3) << " steps/s).";
     return s.str();
 }
 

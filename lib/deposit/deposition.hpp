@@ -11,6 +11,7 @@
 #include "core/rng.hpp"
 #include "dem/time_step.hpp"
 #include "dem/units.hpp"
+#include "deposit/flight.hpp"
 #include "deposit/measure.hpp"
 #include "deposit/parameters.hpp"
 #include "deposit/system.hpp"
@@ -59,6 +60,18 @@ public:
     /// The one-paragraph summary for stderr.
     std::string summary() const;
     BulkMeasure bulk() const;
+    /// Every sphere released so far, in release order: those in the system, then those still
+    /// falling in closed form (at the current step).
+    struct SphereState {
+        std::vector<Vec3> position, velocity, angular_velocity;
+        std::vector<double> radius;
+    };
+    SphereState spheres() const;
+    /// Work done: Σ over the steps of the spheres integrated, of the spheres released (what a
+    /// code integrating everything would integrate), and the steps skipped with nothing awake.
+    std::int64_t particle_steps() const { return particle_steps_ + system_->particle_steps(); }
+    std::int64_t released_particle_steps() const { return released_particle_steps_; }
+    std::int64_t skipped_steps() const { return skipped_steps_; }
 
     const Parameters& parameters() const { return params_; }
     const dem::TimeStep& time_step() const { return time_step_; }
@@ -88,12 +101,21 @@ private:
     /// Settling damping (Parameters::settling_damping) acts in the next step: it has started
     /// (sample_and_check_rest) and, with the "network" gate, everything is still landed.
     bool settling() const;
-    /// Whether run() has anything to do after `step` (a check, a frame, a checkpoint, progress,
-    /// a limit, an insertion...) before the next step.
-    bool due_after(std::int64_t step, const RunControl& control) const;
-    /// The steps from now up to the next one with something due after it (1 to 64): they run
-    /// as one System::steps() call.
-    std::int64_t quiet_steps(const RunControl& control) const;
+    /// The first step after the current one at which run() has something to do between two
+    /// steps: a check, a frame, a checkpoint, a limit, an insertion, the network gate's damping,
+    /// and (unless `idle`) progress with the signal and wall-clock tests every 64 steps. When
+    /// idle (nothing awake), also the steps at which a falling sphere is due to join.
+    std::int64_t next_due_step(const RunControl& control, bool idle) const;
+    /// The first step s > the current one with double(s)·Δt ≥ t (scaled; a far step when t is
+    /// not finite).
+    std::int64_t first_step_at(double t) const;
+    /// Spheres in closed-form flight whose bottom would come within the Verlet reach of the bed
+    /// (the column heights) or of an awake sphere within the next `horizon` steps join the
+    /// system now, with every sphere released before them (so indices stay in release order).
+    void admit_falling();
+    /// The step at which admit_falling() takes falling sphere s when nothing is awake.
+    std::int64_t admission_step(const FallingSphere& s) const;
+    static constexpr std::int64_t admission_horizon = 64;
     /// Contacts at a sliding, twisting or rolling limit now (within 0.1 %).
     std::size_t slipping_contacts() const;
 
@@ -102,6 +124,15 @@ private:
     std::unique_ptr<dem::ContactModel> model_;
     std::unique_ptr<dem::ContactModel> floor_model_;  ///< the floor's law (Parameters::floor_normal)
     std::unique_ptr<System> system_;
+    /// Released spheres not yet in the system (Parameters::sleeping: closed-form flight; off:
+    /// they join at release) and the column heights of the spheres at rest.
+    Flights falling_;
+    ColumnHeights columns_;
+    bool closed_form_ = false;
+    bool fill_over_ = false;  ///< every sphere released and the last one reached the bed
+    std::int64_t particle_steps_ = 0;           ///< of earlier segments (resume)
+    std::int64_t released_particle_steps_ = 0;
+    std::int64_t skipped_steps_ = 0;
     dem::TimeStep time_step_;
     double stability_bound_ = 0;
     std::vector<double> radii_;          ///< all N radii (scaled), drawn up front

@@ -67,7 +67,10 @@ void Parameters::validate() const {
     require(settling_gate == "network" || settling_gate == "fill",
             "--settling-gate must be network or fill, got '" + settling_gate + "'");
     require(sleep_hops >= 1, "--sleep-hops must be >= 1, got " + std::to_string(sleep_hops));
-    require(wake_speed > rest_speed, "--wake-speed must exceed --rest-speed (both in U0), got " + num(wake_speed));
+    require(sleep_speed > 0, "--sleep-speed must be > 0 (in U0), got " + num(sleep_speed));
+    require(fill_damping >= 0 && fill_damping < 1, "--fill-damping must lie in [0, 1), got " + num(fill_damping));
+    require(wake_speed > sleep_speed, "--wake-speed must exceed --sleep-speed (both in U0), got " + num(wake_speed));
+    require(wake_force > 0, "--wake-force must be > 0 (a fraction of a sleeper's force capacity), got " + num(wake_force));
     require(max_time > 0 && max_wall > 0 && max_steps > 0, "time and step limits must be > 0");
     require(bulk_margin >= 0, "--bulk-margin must be >= 0");
     dem::ContactModel::validate(contact);
@@ -129,8 +132,11 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("settling_damping", settling_damping);
     out.set("settling_gate", settling_gate);
     out.set("sleeping", sleeping ? "true" : "false");
+    out.set("sleep_speed_over_u0", sleep_speed);
+    out.set("fill_damping", fill_damping);
     out.set("sleep_hops", double(sleep_hops));
     out.set("wake_speed_over_u0", wake_speed);
+    out.set("wake_force", wake_force);
     out.set("max_time", max_time);
     out.set("max_wall", max_wall);
     out.set("max_steps", double(max_steps));
@@ -203,8 +209,12 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.settling_damping = number("settling_damping", 0.0);  // records older than the option had none
     p.settling_gate = text("settling_gate", "network");  // records older than the option had the network gate
     p.sleeping = text("sleeping", "false") == "true";  // records older than the option did not sleep
+    p.sleep_speed = number("sleep_speed_over_u0", p.rest_speed);  // records older than the option slept below the rest speed
+    p.fill_damping = number("fill_damping", 0.0);  // records older than the option had none
     p.sleep_hops = int(number("sleep_hops", p.sleep_hops));
     p.wake_speed = number("wake_speed_over_u0", p.wake_speed);
+    // Records older than the option woke on contacts and speed only.
+    p.wake_force = number("wake_force", std::numeric_limits<double>::infinity());
     p.max_time = number("max_time", p.max_time);
     p.max_wall = number("max_wall", p.max_wall);
     p.max_steps = std::int64_t(number("max_steps", double(p.max_steps)));

@@ -61,14 +61,29 @@ struct Parameters {
     /// rest_checks checks, so the damping cannot change which contacts exist, after an undamped
     /// sway of tens of ms in a 5000-sphere bed (measured: Z 0.010 higher, φ the same, at N = 1000).
     std::string settling_gate = "fill";
-    /// Sleeping (System::sleep; docs/deposit.md, "Sleeping"): once settling has started, a sphere
-    /// of the bed that has been below the rest speed (rest_speed U0, for v and for Ω r) for
-    /// rest_checks consecutive checks, with every sphere within sleep_hops contacts of it, stops
-    /// being integrated; spheres aloft stay awake. A sleeper wakes when a contact of it with an
-    /// awake sphere forms or breaks, or an awake sphere touching it is faster than wake_speed U0.
+    /// Paying only for the spheres that move (docs/deposit.md, "What sleeps, what wakes"), from
+    /// the first insertion on: a sphere of the bed that has been below the rest speed (rest_speed
+    /// U0, for v and for Ω r) for rest_checks consecutive checks, with every sphere within
+    /// sleep_hops contacts of it, stops being integrated; spheres aloft stay awake. A sleeper
+    /// wakes when a contact of it with an awake sphere forms or breaks, an awake sphere touching
+    /// it is faster than wake_speed U0, or its contact force moves by more than wake_force of its
+    /// capacity (System::set_wake_force). With it, released spheres fall in closed form until
+    /// they come within the Verlet reach of something (flight.hpp), and time in which nothing is
+    /// awake is skipped to the next event. Off: every sphere is integrated at every step.
     bool sleeping = true;
+    /// During the fill a sphere is quiet below sleep_speed U0 (v and Ω r): above the bed's
+    /// rigid recoil from each arrival (≈ U0 m/M_bed) while the bed is small, and an amplitude of
+    /// at most v/ω ≈ 1e-3 r_p0 for the bed's ringing; once the last sphere has reached the bed
+    /// everything wakes and spheres sleep below rest_speed, so the rest criterion is unchanged.
+    double sleep_speed = 1e-2;
+    /// With sleeping: λ of the local damping from the first insertion on, on spheres of the bed
+    /// none of whose contacts formed or broke within rest_checks × check_every steps
+    /// (System::set_quiet_damping), so that the bed in place stops ringing and can sleep while
+    /// the fill goes on (0: none).
+    double fill_damping = 0.7;
     int sleep_hops = 3;
-    double wake_speed = 1e-2;              ///< in U0
+    double wake_speed = 5e-2;              ///< in U0
+    double wake_force = 1e-2;              ///< fraction of a sleeper's force capacity
     double max_time = std::numeric_limits<double>::infinity();       ///< simulated seconds
     double max_wall = std::numeric_limits<double>::infinity();       ///< wall-clock seconds
     std::int64_t max_steps = 1000000000000000000;  ///< 1e18: unlimited

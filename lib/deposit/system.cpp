@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
@@ -17,6 +18,16 @@ namespace {
 constexpr std::uint32_t floor_index = std::numeric_limits<std::uint32_t>::max();
 bool pair_less(std::uint32_t i1, std::uint32_t j1, std::uint32_t i2, std::uint32_t j2) {
     return i1 < i2 || (i1 == i2 && j1 < j2);
+}
+/// body(0 .. count−1), shared by the team when `shared`, else serially with no parallel region at
+/// all (an empty region still costs ~0.3 µs, a tenth of a step on a few awake spheres).
+template <class Body> void for_each_index(bool shared, std::size_t count, Body body) {
+    if (shared) {
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(count); ++k) body(std::size_t(k));
+    } else {
+        for (std::size_t k = 0; k < count; ++k) body(k);
+    }
 }
 }  // namespace
 
@@ -36,6 +47,9 @@ std::size_t System::add_particle(const Vec3& x, const Vec3& v, const Vec3& w, do
     floor_history_.push_back(dem::ContactHistory{});
     contact_count_.push_back(0);
     asleep_.push_back(0);
+    sleep_force_.push_back(Vec3::Zero());
+    undamped_for_.push_back(0);
+    sleep_capacity_.push_back(0.0);
     // A sphere inserted out of everybody's reach joins the list with no pairs, and the list stays
     // valid: in a fill that saves most of the rebuilds the insertions would cost (one every ~150
     // steps at a dense pour, as often as the falling spheres trigger one).
@@ -237,6 +251,21 @@ void System::plan_passes() {
 }
 
 void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt) {
+    Vec3 f, t;
+    unsigned count = sum_pairs(k, f, t);
+    dem::ContactForces r;
+    if (floor_ && floor_model_.wall_forces(floor_coefficients_[k], floor_wall_, particles_.position[k], v[k], w[k],
+                                           floor_history_[k], dt, r)) {
+        ++count;
+        f += r.force_i;
+        t += r.torque_i;
+    }
+    particles_.force[k] = f;
+    particles_.torque[k] = t;
+    contact_count_[k] = std::uint16_t(count);
+}
+
+unsigned System::sum_pairs(std::size_t k, Vec3& force, Vec3& torque) const {
     // Scalar accumulators and the table's arrays as raw pointers held in registers: through
     // Eigen temporaries and the vectors' members, GCC spilled the sums and reloaded every array's
     // address at each contact (this pass was a fifth of a step).
@@ -266,24 +295,21 @@ void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::
             t0 += tx[c], t1 += ty[c], t2 += tz[c];
         }
     }
-    Vec3 f(f0, f1, f2), t(t0, t1, t2);
-    dem::ContactForces r;
-    if (floor_ && floor_model_.wall_forces(floor_coefficients_[k], floor_wall_, particles_.position[k], v[k], w[k],
-                                           floor_history_[k], dt, r)) {
-        ++count;
-        f += r.force_i;
-        t += r.torque_i;
-    }
-    particles_.force[k] = f;
-    particles_.torque[k] = t;
-    contact_count_[k] = std::uint16_t(count);
+    force = Vec3(f0, f1, f2);
+    torque = Vec3(t0, t1, t2);
+    return count;
 }
 
 bool System::finish_particle(std::size_t k, bool next) {
     auto& p = particles_;
     Vec3 f = p.force[k], t = p.torque[k];
-    if (settling_damping_ > 0.0 && contact_count_[k] > 0) {
-        integrator_.local_damping(p, k, settling_damping_, f, t);
+    double lambda = settling_damping_;
+    if (lambda == 0.0 && quiet_damping_ > 0.0) {
+        if (undamped_for_[k] == 0) lambda = quiet_damping_;
+        else --undamped_for_[k];
+    }
+    if (lambda > 0.0 && contact_count_[k] > 0) {
+        integrator_.local_damping(p, k, lambda, f, t);
         p.force[k] = f;
         p.torque[k] = t;
     }
@@ -324,8 +350,13 @@ void System::steps(std::size_t count) {
     const std::size_t n = particles_.size();
     bool advanced = false;  // the next step's kick–drift is done (fused into the last pass)
     while (count > 0) {
-        if (sleeping_ > 0) {  // sleepers are only put to sleep between calls, so nothing is advanced
+        // With sleepers, or too few spheres to share (the team's regions and the shares' timing
+        // then cost more than the step: ~8 µs against ~1 µs for 50 spheres here), one step at a
+        // time over the awake spheres. Sleepers are put to sleep only between calls, so nothing is
+        // advanced yet.
+        if (sleeping_ > 0 || n <= dem::parallel_threshold || quiet_damping_ > 0.0) {
             step_awake();
+            particle_steps_ += std::int64_t(awake_.size());
             --count;
             continue;
         }
@@ -339,6 +370,7 @@ void System::steps(std::size_t count) {
         }
         if (!checkable || moved) rebuild();
         const std::size_t done = finish_steps(count);
+        particle_steps_ += std::int64_t(done * n);
         count -= done;
         advanced = count > 0;
     }
@@ -394,6 +426,7 @@ std::size_t System::finish_steps(std::size_t count) {
 
 void System::sleep(const std::vector<std::uint32_t>& which) {
     auto& p = particles_;
+    std::vector<std::uint32_t> fresh;
     for (const std::uint32_t k : which) {
         if (k >= p.size()) internal_error("sleep: particle " + std::to_string(k) + " out of range");
         if (asleep_[k]) continue;
@@ -401,8 +434,61 @@ void System::sleep(const std::vector<std::uint32_t>& which) {
         ++sleeping_;
         p.velocity[k].setZero();
         p.angular_velocity[k].setZero();
+        fresh.push_back(k);
     }
     awake_stale_ = true;
+    if (fresh.empty() || as_i_start_.size() != p.size() + 1) return;  // no table yet: no contacts
+    // Contacts between two sleepers keep the force of an evaluation at rest (each once: from its
+    // i, or from its j when i is not one of the new sleepers).
+    const auto state = contact_state();
+    std::vector<std::uint8_t> is_fresh(p.size(), 0);
+    for (const std::uint32_t k : fresh) is_fresh[k] = 1;
+    for (const std::uint32_t k : fresh) {
+        for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
+            const std::uint32_t c = as_i_contact_[e];
+            if (pairs_.touching[c] != 0.0 && asleep_[pairs_.j[c]]) model_.pair_forces(state.batch, c, c + 1, 0.0);
+        }
+        for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
+            const std::uint32_t c = as_j_contact_[e];
+            if (pairs_.touching[c] != 0.0 && asleep_[pairs_.i[c]] && !is_fresh[pairs_.i[c]])
+                model_.pair_forces(state.batch, c, c + 1, 0.0);
+        }
+    }
+    const double weight = integrator_.gravity().norm();
+    for (const std::uint32_t k : fresh) {
+        Vec3 torque;
+        sum_pairs(k, sleep_force_[k], torque);
+        double capacity = p.mass[k] * weight;
+        auto add = [&](std::uint32_t c) {
+            if (pairs_.touching[c] != 0.0) capacity += pairs_.force(c).norm() + pairs_.pulloff_force[c];
+        };
+        for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) add(as_i_contact_[e]);
+        for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) add(as_j_contact_[e]);
+        sleep_capacity_[k] = capacity;
+    }
+}
+
+void System::wake_all() {
+    if (sleeping_ == 0) return;
+    std::fill(asleep_.begin(), asleep_.end(), 0);
+    sleeping_ = 0;
+    awake_stale_ = true;
+}
+
+std::vector<System::SleepReference> System::sleep_references() const {
+    std::vector<SleepReference> out;
+    for (std::size_t k = 0; k < asleep_.size(); ++k)
+        if (asleep_[k]) out.push_back({std::uint32_t(k), sleep_force_[k], sleep_capacity_[k]});
+    return out;
+}
+
+void System::restore_sleep_references(const std::vector<SleepReference>& references) {
+    for (const auto& r : references) {
+        if (r.particle >= asleep_.size() || !asleep_[r.particle])
+            internal_error("restore_sleep_references: particle " + std::to_string(r.particle) + " is not asleep");
+        sleep_force_[r.particle] = r.force;
+        sleep_capacity_[r.particle] = r.capacity;
+    }
 }
 
 std::vector<std::uint8_t> System::grounded() const {
@@ -453,17 +539,20 @@ void System::update_awake() {
 }
 
 void System::step_awake() {
-    // The same step as step(), on the awake spheres only and serially (their contacts in runs of
-    // SIMD lanes); a sleeper keeps its position, zero velocities, forces and contact count.
+    // The same step as step(), on the awake spheres only (their contacts in runs of SIMD lanes); a
+    // sleeper keeps its position, zero velocities, forces and contact count. With more awake
+    // spheres than the parallel threshold the team shares the per-particle and per-contact
+    // passes: each item writes only its own slots, so the bits do not depend on who did which.
     auto& p = particles_;
     auto& x = p.position;
     const std::size_t n = x.size();
     if (awake_stale_) update_awake();
     const bool checkable = !list_stale_ && list_.covers(n);
-    bool moved = false;
-    for (const std::uint32_t k : awake_)
-        if (advance(k, checkable)) moved = true;
-    if (!checkable || moved) rebuild();
+    std::atomic<bool> moved{false};
+    for_each_index(awake_.size() > dem::parallel_threshold, awake_.size(), [&](std::size_t a) {
+        if (advance(awake_[a], checkable)) moved.store(true, std::memory_order_relaxed);
+    });
+    if (!checkable || moved.load()) rebuild();
     if (awake_stale_) update_awake();
     const double dt = integrator_.dt();
     const auto state = contact_state();
@@ -472,12 +561,16 @@ void System::step_awake() {
     touching_before_.clear();
     for (const auto& [first, end] : awake_runs_)
         touching_before_.insert(touching_before_.end(), pairs_.touching.begin() + first, pairs_.touching.begin() + end);
-    for (const auto& [first, end] : awake_runs_) model_.pair_forces(batch, first, end, dt);
+    for_each_index(awake_.size() > dem::parallel_threshold, awake_runs_.size(),
+                   [&](std::size_t r) { model_.pair_forces(batch, awake_runs_[r].first, awake_runs_[r].second, dt); });
     // Sleepers wake now (ascending index), to be summed and kicked with the awake ones from this
     // step on, when an awake sphere touching them is faster than the wake speed, or when one of
     // their contacts with an awake sphere forms or breaks (their contact set is no longer the
     // one they fell asleep with, e.g. the sphere under them rolled away).
-    std::vector<std::uint32_t> woken;
+    // A sleeper touched by an awake sphere that does neither also wakes when its contact force
+    // has moved by more than wake_force_ of its capacity since it fell asleep (the sphere landed on
+    // it, say, pushes it without a new contact).
+    std::vector<std::uint32_t> woken, pressed;
     const double wake2 = wake_speed_ * wake_speed_;
     std::size_t e = 0;
     for (const auto& [first, end] : awake_runs_)
@@ -485,9 +578,19 @@ void System::step_awake() {
             const bool now = pairs_.touching[c] != 0.0, changed = now != (touching_before_[e] != 0.0);
             if (!now && !changed) continue;
             const std::uint32_t i = pairs_.i[c], j = pairs_.j[c];
-            if (asleep_[i] && (changed || p.velocity[j].squaredNorm() > wake2)) woken.push_back(i);
-            if (asleep_[j] && (changed || p.velocity[i].squaredNorm() > wake2)) woken.push_back(j);
+            if (changed) undamped_for_[i] = undamped_for_[j] = quiet_window_;
+            if (asleep_[i]) (changed || p.velocity[j].squaredNorm() > wake2 ? woken : pressed).push_back(i);
+            if (asleep_[j]) (changed || p.velocity[i].squaredNorm() > wake2 ? woken : pressed).push_back(j);
         }
+    if (std::isfinite(wake_force_) && !pressed.empty()) {
+        std::sort(pressed.begin(), pressed.end());
+        pressed.erase(std::unique(pressed.begin(), pressed.end()), pressed.end());
+        for (const std::uint32_t k : pressed) {
+            Vec3 force, torque;
+            sum_pairs(k, force, torque);
+            if ((force - sleep_force_[k]).norm() > wake_force_ * sleep_capacity_[k]) woken.push_back(k);
+        }
+    }
     if (!woken.empty()) {
         std::sort(woken.begin(), woken.end());
         woken.erase(std::unique(woken.begin(), woken.end()), woken.end());
@@ -510,10 +613,10 @@ void System::step_awake() {
         sleeping_ -= woken.size();
         update_awake();
     }
-    for (const std::uint32_t k : awake_) {
-        sum_particle(k, v, w, dt);
-        finish_particle(k, false);
-    }
+    for_each_index(awake_.size() > dem::parallel_threshold, awake_.size(), [&](std::size_t a) {
+        sum_particle(awake_[a], v, w, dt);
+        finish_particle(awake_[a], false);
+    });
     ++steps_since_build_;
 }
 

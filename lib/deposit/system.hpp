@@ -51,6 +51,18 @@ public:
     /// deposition turns it on only once every sphere has landed (deposition.hpp, settling).
     void set_settling_damping(double lambda) { settling_damping_ = lambda; }
     double settling_damping() const { return settling_damping_; }
+    /// The same damping λ, before the settling damping starts, on the spheres touching something
+    /// none of whose contacts formed or broke in the last `window` steps: during a fill it removes
+    /// the elastic ringing of the bed in place (docs/deposit.md), while an arriving sphere and the
+    /// spheres it lands on keep the model's own dissipation through their impact and
+    /// rearrangement. 0: none. Steps then go through the awake path, which sees contacts change.
+    void set_quiet_damping(double lambda, std::uint32_t window) {
+        quiet_damping_ = lambda;
+        quiet_window_ = window;
+    }
+    /// Per particle: steps left before it is damped again (for checkpoints), and its restore.
+    const std::vector<std::uint32_t>& undamped_for() const { return undamped_for_; }
+    void restore_undamped_for(const std::vector<std::uint32_t>& steps) { undamped_for_ = steps; }
     /// One velocity-Verlet step: kick–drift, wrap, lid, rebuild if needed, forces, (settling
     /// damping), kick.
     void step();
@@ -66,9 +78,36 @@ public:
     /// awake set is the few spheres still aloft or disturbed). A sleeper wakes in the step one of
     /// its contacts with an awake sphere forms or breaks, or an awake sphere touching it is faster
     /// than the wake speed.
+    /// A sphere falling asleep has its contacts with other sleepers evaluated at rest (Δt = 0,
+    /// v = Ω = 0 at both ends), so the force they keep is a function of positions and histories
+    /// alone (which checkpoints keep), and its contact force then is its reference for waking.
     void sleep(const std::vector<std::uint32_t>& which);
+    /// Wakes every sleeper (at rest: v = Ω = 0; the contacts between sleepers hold their
+    /// at-rest forces until the next step evaluates them).
+    void wake_all();
     /// Scaled speed above which an awake sphere wakes the sleepers it touches.
     void set_wake_speed(double speed) { wake_speed_ = speed; }
+    /// A sleeper also wakes when the sum of its contact forces differs from the sum when it fell
+    /// asleep by more than `fraction` of its capacity m|g| + Σ_c (|F_c| + F_C,c) (weight, the
+    /// forces it carried, the pull-off forces of its contacts).
+    void set_wake_force(double fraction) { wake_force_ = fraction; }
+    /// The reference of each sleeper for that test (for checkpoints), and its restore, after
+    /// sleep() of the same spheres.
+    struct SleepReference {
+        std::uint32_t particle;
+        Vec3 force;
+        double capacity;
+    };
+    std::vector<SleepReference> sleep_references() const;
+    void restore_sleep_references(const std::vector<SleepReference>& references);
+    /// The awake spheres, ascending.
+    const std::vector<std::uint32_t>& awake() {
+        if (awake_stale_) update_awake();
+        return awake_;
+    }
+    std::size_t awake_count() const { return particles_.size() - sleeping_; }
+    /// Σ over the steps of the spheres integrated (in this process).
+    std::int64_t particle_steps() const { return particle_steps_; }
     /// Per particle: 1 when a chain of touching contacts joins it to the floor (the bed), 0 for
     /// spheres aloft, alone or stuck together in flight.
     std::vector<std::uint8_t> grounded() const;
@@ -129,6 +168,9 @@ private:
     /// Particle k's force and torque from its contacts in partner order and the floor, and its
     /// contact count (pass 2 of a step, or of evaluate_forces).
     void sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt);
+    /// The force and torque of particle k's pair contacts (the last results, in partner order)
+    /// and their number: the first part of sum_particle.
+    unsigned sum_pairs(std::size_t k, Vec3& force, Vec3& torque) const;
     /// The rest of a step for particle k after its sum: settling damping (if on) and the second
     /// kick; with `next`, also the next step's kick–drift and place(), whose answer it returns.
     bool finish_particle(std::size_t k, bool next);
@@ -174,6 +216,9 @@ private:
     bool list_stale_ = true;
     double lid_ = std::numeric_limits<double>::infinity();
     double settling_damping_ = 0.0;
+    double quiet_damping_ = 0.0;
+    std::uint32_t quiet_window_ = 0;
+    std::vector<std::uint32_t> undamped_for_;  ///< per particle: steps until quiet damping applies
     // pairs_ holds two runs, each in (i, j) order: the contacts touching at the last rebuild
     // [0, touching_end_), then the other candidates.
     std::size_t touching_end_ = 0;
@@ -187,10 +232,14 @@ private:
     std::vector<std::uint8_t> asleep_;
     std::size_t sleeping_ = 0;
     double wake_speed_ = std::numeric_limits<double>::infinity();
+    double wake_force_ = std::numeric_limits<double>::infinity();
+    std::vector<Vec3> sleep_force_;         ///< per particle: Σ pair forces when it fell asleep
+    std::vector<double> sleep_capacity_;    ///< per particle: the scale of the wake-force test
     std::vector<std::uint32_t> awake_;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> awake_runs_;
     std::vector<double> touching_before_;  ///< step_awake's scratch: touching of the runs before the step
     bool awake_stale_ = true;
+    std::int64_t particle_steps_ = 0;
 };
 
 }  // namespace sizetopo::deposit

@@ -22,24 +22,25 @@ io::TrajectoryLayout trajectory_layout(const Deposition& run) {
 }
 
 io::TrajectoryFrame trajectory_frame(const Deposition& run) {
-    const auto& p = run.system().particles();
+    const auto p = run.spheres();  // with the spheres still falling in closed form
     const auto& u = run.units();
     const double L = u.length;
     io::TrajectoryFrame f;
     f.step = run.step();
     f.time = run.time_si();
     double top = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+    const std::size_t n = p.radius.size();
+    for (std::size_t i = 0; i < n; ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
     f.edges = {run.system().box().lx * L, run.system().box().ly * L, std::max(top, 1e-300) * L};
-    f.position.reserve(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    f.position.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
         f.position.push_back(p.position[i] * L);
         f.radius.push_back(p.radius[i] * L);
         f.velocity.push_back(p.velocity[i] * u.velocity());
         f.angular_velocity.push_back(p.angular_velocity[i] * u.angular_velocity());
     }
-    std::vector<char> in_bed(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) in_bed[i] = run.system().contact_count()[i] > 0;
+    std::vector<char> in_bed(n, 0);
+    for (std::size_t i = 0; i < run.system().particles().size(); ++i) in_bed[i] = run.system().contact_count()[i] > 0;
     f.observables = {run.system().kinetic_energy() * u.energy(), double(run.system().pair_contacts()),
                      bed_top(p.position, p.radius, run.system().box().lx, run.system().box().ly, &in_bed) * L};
     return f;
@@ -60,7 +61,7 @@ Trajectory::Trajectory(const TrajectoryRecord& record, const Deposition& run)
 }
 
 void Trajectory::record(const Deposition& run) {
-    if (run.step() == writer_->last_step() || run.system().particles().size() == 0) return;
+    if (run.step() == writer_->last_step() || run.inserted() == 0) return;
     writer_->append(trajectory_frame(run));
 }
 

@@ -122,6 +122,7 @@ TEST(Deposition, SettlingDampsTheRingingWithoutChangingTheStructure) {
     // its ringing.
     auto p = small_adhesive(60, 8);
     p.settling_gate = "network";
+    p.sleeping = false;  // integrate everything: the fill's damping would quieten the ringing bed too
     p.max_steps = 60000;
     Deposition settled(p);
     ASSERT_EQ(settled.run(RunControl{}), StopReason::rest);

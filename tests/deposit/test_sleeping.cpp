@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 #include <utility>
@@ -110,30 +111,37 @@ TEST(Sleeping, ASleeperWakesWhenAContactWithAnAwakeSphereBreaks) {
     EXPECT_EQ(s.asleep()[0], 0);
 }
 
-TEST(Sleeping, ADepositionThatSleepsEndsWithTheSameContacts) {
-    // The 60-sphere bed of the rest test, with sleeping (the default) and without: spheres fall
-    // asleep only once they and their surroundings are below the rest criterion's speed, so the
-    // two end states have the same contacts and nearly the same positions.
-    auto p = small_adhesive(60, 8);
-    p.max_steps = 80000;
-    ASSERT_TRUE(p.sleeping);
-    Deposition sleeping(p);
-    ASSERT_EQ(sleeping.run(RunControl{}), StopReason::rest);
-    EXPECT_GT(sleeping.system().sleeping(), 0u);
-    auto q = p;
-    q.sleeping = false;
-    Deposition awake(q);
-    ASSERT_EQ(awake.run(RunControl{}), StopReason::rest);
-    EXPECT_EQ(awake.system().sleeping(), 0u);
-    EXPECT_EQ(contact_pairs(sleeping), contact_pairs(awake));
-    const auto& a = sleeping.system().particles();
-    const auto& b = awake.system().particles();
-    double worst = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        worst = std::max(worst, sleeping.system().box().separation(a.position[i], b.position[i]).norm());
-    // Measured: 8e-5 r_p0 (the bulk sleeps while the last spheres on top still roll into place,
-    // and the spheres near them move on by less than the rest speed allows).
-    EXPECT_LT(worst, 1e-3) << "largest displacement, r_p0";
+TEST(Sleeping, ADepositionThatSleepsHasThePackingOfOneThatIntegratesEverything) {
+    // The 60-sphere bed of the rest test, four seeds with sleeping (the default: fill damping,
+    // closed-form flight, skipped idle time) and four without. A deposition is chaotic, so the
+    // two differ sphere by sphere; their φ and Z must agree within the seed-to-seed spread:
+    // |Δ mean| below three standard errors of the difference (measured in docs/notes).
+    std::vector<double> phi[2], z[2];
+    for (int mode = 0; mode < 2; ++mode)
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+            auto p = small_adhesive(60, 8);
+            p.max_steps = 200000;
+            p.seed = seed;
+            p.sleeping = mode == 0;
+            Deposition d(p);
+            ASSERT_EQ(d.run(RunControl{}), StopReason::rest) << "seed " << seed << " mode " << mode;
+            const auto b = d.bulk();
+            phi[mode].push_back(b.phi);
+            z[mode].push_back(b.z_mean);
+        }
+    auto mean = [](const std::vector<double>& v) { double s = 0; for (double x : v) s += x; return s / double(v.size()); };
+    auto var = [&](const std::vector<double>& v) {
+        const double m = mean(v);
+        double s = 0;
+        for (double x : v) s += (x - m) * (x - m);
+        return s / double(v.size() - 1);
+    };
+    for (auto* q : {phi, z}) {
+        const double diff = mean(q[0]) - mean(q[1]);
+        const double se = std::sqrt(var(q[0]) / 4 + var(q[1]) / 4);
+        EXPECT_LT(std::abs(diff), 3 * se + 1e-3) << (q == phi ? "phi" : "Z") << ": sleeping " << mean(q[0])
+                                                 << ", integrating everything " << mean(q[1]);
+    }
 }
 
 TEST(Sleeping, InterruptedWhileSomeSleepThenResumedEndsBitwiseIdentical) {
