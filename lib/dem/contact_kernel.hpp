@@ -45,6 +45,7 @@ template <class T> struct ForceLanes {
 struct ContactReportValues {
     double contact_radius, normal_force, elastic_normal_force, sliding_force, twisting_torque, rolling_torque,
         normal_energy, spring_energy;
+    bool sliding_at_limit, twisting_at_limit, rolling_at_limit;
 };
 
 /// The contact law: n is the unit normal from i to j (or into the wall), v_rel = v_i − v_j.
@@ -70,8 +71,11 @@ SIZETOPO_LANE Mask<T> contact_law(const ModelCoefficients& c, const CoefficientL
     SlidingState<T> sliding;
     Sliding::evaluate(c, pc, normal, eta, n, k.slip_velocity, dt, history.sliding, sliding);
     T twist_energy, roll_energy;
-    const T twist_torque = Twisting::evaluate(c, normal, sliding, k.twist_rate, dt, history.twist, twist_energy);
-    const V3<T> roll_torque = Rolling::evaluate(c, pc, normal, n, k.rolling_velocity, dt, history.rolling, roll_energy);
+    Mask<T> twist_at_limit, roll_at_limit;
+    const T twist_torque =
+        Twisting::evaluate(c, normal, sliding, k.twist_rate, dt, history.twist, twist_energy, twist_at_limit);
+    const V3<T> roll_torque =
+        Rolling::evaluate(c, pc, normal, n, k.rolling_velocity, dt, history.rolling, roll_energy, roll_at_limit);
 
     // Assembly (reference §2.5): force on i is −F_n n + F_s; sliding torques l_i n×F_s and
     // l_j n×F_s; twisting ±M_t n; rolling ±M_r.
@@ -93,6 +97,9 @@ SIZETOPO_LANE Mask<T> contact_law(const ModelCoefficients& c, const CoefficientL
             report->rolling_torque = std::sqrt(norm2(roll_torque));
             report->normal_energy = normal.energy;
             report->spring_energy = sliding.energy + twist_energy + roll_energy;
+            report->sliding_at_limit = sliding.at_limit;
+            report->twisting_at_limit = twist_at_limit;
+            report->rolling_at_limit = roll_at_limit;
         }
     }
     return active;
@@ -126,6 +133,9 @@ template <class Normal, class Damping, class Sliding, class Twisting, class Roll
             r.rolling_torque = values.rolling_torque;
             r.normal_energy = values.normal_energy;
             r.spring_energy = values.spring_energy;
+            r.sliding_at_limit = values.sliding_at_limit;
+            r.twisting_at_limit = values.twisting_at_limit;
+            r.rolling_at_limit = values.rolling_at_limit;
         }
     }
     return active;

@@ -126,6 +126,11 @@ struct ContactResult : ContactForces {
     double rolling_torque = 0;     ///< |M_r|
     double normal_energy = 0;      ///< elastic energy of the normal law, 0 at δ = 0 (first touch)
     double spring_energy = 0;      ///< ½k_T|ξ_s|² + ½k_Q θ² + ½(k_R/R)|ξ_L|²
+    /// Each slot's own word on whether it is at its cap (within 0.1 %, contact_state.hpp
+    /// at_limit_fraction): the Coulomb slider, the twisting slider, the rolling cap (Marshall's
+    /// |ξ_L| ≤ θ_crit R, or sds's |F_r| ≤ μ_roll F_n,crit).
+    bool sliding_at_limit = false, twisting_at_limit = false, rolling_at_limit = false;
+    bool at_limit() const { return sliding_at_limit || twisting_at_limit || rolling_at_limit; }
 };
 
 /// Scalar coefficients shared by every contact of a model (resolved from the options once).

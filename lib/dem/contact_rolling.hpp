@@ -22,7 +22,8 @@ struct RollingMarshall {
     static constexpr bool needs_radius_ratio = true;
     template <class T>
     SIZETOPO_LANE static V3<T> evaluate(const ModelCoefficients& c, const CoefficientLanes<T>& p, const NormalState<T>& s,
-                                        const V3<T>& n, const V3<T>& rolling_velocity, double dt, V3<T>& xi, T& energy) {
+                                        const V3<T>& n, const V3<T>& rolling_velocity, double dt, V3<T>& xi, T& energy,
+                                        Mask<T>& at_limit) {
         using namespace lanes;
         const T stiffness = 4.0 * p.pulloff_force * s.radius_ratio_15;
         project_to_tangent_plane(xi, n);
@@ -30,6 +31,7 @@ struct RollingMarshall {
         const T cap = c.critical_rolling_angle * p.effective_radius;
         const T length2 = norm2(xi);
         const auto capped = length2 > cap * cap;
+        at_limit = both(cap > 0.0, length2 >= (at_limit_fraction * at_limit_fraction) * (cap * cap));
         if (any(capped)) xi = select(capped, xi * (cap / lanes::sqrt(length2)), xi);
         // Work of the torque pair is −M·(Ω_i − Ω_j) = (k_R/R) ξ·v_L, so the stored energy is
         // ½(k_R/R)|ξ_L|².
@@ -65,7 +67,8 @@ struct RollingSDS {
     static constexpr bool needs_radius_ratio = false;
     template <class T>
     SIZETOPO_LANE static V3<T> evaluate(const ModelCoefficients& c, const CoefficientLanes<T>& p, const NormalState<T>& s,
-                                        const V3<T>& n, const V3<T>& rolling_velocity, double dt, V3<T>& xi, T& energy) {
+                                        const V3<T>& n, const V3<T>& rolling_velocity, double dt, V3<T>& xi, T& energy,
+                                        Mask<T>& at_limit) {
         using namespace lanes;
         const T stiffness = splat<T>(c.rolling_stiffness), damping = p.rolling_gamma;
         const T limit = c.rolling_friction * lanes::abs(s.elastic_force + 2.0 * p.pulloff_force);
@@ -76,6 +79,7 @@ struct RollingSDS {
         V3<T> force = -stiffness * xi - damping * rolling_velocity;
         const T magnitude2 = norm2(force);
         const auto over = magnitude2 > limit * limit;
+        at_limit = both(limit > 0.0, magnitude2 >= (at_limit_fraction * at_limit_fraction) * (limit * limit));
         if (any(over)) {
             const T zero = splat<T>(0.0);
             const auto sprung = norm2(xi) > 0.0;
@@ -94,9 +98,10 @@ struct RollingNone {
     static constexpr bool needs_radius_ratio = false;
     template <class T>
     SIZETOPO_LANE static V3<T> evaluate(const ModelCoefficients&, const CoefficientLanes<T>&, const NormalState<T>&,
-                                        const V3<T>&, const V3<T>&, double, V3<T>&, T& energy) {
+                                        const V3<T>&, const V3<T>&, double, V3<T>&, T& energy, Mask<T>& at_limit) {
         const T zero = lanes::splat<T>(0.0);
         energy = zero;
+        at_limit = zero > zero;
         return {zero, zero, zero};
     }
 };

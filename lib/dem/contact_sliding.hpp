@@ -38,6 +38,7 @@ struct SlidingMindlin {
                                             2.0 * p.pulloff_force);
         const T magnitude2 = norm2(force);
         const auto slips = magnitude2 > out.limit * out.limit;
+        out.at_limit = both(out.limit > 0.0, magnitude2 >= (at_limit_fraction * at_limit_fraction) * (out.limit * out.limit));
         if (any(slips)) {  // rare in a bed at rest: the root and divisions only then
             force = select(slips, force * (out.limit / lanes::sqrt(magnitude2)), force);
             const T inverse_stiffness = select(out.stiffness > 0.0, 1.0 / out.stiffness, splat<T>(0.0));
@@ -56,7 +57,7 @@ struct SlidingNone {
     SIZETOPO_LANE static void evaluate(const ModelCoefficients&, const CoefficientLanes<T>&, const NormalState<T>&, T eta,
                                        const V3<T>&, const V3<T>&, double, V3<T>&, SlidingState<T>& out) {
         const T zero = lanes::splat<T>(0.0);
-        out = SlidingState<T>{{zero, zero, zero}, zero, eta, zero, zero};
+        out = SlidingState<T>{{zero, zero, zero}, zero, eta, zero, zero, zero > zero};
     }
 };
 

@@ -26,6 +26,12 @@ template <class T> struct HistoryLanes {
     Mask<T> touching;
 };
 
+/// A slot reports its contact "at its limit" (sliding, twisting or rolling) when the trial force,
+/// torque or displacement reaches this fraction of its cap (and the cap is positive). Not exactly
+/// 1: a report re-evaluates the dashpots with the full-step velocities (System::report_contacts),
+/// so a spring the step capped can read slightly below its cap there.
+inline constexpr double at_limit_fraction = 0.999;
+
 /// Quantities of the normal law at one overlap; filled by the normal slot, read by the others.
 template <class T> struct NormalState {
     T overlap;
@@ -45,6 +51,7 @@ template <class T> struct SlidingState {
     T damping;     ///< η_T
     T limit;       ///< F_s,crit
     T energy;
+    Mask<T> at_limit;  ///< the force is at its cap (at_limit_fraction)
 };
 /// Relative kinematics of a contact (reference dem-model.md §2.1).
 template <class T> struct KinematicsLanes {

@@ -15,7 +15,7 @@ struct TwistingMarshall {
     static constexpr bool needs_sliding_stiffness = true;
     template <class T>
     SIZETOPO_LANE static T evaluate(const ModelCoefficients& c, const NormalState<T>& s, const SlidingState<T>& sliding,
-                                    T twist_rate, double dt, T& theta, T& energy) {
+                                    T twist_rate, double dt, T& theta, T& energy, Mask<T>& at_limit) {
         using namespace lanes;
         const T a2 = s.contact_radius * s.contact_radius;
         const T stiffness = 0.5 * sliding.stiffness * a2;
@@ -24,6 +24,7 @@ struct TwistingMarshall {
         T torque = -stiffness * theta - damping * twist_rate;
         const T limit = c.twisting_prefactor * s.contact_radius * sliding.limit;
         const auto slips = lanes::abs(torque) > limit;
+        at_limit = both(limit > 0.0, lanes::abs(torque) >= at_limit_fraction * limit);
         if (any(slips)) {
             torque = select(slips, lanes::copysign(limit, torque), torque);
             const T reset = select(stiffness > 0.0, -(torque + damping * twist_rate) / stiffness, splat<T>(0.0));
@@ -40,8 +41,9 @@ struct TwistingNone {
     static constexpr bool needs_sliding_stiffness = false;
     template <class T>
     SIZETOPO_LANE static T evaluate(const ModelCoefficients&, const NormalState<T>&, const SlidingState<T>&, T, double,
-                                    T&, T& energy) {
+                                    T&, T& energy, Mask<T>& at_limit) {
         energy = lanes::splat<T>(0.0);
+        at_limit = energy > energy;
         return lanes::splat<T>(0.0);
     }
 };

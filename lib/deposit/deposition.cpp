@@ -233,35 +233,15 @@ bool Deposition::settling() const {
     return params_.settling_gate == "fill" || landed();
 }
 
-std::size_t Deposition::slipping_contacts() const {
-    const auto& s = *system_;
-    const auto& p = s.particles();
-    const auto& model = s.model();
-    const auto& c = model.coefficients();
-    std::map<std::pair<std::uint32_t, std::uint32_t>, double> rolling;  // |ξ_L| per touching contact
-    for (const auto& k : s.stored_contacts()) rolling[{k.i, k.j}] = k.history.rolling.norm();
-    // The report re-evaluates the dashpots with the full-step velocities, so a capped spring can
-    // read slightly below its cap: "at the limit" means within 0.1 %.
-    constexpr double at_limit = 0.999;
+std::size_t contacts_at_limit(const System& system) {
+    // Each contact is evaluated by its own law (the floor's by the floor model), and each slot
+    // says whether it is at its cap (dem::ContactResult::at_limit).
     std::size_t n = 0;
-    for (const auto& k : s.report_contacts()) {
-        const bool floor = k.j == std::uint32_t(-1);
-        const auto pc = floor ? model.wall(p.radius[k.i], p.mass[k.i])
-                              : model.pair(p.radius[k.i], p.mass[k.i], p.radius[k.j], p.mass[k.j]);
-        const auto& r = k.result;
-        const double x15 = pc.zero_load_radius > 0 ? std::pow(r.contact_radius / pc.zero_load_radius, 1.5) : 0.0;
-        // The caps of the slots (contact_sliding.hpp, contact_twisting.hpp, contact_rolling.hpp).
-        const double sliding_limit =
-            c.friction * std::abs(r.elastic_normal_force + c.seed_limit_weight * pc.pulloff_force * x15 + 2.0 * pc.pulloff_force);
-        const double twisting_limit = c.twisting_prefactor * r.contact_radius * sliding_limit;
-        const double rolling_limit = c.critical_rolling_angle * pc.effective_radius;
-        const bool slides = r.sliding_force > 0 && r.sliding_force >= at_limit * sliding_limit;
-        const bool twists = r.twisting_torque != 0 && std::abs(r.twisting_torque) >= at_limit * twisting_limit;
-        const bool rolls = rolling_limit > 0 && rolling[{k.i, k.j}] >= at_limit * rolling_limit;
-        n += slides || twists || rolls;
-    }
+    for (const auto& k : system.report_contacts()) n += k.result.at_limit();
     return n;
 }
+
+std::size_t Deposition::slipping_contacts() const { return contacts_at_limit(*system_); }
 
 bool Deposition::due_after(std::int64_t step, const RunControl& control) const {
     // Everything run() does between two steps, in the order it does it: checks, frames,

@@ -36,6 +36,11 @@ struct RunControl {
 enum class StopReason { rest, steps, time_limit, wall_limit, interrupted };
 const char* to_string(StopReason);
 
+/// Contacts of `system` at a sliding, twisting or rolling limit now: those whose slots report
+/// it (dem::ContactResult::at_limit, within 0.1 %), the floor's by the floor's law. The network
+/// settling gate waits for none.
+std::size_t contacts_at_limit(const System& system);
+
 class Deposition {
 public:
     /// A new deposition: draws the N radii (stream 1) and prepares the insertion (stream 2).
@@ -94,7 +99,7 @@ private:
     /// The steps from now up to the next one with something due after it (1 to 64): they run
     /// as one System::steps() call.
     std::int64_t quiet_steps(const RunControl& control) const;
-    /// Contacts at a sliding, twisting or rolling limit now (within 0.1 %).
+    /// contacts_at_limit() of this deposition's system.
     std::size_t slipping_contacts() const;
 
     Parameters params_;
