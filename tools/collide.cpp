@@ -1,9 +1,11 @@
 // collide: binary and particle–wall collisions with the DEM contact model, for calibration.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/app.hpp"
+#include "cli/contact_options.hpp"
 #include "core/error.hpp"
 #include "dem/collision.hpp"
 #include "io/csv.hpp"
@@ -15,8 +17,8 @@ int main(int argc, char** argv) {
     cli::CommonOptions common;
     dem::CollisionSetup setup;
     setup.radius_2 = 0.0;  // required unless --wall
-    std::string speeds, speed_range, rupture = "marshall", rolling_velocity = "marshall", sliding_limit = "marshall",
-                lever_arm = "contact-point", output = "-";
+    std::string speeds, speed_range, output = "-";
+    std::optional<cli::ContactCommandLine> contact_cli;
     double wall_modulus = INFINITY, tolerance = 1e-4;
     bool find_sticking = false;
     const cli::ToolInfo info{
@@ -26,7 +28,9 @@ int main(int argc, char** argv) {
         "docs/dem-model.md) and writes one CSV row per impact speed: v_impact (m/s), restitution (normal), "
         "restitution_tangential (contact point; nan if it had no tangential velocity), stuck (0/1), contact_time (s), "
         "max_overlap (m), dt (s) and dt_criterion. SI units throughout. --find-sticking-velocity bisects for the "
-        "smallest speed that bounces and writes the row of that collision.",
+        "smallest speed that bounces and writes the row of that collision. The contact options are deposit's, "
+        "with the seed's defaults; deposit's differ in --rolling-damping only (0.5 there, 0 here): give "
+        "--rolling-damping 0.5 to calibrate deposit's model.",
         "  collide --r1 10e-6 --r2 10e-6 --v 0.05,0.1,0.2,0.5\n"
         "  collide --r1 10e-6 --wall --alpha 0 --find-sticking-velocity\n"
         "  collide --r1 10e-6 --r2 5e-6 --v-range 0.1,2,20 --angle 30 --spin 1e4 -o sweep.csv\n"
@@ -37,13 +41,8 @@ int main(int argc, char** argv) {
             auto* r2 = app.add_option("--r2", setup.radius_2, "radius of particle 2, m");
             auto* wall = app.add_flag("--wall", setup.wall, "collide particle 1 with a flat wall instead");
             r2->excludes(wall);
-            app.add_option("--E", setup.material.youngs_modulus, "Young's modulus, Pa (default 1e8)");
-            app.add_option("--nu", setup.material.poisson_ratio, "Poisson ratio (default 0.33)");
-            app.add_option("--gamma", setup.material.surface_energy, "surface energy γ, J/m² (default 0.015)");
-            app.add_option("--rho", setup.material.density, "density, kg/m³ (default 2500)");
-            app.add_option("--mu", setup.options.friction, "sliding friction coefficient (default 0.3)");
-            app.add_option("--alpha", setup.options.damping_alpha, "damping α of η_N = α√(m* k_N) (default 0.2)");
-            app.add_option("--theta-crit", setup.options.critical_rolling_angle, "critical rolling angle (default 0.01)");
+            cli::add_material_options(app, setup.material);
+            contact_cli.emplace(app, setup.options, dem::ContactTool::collide);
             app.add_option("--wall-E", wall_modulus, "wall Young's modulus, Pa (default: rigid)");
             app.add_option("--v", speeds, "impact speeds V1,V2,... m/s (relative; for a wall the particle's)");
             app.add_option("--v-range", speed_range, "LO,HI,N: N speeds evenly spaced from LO to HI, m/s");
@@ -51,30 +50,12 @@ int main(int argc, char** argv) {
             app.add_option("--spin", setup.spin, "angular velocity of particle 1 about z (normal to the impact plane), rad/s");
             app.add_option("--dt", setup.dt, "time step, s (default: min(T_R/20, τ_C/30, 0.05 δ_C/v))");
             app.add_option("--max-time", setup.max_time, "a contact alive this long (s) counts as stuck (default 2000 τ_C + 50 t_Hertz)");
-            app.add_option("--normal", setup.options.normal, "normal model: jkr, hertz, dmt");
-            app.add_option("--damping", setup.options.damping, "damping model: marshall, none");
-            app.add_option("--sliding", setup.options.sliding, "sliding model: mindlin, none");
-            app.add_option("--twisting", setup.options.twisting, "twisting model: marshall, none");
-            app.add_option("--rolling", setup.options.rolling, "rolling model: marshall, sds (LAMMPS), none");
-            app.add_option("--rupture", rupture, "JKR rupture point: marshall (δ = −δ_C) or lammps (force minimum)");
-            app.add_option("--rolling-velocity", rolling_velocity, "rolling velocity: marshall (Kuhn–Bagi) or wang");
-            app.add_option("--sliding-limit", sliding_limit, "sliding limit: marshall (μ|F_ne+2F_C|) or seed (printed Eq. 2)");
-            app.add_option("--twisting-prefactor", setup.options.twisting_prefactor, "M_t,crit = c a F_s,crit (default 3π/16; LAMMPS 2/3)");
-            app.add_option("--lever-arm", lever_arm, "lever arm: contact-point (r − δ/2), radius (r) or lammps (r in velocities, r − δ/2 in torques)");
-            app.add_option("--rolling-damping", setup.options.rolling_damping, "beta of a rolling dashpot c = beta sqrt(I* k_R/R) (default 0, the seed)");
-            app.add_option("--rolling-stiffness", setup.options.rolling_stiffness, "sds: k_roll, N/m (default 12π γ = 4F_C/R)");
-            app.add_option("--rolling-gamma", setup.options.rolling_gamma, "sds: γ_roll, N s/m (default β√(I* k_roll)/R, β = --rolling-damping)");
-            app.add_option("--rolling-friction", setup.options.rolling_friction, "sds: μ_roll (default 2θ_crit)");
-            app.add_flag("--synchronized-history", setup.options.synchronized_history, "springs from full-step velocities");
             app.add_flag("--find-sticking-velocity", find_sticking, "bisect for the critical sticking speed");
             app.add_option("--tolerance", tolerance, "relative width of the sticking-speed bisection (default 1e-4)");
             app.add_option("-o,--output", output, "output CSV, or - for stdout (default -)");
         },
         [&] {
-            setup.options.rupture = dem::parse_rupture(rupture);
-            setup.options.rolling_velocity = dem::parse_rolling_velocity(rolling_velocity);
-            setup.options.sliding_limit = dem::parse_sliding_limit(sliding_limit);
-            setup.options.lever_arm = dem::parse_lever_arm(lever_arm);
+            contact_cli->resolve();
             setup.wall_material = dem::Material::rigid(setup.material.poisson_ratio);
             setup.wall_material.youngs_modulus = wall_modulus;
             if (!setup.wall && !(setup.radius_2 > 0)) usage_error("give --r2 R or --wall");

@@ -1,8 +1,10 @@
 // deposit: ballistic deposition of adhesive polydisperse microspheres into an xy-periodic box
 // onto a floor, until at rest; also continues stored packings (--from) and checkpoints (--resume).
 #include <iostream>
+#include <optional>
 
 #include "cli/app.hpp"
+#include "cli/contact_options.hpp"
 #include "core/error.hpp"
 #include "core/signals.hpp"
 #include "deposit/deposition.hpp"
@@ -16,8 +18,8 @@ int main(int argc, char** argv) {
     cli::CommonOptions common;
     deposit::Parameters p;
     deposit::RunControl control;
-    std::string output, distribution = "mono", from, resume, rupture = "marshall", sliding_limit = "marshall",
-                rolling_velocity = "marshall", lever_arm = "contact-point", sleeping = "on";
+    std::string output, distribution = "mono", from, resume, sleeping = "on";
+    std::optional<cli::ContactCommandLine> contact_cli;
     std::int64_t steps = 0;
     deposit::TrajectoryOptions traj;
     bool no_floor = false;
@@ -57,30 +59,10 @@ int main(int argc, char** argv) {
             app.add_option("--gravity", p.gravity, "m/s^2 along -z (default 9.81)")->group(g);
             app.add_flag("--no-floor", no_floor, "no floor wall (for --from runs of free clusters)")->group(g);
             auto* m = "Material and contact model";
-            app.add_option("--E", p.material.youngs_modulus, "Young's modulus, Pa (default 1e8)")->group(m);
-            app.add_option("--nu", p.material.poisson_ratio, "Poisson ratio (default 0.33)")->group(m);
-            app.add_option("--gamma", p.material.surface_energy, "surface energy, J/m^2 (default 0.015)")->group(m);
-            app.add_option("--rho", p.material.density, "density, kg/m^3 (default 2500)")->group(m);
-            app.add_option("--mu", p.contact.friction, "sliding friction mu_f (default 0.3)")->group(m);
-            app.add_option("--alpha", p.contact.damping_alpha, "normal damping alpha of eta_N = alpha sqrt(m* k_N) (default 0.2)")->group(m);
-            app.add_option("--theta-crit", p.contact.critical_rolling_angle, "critical rolling angle (default 0.01)")->group(m);
+            cli::add_material_options(app, p.material, m);
             app.add_option("--wall-E", p.wall_modulus, "floor Young's modulus, Pa (default inf: rigid)")->group(m);
-            app.add_option("--normal", p.contact.normal, "normal model: jkr | hertz | dmt")->group(m);
-            app.add_option("--floor-normal", p.floor_normal, "the floor's normal model: jkr | hertz | dmt (default: --normal's)")->group(m);
-            app.add_option("--damping", p.contact.damping, "damping model: marshall | none")->group(m);
-            app.add_option("--sliding", p.contact.sliding, "sliding model: mindlin | none")->group(m);
-            app.add_option("--twisting", p.contact.twisting, "twisting model: marshall | none")->group(m);
-            app.add_option("--rolling", p.contact.rolling, "rolling model: marshall | sds (LAMMPS) | none")->group(m);
-            app.add_option("--rupture", rupture, "JKR rupture: marshall (-delta_C) | lammps (force minimum)")->group(m);
-            app.add_option("--sliding-limit", sliding_limit, "marshall | seed (the seed's printed Eq. 2)")->group(m);
-            app.add_option("--rolling-velocity", rolling_velocity, "marshall (Kuhn-Bagi) | wang (LAMMPS)")->group(m);
-            app.add_option("--lever-arm", lever_arm, "radius | contact-point | lammps (r in the contact velocity, r - delta/2 in the torques)")->group(m);
-            app.add_option("--twisting-prefactor", p.contact.twisting_prefactor, "M_t,crit = c a F_s,crit (default 3 pi/16; LAMMPS 2/3)")->group(m);
-            app.add_flag("--synchronized-history", p.contact.synchronized_history, "springs from full-step velocities")->group(m);
-            app.add_option("--rolling-damping", p.contact.rolling_damping, "beta of a rolling dashpot, 1/4 critical at 0.5 (not in the seed: without it rolling modes never come to rest; default 0.5)")->group(m);
-            app.add_option("--rolling-stiffness", p.contact.rolling_stiffness, "sds: k_roll, N/m (default 12 pi gamma = 4 F_C/R)")->group(m);
-            app.add_option("--rolling-gamma", p.contact.rolling_gamma, "sds: gamma_roll, N s/m (default per pair beta sqrt(I* k_roll)/R, beta = --rolling-damping)")->group(m);
-            app.add_option("--rolling-friction", p.contact.rolling_friction, "sds: mu_roll (default 2 theta_crit)")->group(m);
+            app.add_option("--floor-normal", p.floor_normal, "the floor's normal model (default: --normal's)")->group(m);
+            contact_cli.emplace(app, p.contact, dem::ContactTool::deposit, m);
             auto* n = "Numerics, rest and limits";
             app.add_option("--dt", p.dt, "time step, s (default: min(T_R/20, tau_C/30, 0.05 delta_C/U0))")->group(n);
             app.add_flag("--force-dt", p.force_dt, "run with a --dt above the stability bound")->group(n);
@@ -116,10 +98,7 @@ int main(int argc, char** argv) {
             p.seed = common.seed;
             p.floor = !no_floor;
             p.sizes.kind = parse_size_kind(distribution);
-            p.contact.rupture = dem::parse_rupture(rupture);
-            p.contact.sliding_limit = dem::parse_sliding_limit(sliding_limit);
-            p.contact.rolling_velocity = dem::parse_rolling_velocity(rolling_velocity);
-            p.contact.lever_arm = dem::parse_lever_arm(lever_arm);
+            contact_cli->resolve();
             if (!from.empty() && !resume.empty()) usage_error("--from and --resume exclude each other");
             if (!from.empty() && steps_opt->count() == 0) usage_error("--from needs --steps K");
             if (from.empty() && steps_opt->count() > 0) usage_error("--steps applies to --from only (use --max-steps)");

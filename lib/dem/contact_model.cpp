@@ -28,7 +28,6 @@ std::string fmt(double v) {
     return s.str();
 }
 
-std::string fmt_auto(double v) { return std::isnan(v) ? "auto" : fmt(v); }
 
 }  // namespace
 
@@ -61,18 +60,7 @@ LeverArm parse_lever_arm(const std::string& s) {
     usage_error("lever arm must be 'radius', 'contact-point' or 'lammps', got '" + s + "'");
 }
 
-std::string describe(const ContactOptions& o) {
-    return "normal=" + o.normal + " damping=" + o.damping + " sliding=" + o.sliding +
-           " twisting=" + o.twisting + " rolling=" + o.rolling + " rupture=" + to_string(o.rupture) +
-           " sliding_limit=" + to_string(o.sliding_limit) +
-           " rolling_velocity=" + to_string(o.rolling_velocity) + " lever_arm=" + to_string(o.lever_arm) +
-           " twisting_prefactor=" + fmt(o.twisting_prefactor) + " friction=" + fmt(o.friction) +
-           " damping_alpha=" + fmt(o.damping_alpha) +
-           " critical_rolling_angle=" + fmt(o.critical_rolling_angle) +
-           " rolling_damping=" + fmt(o.rolling_damping) + " rolling_stiffness=" + fmt_auto(o.rolling_stiffness) +
-           " rolling_gamma=" + fmt_auto(o.rolling_gamma) + " rolling_friction=" + fmt_auto(o.rolling_friction) +
-           " synchronized_history=" + (o.synchronized_history ? "true" : "false");
-}
+// describe(): contact_options.cpp (the option table).
 
 void ContactModel::validate(const ContactOptions& o) {
     const auto* normal = find_entry(normal_models(), o.normal, "normal");

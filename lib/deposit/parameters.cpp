@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "dem/contact_options.hpp"
 #include "io/parameters.hpp"
 #include "io/provenance.hpp"
 
@@ -87,32 +88,18 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("nu", material.poisson_ratio);
     out.set("gamma", material.surface_energy);
     out.set("rho", material.density);
-    out.set("rolling_damping", contact.rolling_damping);
     out.set("wall_E", wall_modulus);
     out.set("floor", floor ? "adhesive-wall" : "none");
     out.set("floor_normal", floor_normal.empty() ? contact.normal : floor_normal);
-    out.set("normal", contact.normal);
-    out.set("damping", contact.damping);
-    out.set("sliding", contact.sliding);
-    out.set("twisting", contact.twisting);
-    out.set("rolling", contact.rolling);
-    out.set("rupture", dem::to_string(contact.rupture));
-    out.set("sliding_limit", dem::to_string(contact.sliding_limit));
-    out.set("rolling_velocity", dem::to_string(contact.rolling_velocity));
-    out.set("lever_arm", dem::to_string(contact.lever_arm));
-    out.set("twisting_prefactor", contact.twisting_prefactor);
-    out.set("mu", contact.friction);
-    out.set("alpha", contact.damping_alpha);
-    out.set("theta_crit", contact.critical_rolling_angle);
-    // `rolling sds` coefficients (SI); "auto": derived (dem::ContactOptions).
-    auto set_or_auto = [&](const char* name, double v) {
-        if (std::isnan(v)) out.set(name, "auto");
-        else out.set(name, v);
-    };
-    set_or_auto("rolling_stiffness", contact.rolling_stiffness);
-    set_or_auto("rolling_gamma", contact.rolling_gamma);
-    set_or_auto("rolling_friction", contact.rolling_friction);
-    out.set("synchronized_history", contact.synchronized_history ? "true" : "false");
+    // The contact options, one attribute per row of dem::contact_option_table(); `rolling sds`
+    // coefficients in SI, "auto": derived (dem::ContactOptions).
+    for (const auto& row : dem::contact_option_table()) {
+        if (row.kind == dem::ContactOptionRow::Kind::number ||
+            (row.kind == dem::ContactOptionRow::Kind::derived && !std::isnan(contact.*row.number)))
+            out.set(row.record_key, contact.*row.number);
+        else
+            out.set(row.record_key, row.text(contact));
+    }
     out.set("footprint_over_r0", footprint);
     out.set("gravity", gravity);
     out.set("dt", dt);
@@ -161,32 +148,26 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.material.poisson_ratio = number("nu", p.material.poisson_ratio);
     p.material.surface_energy = number("gamma", p.material.surface_energy);
     p.material.density = number("rho", p.material.density);
-    p.contact.rolling_damping = number("rolling_damping", p.contact.rolling_damping);
     p.wall_modulus = number("wall_E", p.wall_modulus);
     p.floor = text("floor", "adhesive-wall") != "none";
-    p.contact.normal = text("normal", p.contact.normal);
+    using Kind = dem::ContactOptionRow::Kind;
+    for (const auto& row : dem::contact_option_table()) {
+        auto& c = p.contact;
+        if (row.kind == Kind::number) {
+            c.*row.number = number(row.record_key, c.*row.number);
+        } else if (row.kind == Kind::derived) {
+            const auto v = in.text(row.record_key);
+            c.*row.number = v && *v == "auto" ? std::numeric_limits<double>::quiet_NaN() : number(row.record_key, c.*row.number);
+        } else if (const auto v = in.text(row.record_key)) {
+            try {
+                row.parse(c, *v);
+            } catch (const Error& e) {
+                data_error(where + ": /parameters", std::string("attribute '") + row.record_key + "': " + e.what());
+            }
+        }
+    }
     p.floor_normal = text("floor_normal", "");
     if (p.floor_normal == p.contact.normal) p.floor_normal.clear();
-    p.contact.damping = text("damping", p.contact.damping);
-    p.contact.sliding = text("sliding", p.contact.sliding);
-    p.contact.twisting = text("twisting", p.contact.twisting);
-    p.contact.rolling = text("rolling", p.contact.rolling);
-    p.contact.rupture = dem::parse_rupture(text("rupture", dem::to_string(p.contact.rupture)));
-    p.contact.sliding_limit = dem::parse_sliding_limit(text("sliding_limit", dem::to_string(p.contact.sliding_limit)));
-    p.contact.rolling_velocity = dem::parse_rolling_velocity(text("rolling_velocity", dem::to_string(p.contact.rolling_velocity)));
-    p.contact.lever_arm = dem::parse_lever_arm(text("lever_arm", dem::to_string(p.contact.lever_arm)));
-    p.contact.twisting_prefactor = number("twisting_prefactor", p.contact.twisting_prefactor);
-    p.contact.friction = number("mu", p.contact.friction);
-    p.contact.damping_alpha = number("alpha", p.contact.damping_alpha);
-    p.contact.critical_rolling_angle = number("theta_crit", p.contact.critical_rolling_angle);
-    auto number_or_auto = [&](const char* name, double fallback) -> double {
-        if (auto v = in.text(name); v && *v == "auto") return std::numeric_limits<double>::quiet_NaN();
-        return number(name, fallback);
-    };
-    p.contact.rolling_stiffness = number_or_auto("rolling_stiffness", p.contact.rolling_stiffness);
-    p.contact.rolling_gamma = number_or_auto("rolling_gamma", p.contact.rolling_gamma);
-    p.contact.rolling_friction = number_or_auto("rolling_friction", p.contact.rolling_friction);
-    p.contact.synchronized_history = text("synchronized_history", "false") == "true";
     p.footprint = number("footprint_over_r0", p.footprint);
     p.gravity = number("gravity", p.gravity);
     p.dt = number("dt", p.dt);

@@ -6,6 +6,7 @@
 
 #include "core/size_distribution.hpp"
 #include "dem/contact_model.hpp"
+#include "dem/contact_options.hpp"
 #include "dem/material.hpp"
 
 namespace sizetopo::io { class ParameterSet; }
@@ -13,12 +14,9 @@ namespace sizetopo::io { class ParameterSet; }
 namespace sizetopo::deposit {
 
 /// The DEM core's defaults plus a rolling dashpot β = 0.5, a quarter of critical (not in the
-/// seed; contact_rolling.hpp: without one a deposited bed never comes to rest).
-inline dem::ContactOptions deposition_contact_options() {
-    dem::ContactOptions o;
-    o.rolling_damping = 0.5;
-    return o;
-}
+/// seed; contact_rolling.hpp: without one a deposited bed never comes to rest). The difference
+/// is stated in the option table's row (dem/contact_options.cpp).
+inline dem::ContactOptions deposition_contact_options() { return dem::contact_defaults(dem::ContactTool::deposit); }
 
 /// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and dem-model.md §3.2/§4 proposals
 /// (E, ν, α, insertion gap, feed, rest thresholds).

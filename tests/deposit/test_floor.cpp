@@ -89,3 +89,34 @@ TEST(Floor, ParametersRecordTheFloorNormalAndTheSdsOptions) {
     bad.floor_normal = "dmt";
     EXPECT_THROW(bad.validate(), Error);
 }
+
+// Every contact option goes through the record (the option table's record keys) and back.
+TEST(Floor, RecordCarriesEveryContactOption) {
+    Parameters p;
+    p.contact.rolling = "sds";
+    p.contact.rupture = dem::Rupture::lammps;
+    p.contact.lever_arm = dem::LeverArm::radius;
+    p.contact.friction = 0.45;
+    p.contact.rolling_damping = 0.125;
+    p.contact.rolling_gamma = 1e-6;
+    p.contact.synchronized_history = true;
+    io::ParameterSet record;
+    p.record(record);
+    EXPECT_EQ(record.as_text("rupture"), "lammps");
+    EXPECT_EQ(record.number("mu"), 0.45);
+    EXPECT_EQ(record.number("rolling_damping"), 0.125);
+    EXPECT_EQ(record.as_text("rolling_stiffness"), "auto");
+    const Parameters q = Parameters::from_record(record, "test");
+    EXPECT_EQ(dem::describe(q.contact), dem::describe(p.contact));
+    // An unreadable word is bad data naming the file and the attribute.
+    io::ParameterSet bad = record;
+    bad.set("lever_arm", "sideways");
+    try {
+        Parameters::from_record(bad, "run.h5");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ExitCode::bad_data);
+        EXPECT_NE(std::string(e.what()).find("run.h5: /parameters"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("lever_arm"), std::string::npos) << e.what();
+    }
+}

@@ -37,3 +37,7 @@ expect_fail bad_rupture 2 "rupture must be" "$BIN/collide" --r1 1e-5 --r2 1e-5 -
 expect_fail bad_angle 2 "angle" "$BIN/collide" --r1 1e-5 --r2 1e-5 --angle 95 --v 1
 expect_fail bad_poisson 2 "Poisson" "$BIN/collide" --r1 1e-5 --r2 1e-5 --nu 0.7 --v 1
 expect_fail unwritable_output 4 "" "$BIN/collide" --r1 1e-5 --r2 1e-5 --v 1 -o /nonexistent/dir/x.csv
+# The one contact default that differs from deposit's is stated in collide --help, and both tools
+# declare the same contact options (one table, lib/dem/contact_options.cpp).
+check help_states_the_rolling_damping_difference bash -c "'$BIN/collide' --help | grep -q -- '--rolling-damping.*(default 0; deposit: 0.5'"
+check same_contact_options_as_deposit bash -c "diff <('$BIN/collide' --help | grep -oE '^  --(normal|damping|sliding|twisting|rolling|rupture|sliding-limit|rolling-velocity|lever-arm|twisting-prefactor|mu|alpha|theta-crit|rolling-[a-z]+|synchronized-history) ' ) <('$BIN/deposit' --help | grep -oE '^  --(normal|damping|sliding|twisting|rolling|rupture|sliding-limit|rolling-velocity|lever-arm|twisting-prefactor|mu|alpha|theta-crit|rolling-[a-z]+|synchronized-history) ')"
