@@ -1,25 +1,19 @@
-// Geometry of one granocentric cell: the solid angle of a neighbour (paper Eq. 4), the cone
-// half-angle for a redistributed solid angle (Eq. 5), the navigation-map sheet (Eq. 6 corrected)
-// and the volume of a cone capped by that sheet (Eq. 7). Lengths in units of r_p0.
+// Geometry of one granocentric cell: the solid angle of a neighbour (paper Eq. 4, written in
+// core/solid_angle.hpp), the cone half-angle for a redistributed solid angle (Eq. 5), the
+// navigation-map sheet (Eq. 6 corrected) and the volume of a cone capped by that sheet (Eq. 7).
+// Lengths in units of r_p0.
 #pragma once
 #include <cmath>
 #include <numbers>
 #include <cstddef>
 #include <cstdint>
 #include "core/simd.hpp"
+#include "core/solid_angle.hpp"
 
 namespace sizetopo::model {
 
-/// Solid angle of the cone tangent to a neighbour of radius r_p whose surface lies d_s from the
-/// surface of the central sphere of radius r_c (paper Eq. 4): Omega = 2 pi (1 - cos asin x),
-/// x = r_p / D, D = r_c + r_p + d_s. Written as 2 pi x^2 / (1 + sqrt(1 - x^2)), which is the same
-/// quantity without the cancellation of 1 - sqrt(1 - x^2) for small x (granocentric.md §3 (iv));
-/// multiplied through by D^2 it is 2 pi r_p^2 / (D (D + sqrt(D^2 - r_p^2))), one division.
-[[gnu::always_inline]] inline double solid_angle(double r_c, double r_p, double d_s) {
-    const double D = r_c + r_p + d_s;
-    const double rp2 = r_p * r_p;
-    return 2.0 * std::numbers::pi * rp2 / (D * (D + std::sqrt((D - r_p) * (D + r_p))));
-}
+/// Solid angle of a neighbour (paper Eq. 4): core/solid_angle.hpp, shared with lib/stats.
+using sizetopo::solid_angle;
 
 /// Cone half-angle for a solid angle Omega (paper Eq. 5): theta_c = arccos(1 - Omega / (2 pi)).
 inline double cone_half_angle(double omega) { return std::acos(1.0 - omega / (2.0 * std::numbers::pi)); }

@@ -2,7 +2,7 @@
 // registry of contact criteria (one row each).
 #include "stats/pairs.hpp"
 #include "core/error.hpp"
-#include "stats/solid_angle.hpp"
+#include "core/solid_angle.hpp"
 
 namespace sizetopo::stats {
 
@@ -49,7 +49,7 @@ PairTable compute_pairs(const CellComplex& cells, const PairOptions& options) {
         for (auto k = begin; k < end; ++k) {
             const std::size_t j = std::size_t(cells.neighbours[k]);
             t.ds_over_r0[k] = cells.gap[k] / cells.r0;
-            t.omega[k] = solid_angle_eq4(cells.radius[i], cells.radius[j], cells.gap[k]);
+            t.omega[k] = solid_angle(cells.radius[i], cells.radius[j], cells.gap[k]);
             if (options.area_threshold > 0 && cells.face_area[k] < options.area_threshold * total_area && !t.in_contact[k])
                 t.counted[k] = 0;
         }
