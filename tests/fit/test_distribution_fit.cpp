@@ -39,6 +39,9 @@ TEST(SpecialFunctions, ChiSquareQuantilesMatchTables) {
     EXPECT_NEAR(chi_square_quantile(0.975, k) / wh, 1.0, 1e-5);
     EXPECT_NEAR(normal_quantile(0.975), 1.959963985, 1e-9);
     EXPECT_NEAR(regularized_gamma_p(1.0, 2.0), 1 - std::exp(-2.0), 1e-14);
+    // At fit_rayleigh's 2n ~ 1e5 degrees of freedom the quantile inverts the CDF closely.
+    for (double p : {0.025, 0.5, 0.975}) EXPECT_NEAR(regularized_gamma_p(1e5, 0.5 * chi_square_quantile(p, 2e5)), p, 1e-12) << p;
+    EXPECT_NEAR(normal_quantile(1e-10), -6.361340902404, 1e-9);  // deep tail (A&S 26.2.23 region)
 }
 
 TEST(SpecialFunctions, KolmogorovSurvival) {
