@@ -117,13 +117,8 @@ int main(int argc, char** argv) {
                 provenance.input(resume, "", {});
             } else if (!from.empty()) {
                 const auto packing = io::read_packing(from);
-                if (r0_opt->count() == 0) {
-                    double mean = 0;
-                    for (double r : packing.radius) mean += r;
-                    p.r0 = mean / double(packing.size());
-                }
-                p.resolve_adhesion(ad_opt->count() > 0, true, u0_opt->count() > 0);
-                if (settling_opt->count() == 0) p.settling_damping = 0;  // --from continues the physics as it is
+                p.resolve_continuation(packing.radius, r0_opt->count() > 0, ad_opt->count() > 0, u0_opt->count() > 0,
+                                       settling_opt->count() > 0);
                 run = std::make_unique<deposit::Deposition>(packing, p, steps);
                 provenance.input(packing.source, packing.sha256, packing.provenance);
             } else {

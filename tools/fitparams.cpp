@@ -1,7 +1,6 @@
 // fitparams: the modified granocentric model's parameters (<Omega_tot>, p_c, the d_s law) from many runs' local.h5, and their laws in Ad.
 #include <algorithm>
 #include <optional>
-#include <tuple>
 #include "cli/app.hpp"
 #include "core/error.hpp"
 #include "fit/params_output.hpp"
@@ -47,8 +46,7 @@ int main(int argc, char** argv) {
         },
         [&] {
             if (std::count(inputs.begin(), inputs.end(), "-") > 1) usage_error("only one input can be - (stdin)");
-            if ((output == "-") + (laws_path == "-") + (runs_path == "-") > 1) usage_error("only one output can be - (stdout)");
-            for (const auto& t : {output, laws_path, runs_path}) if (!t.empty()) io::check_writable(t);
+            io::check_outputs({{"-o", output}, {"--laws", laws_path}, {"--runs", runs_path}});
             opt.spread = fit::parse_spread_kind(sem);
             if (z_min != "auto") {
                 double v;
@@ -75,12 +73,7 @@ int main(int argc, char** argv) {
                 const io::H5In in = io::H5In::open(path);
                 runs.push_back(fit::read_run_sample(in));
             }
-            // Inputs enter the provenance in run order, not command-line order, so outputs do not depend on it.
-            std::vector<std::size_t> order(runs.size());
-            for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-            std::sort(order.begin(), order.end(), [&](auto a, auto b) {
-                return std::tie(runs[a].identity, runs[a].source) < std::tie(runs[b].identity, runs[b].source);
-            });
+            const auto order = fit::run_order(runs);  // not command-line order: outputs do not depend on it
             for (auto i : order) provenance.input(runs[i].source, runs[i].identity, {});
 
             const auto groups = fit::fit_groups(runs, opt);
@@ -92,14 +85,9 @@ int main(int argc, char** argv) {
             params.meta(header);
             std::optional<io::CsvWriter> runs_csv, laws_csv;
             if (!runs_path.empty()) {
-                std::vector<fit::GroupParams> per_run;
+                const auto per_run = fit::fit_each_run(runs, order, opt);
                 std::vector<std::vector<std::string>> extra;
-                fit::GroupFitOptions single = opt;
-                single.spread = fit::SpreadKind::particles;
-                for (auto i : order) {
-                    per_run.push_back(fit::fit_groups({runs[i]}, single).front());
-                    extra.push_back({runs[i].source, std::to_string(runs[i].seed)});
-                }
+                for (auto i : order) extra.push_back({runs[i].source, std::to_string(runs[i].seed)});
                 runs_csv = fit::params_csv(per_run, {"source", "seed"}, extra);
                 runs_csv->meta(header);
             }

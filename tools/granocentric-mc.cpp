@@ -1,7 +1,7 @@
 // granocentric-mc: Monte Carlo of the modified granocentric model (lib/model; docs/granocentric-mc.md).
 #include <cmath>
 #include <cstdio>
-#include <numbers>
+#include <optional>
 #include <string>
 
 #include "cli/app.hpp"
@@ -17,26 +17,15 @@
 using namespace sizetopo;
 using namespace sizetopo::model;
 
-namespace {
-/// "2.2" (units of pi) or "6.9115sr" (steradians) -> steradians.
-double parse_omega_star(const std::string& text) {
-    const bool sr = text.size() > 2 && text.substr(text.size() - 2) == "sr";
-    double v;
-    if (!io::parse_number(sr ? text.substr(0, text.size() - 2) : text, v))
-        usage_error("--omega-star: expected a number in units of pi (or with suffix sr), got '" + text + "'");
-    return sr ? v : v * std::numbers::pi;
-}
-}  // namespace
-
 int main(int argc, char** argv) {
     cli::CommonOptions common;
-    ModelParams p;
+    ModelChoices choices;
     RunSettings run;
-    std::string preset, distribution, omega_star, gap, params_file, row_key, pc_column, r_range, include_next, redistribute,
-        gap_scaling, flagged = "exclude-volume", output, profiles, summary;
+    std::string distribution, omega_star, gap, r_range, include_next, redistribute, gap_scaling,
+        flagged = "exclude-volume", output, profiles, summary;
     double sigma = 0, p_c = 0, r_min = 0, r_max = INFINITY;
-    int z_min = 0, bins = 0;
-    CLI::Option *o_sigma, *o_pc, *o_zmin, *o_rmin, *o_rmax;
+    int z_min = 0, bins = 0, max_neighbours = 0;
+    CLI::Option *o_sigma, *o_pc, *o_zmin, *o_zmin_old, *o_rmin, *o_rmax, *o_max_neighbours;
     const cli::ToolInfo info{
         "granocentric-mc",
         "Monte Carlo of the modified granocentric model (Liu, Chen, Wu & Li, arXiv:1805.12391, steps (i)-(vii), "
@@ -50,27 +39,28 @@ int main(int argc, char** argv) {
         "goes to stdout.",
         "  granocentric-mc --preset ad12 --distribution lognormal --sigma 0.4 --cells 1e6 --summary -\n"
         "  granocentric-mc --preset non-adhesive --distribution gaussian --sigma 0.2 -o mc.h5 --profiles mc_profiles.csv\n"
-        "  granocentric-mc --omega-star 2.6 --pc 0.33 --zmin 2 --gap rayleigh:1.1 --distribution lognormal --sigma 0.3\n"
+        "  granocentric-mc --omega-star 2.6 --pc 0.33 --z-min 2 --gap rayleigh:1.1 --distribution lognormal --sigma 0.3\n"
         "  granocentric-mc --params params.csv --row ad=12,sigma=0.4,distribution=lognormal --profiles -\n"
         "  granocentric-mc --preset ad12 --gap hist:ds_pdf.csv --cells 1e5 --per-cell -o mc.h5"};
     std::string cells_text = "1000000";
     bool per_cell = false;
     return cli::run_tool(argc, argv, info, cli::seed | cli::threads | cli::progress, common,
         [&](CLI::App& app) {
-            app.add_option("--preset", preset, "ad12 (Omega*=2.2pi, p_c=0.3, z_min=2, rayleigh:1.28) or non-adhesive (3.2pi, 0.41, z_min=0, uniform:1)");
+            app.add_option("--preset", choices.preset, "ad12 (Omega*=2.2pi, p_c=0.3, z_min=2, rayleigh:1.28) or non-adhesive (3.2pi, 0.41, z_min=0, uniform:1)");
             app.add_option("--distribution", distribution, "size distribution: mono (default), gaussian, lognormal (moment-matched)");
             o_sigma = app.add_option("--sigma", sigma, "relative standard deviation sigma_r/r_p0 (default 0)");
             o_rmin = app.add_option("--r-min", r_min, "truncate radii to r > R_MIN (rejection; default 0)");
             o_rmax = app.add_option("--r-max", r_max, "truncate radii to r < R_MAX (default inf)");
             app.add_option("--omega-star", omega_star, "solid-angle limit Omega*_tot in units of pi, in (0, 4]; suffix sr for steradians");
             o_pc = app.add_option("--pc", p_c, "contact probability p_c of each non-forced potential neighbour, in [0, 1]");
-            o_zmin = app.add_option("--zmin", z_min, "first K potential neighbours forced to contact (default 2; 0 for non-adhesive/jammed)");
+            o_zmin = app.add_option("--z-min", z_min, "first K potential neighbours forced to contact (default 2; 0 for non-adhesive/jammed)");
+            o_zmin_old = app.add_option("--zmin", z_min, "the old spelling of --z-min")->group("");
             app.add_option("--gap", gap, "gap law of d_s/r_p0: rayleigh:SCALE | rayleigh-mean:MEAN | uniform:MAX | hist:FILE");
-            app.add_option("--params", params_file, "params.csv from fitparams: take distribution, sigma, Omega*, p_c, gap, z_min (its z_min column, else 2 if ad > 0.48, else 0) from a row");
-            app.add_option("--row", row_key, "row of --params: 0-based number or COLUMN=VALUE,... (e.g. ad=12,sigma=0.4,distribution=lognormal)");
-            app.add_option("--pc-column", pc_column, "column of --params holding p_c (default p_c_model if present, else p_c)");
+            app.add_option("--params", choices.params_file, "params.csv from fitparams: take distribution, sigma, Omega*, p_c, gap, z_min (its z_min column, else 2 if ad > 0.48, else 0) from a row");
+            app.add_option("--row", choices.row_key, "row of --params: 0-based number or COLUMN=VALUE,... (e.g. ad=12,sigma=0.4,distribution=lognormal)");
+            app.add_option("--pc-column", choices.pc_column, "column of --params holding p_c (default p_c_model if present, else p_c)");
             app.add_option("--cells", cells_text, "number of cells (default 1e6)");
-            app.add_option("--max-neighbours", p.max_neighbours, "the paper's m: at most M potential neighbours, saturated cells counted (default 0: unlimited)");
+            o_max_neighbours = app.add_option("--max-neighbours", max_neighbours, "the paper's m: at most M potential neighbours, saturated cells counted (default 0: unlimited)");
             app.add_option("--include-next", include_next, "step (v), the neighbour that crosses Omega*: random (default, Bernoulli 1/2 per cell), never, always");
             app.add_option("--redistribute", redistribute, "step (vi), 4pi - Omega_tot: proportional (default, the paper), equal, none");
             app.add_option("--gap-scaling", gap_scaling, "d_s absolute in r_p0 (absolute, default) or times (r_c + r_p)/2 (pair)");
@@ -84,27 +74,20 @@ int main(int argc, char** argv) {
         },
         [&] {
             io::Provenance prov;
-            if (!preset.empty()) apply_preset(preset, p);
-            if (!params_file.empty() || !row_key.empty()) {
-                if (params_file.empty() || row_key.empty()) usage_error("--params and --row go together");
-                const io::CsvTable table = io::read_csv(params_file);
-                prov.input(table);
-                const ParamsRow row = apply_params_row(table, row_key, pc_column, p);
-                prov.param("params_row", double(row.row));
-                prov.param("p_c_column", row.p_c_column);
-                prov.param("z_min_source", std::string(row.z_min_from_column ? "column z_min" : "ad"));
-            }
-            if (!distribution.empty()) p.sizes.kind = parse_size_kind(distribution);
-            if (o_sigma->count()) p.sizes.sigma = sigma;
-            if (o_rmin->count()) p.sizes.r_min = r_min;
-            if (o_rmax->count()) p.sizes.r_max = r_max;
-            if (!omega_star.empty()) p.omega_star = parse_omega_star(omega_star);
-            if (o_pc->count()) p.p_c = p_c;
-            if (o_zmin->count()) p.z_min = z_min;
-            if (!gap.empty()) p.gap = gap;
-            if (!include_next.empty()) p.include_next = parse_include_next(include_next);
-            if (!redistribute.empty()) p.redistribution = parse_redistribution(redistribute);
-            if (!gap_scaling.empty()) p.gap_scaling = parse_gap_scaling(gap_scaling);
+            auto given = [](const std::string& text) { return text.empty() ? std::nullopt : std::optional(text); };
+            choices.distribution = given(distribution);
+            choices.omega_star = given(omega_star);
+            choices.gap = given(gap);
+            choices.include_next = given(include_next);
+            choices.redistribute = given(redistribute);
+            choices.gap_scaling = given(gap_scaling);
+            if (o_sigma->count()) choices.sigma = sigma;
+            if (o_rmin->count()) choices.r_min = r_min;
+            if (o_rmax->count()) choices.r_max = r_max;
+            if (o_pc->count()) choices.p_c = p_c;
+            if (o_zmin->count() || o_zmin_old->count()) choices.z_min = z_min;
+            if (o_max_neighbours->count()) choices.max_neighbours = max_neighbours;
+            const ModelParams p = resolve_model_params(choices, prov);
             double cells;
             if (!io::parse_number(cells_text, cells) || !(cells >= 1) || cells != std::floor(cells) || cells > 1e15)
                 usage_error("--cells: expected a whole number >= 1 (e.g. 1000000 or 1e6), got '" + cells_text + "'");
@@ -128,9 +111,7 @@ int main(int argc, char** argv) {
             run.binning.validate();
             if (per_cell && output.empty()) usage_error("--per-cell needs -o mc.h5");
             if (output.empty() && profiles.empty() && summary.empty()) summary = "-";
-            if ((output == "-") + (profiles == "-") + (summary == "-") > 1) usage_error("only one output may go to stdout (-)");
-            for (const std::string* target : {&output, &profiles, &summary})
-                if (!target->empty()) io::check_writable(*target);
+            io::check_outputs({{"-o", output}, {"--profiles", profiles}, {"--summary", summary}});
             record_parameters(prov, p, run);
 
             Progress progress("granocentric-mc", double(run.cells), common.progress_mode());

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
         "phi_local = 4 pi r^3 / (3 V_c), the coordination number Z (geometric contacts d < r_i + r_j, or the DEM "
         "contact list), the neighbour number n_b, the total solid angle Omega_tot of the neighbours (paper Eq. 4 with "
         "each pair's actual gap) and, per neighbour pair, the gap d_s / r_p0; selects the bulk (interior cells at least "
-        "--margin r_p0 above the floor and below a median-filtered height map of the top surface) and writes local.h5 "
+        "--bulk-margin r_p0 above the floor and below a median-filtered height map of the top surface) and writes local.h5 "
         "(+ XDMF), size profiles in bins of r = r_p / r_p0, a particles CSV and PDF/CDF CSVs.",
         "  localstats packing.h5 tess.h5 -o local.h5 --profiles profiles.csv\n"
         "  localstats packing.h5 tess.h5 -o local.h5 --profiles - --bins 8 --bin-mode count --contact dem\n"
@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
             app.add_option("--contact", opt.pairs.contact, "contact criterion: geometric (d < r_i + r_j, default) or dem (the packing's contact list)");
             app.add_option("--contact-tolerance", opt.pairs.contact_tolerance, "geometric contact when d_s < T r_p0 (default 1e-6)")->check(CLI::NonNegativeNumber);
             app.add_option("--area-threshold", opt.pairs.area_threshold, "count a neighbour when its face area >= this fraction of the cell's face area (default 0: all)");
-            app.add_option("--margin", opt.bulk.margin_over_r0, "bulk: centre at least this many r_p0 above the floor and below the surface (default 5)")->check(CLI::NonNegativeNumber);
+            app.add_option("--bulk-margin", opt.bulk.margin_over_r0, "bulk: centre at least this many r_p0 above the floor and below the surface (default 5; deposit's --bulk-margin)")->check(CLI::NonNegativeNumber);
+            app.add_option("--margin", opt.bulk.margin_over_r0, "the old spelling of --bulk-margin")->check(CLI::NonNegativeNumber)->group("");
             app.add_option("--surface-cell", opt.bulk.surface_cell_over_r0, "bulk: side of a height-map column in r_p0 (default 2)");
             app.add_option("--surface-median", opt.bulk.median_radius, "bulk: median filter half-width in columns (default 1: 3x3)");
             floor_option = app.add_option("--floor", floor_z, "bulk: floor height in m (default: lowest sphere bottom)");
@@ -59,9 +60,7 @@ int main(int argc, char** argv) {
         },
         [&] {
             if (packing_path == "-" && tess_path == "-") usage_error("packing and tess cannot both be read from stdin");
-            int to_stdout = (output == "-") + (profiles == "-") + (particles == "-");
-            if (to_stdout > 1) usage_error("only one of -o, --profiles, --particles-csv can be - (stdout)");
-            for (const auto& t : {output, profiles, particles}) if (!t.empty()) io::check_writable(t);
+            io::check_outputs({{"-o", output}, {"--profiles", profiles}, {"--particles-csv", particles}});
             opt.bulk.floor_given = floor_option->count() > 0;
             opt.bulk.floor_z = floor_z;
             input_opt.check_provenance = !no_provenance_check;
@@ -78,33 +77,8 @@ int main(int argc, char** argv) {
             const stats::LocalStats result = stats::compute_local_stats(cells, opt, tess.source);
             stats::check_columns(filter, result);
 
-            io::ParameterSet own;  // this tool's effective settings
-            own.set("r0", cells.r0);
-            own.set("r0_source", input_info.r0_source);
-            own.set("contact", opt.pairs.contact);
-            own.set("contact_tolerance", opt.pairs.contact_tolerance);
-            own.set("area_threshold", opt.pairs.area_threshold);
-            own.set("tess_area_threshold", input_info.tess_area_threshold);
-            own.set("tess_method", input_info.tess_method);
-            own.set("margin_over_r0", opt.bulk.margin_over_r0);
-            own.set("surface_cell_over_r0", opt.bulk.surface_cell_over_r0);
-            own.set("surface_median", double(opt.bulk.median_radius));
-            own.set("floor_z", result.bulk.floor_z);
-            own.set("bins", double(bins));
-            own.set("bin_mode", bin_mode);
-            io::ParameterSet parameters = packing.parameters;  // the packing's (ad, sigma, distribution, seed, ...) then ours
-            io::Provenance provenance;
-            for (const auto& [name, value] : own.items()) {
-                if (std::holds_alternative<double>(value)) parameters.set(name, std::get<double>(value)); else parameters.set(name, std::get<std::string>(value));
-                provenance.param(name, std::holds_alternative<double>(value) ? io::format_double(std::get<double>(value)) : std::get<std::string>(value));
-            }
-            provenance.input(packing.source, packing.sha256, packing.provenance);
-            provenance.input(tess.source, tess.sha256, tess.provenance);
-
-            auto header = provenance.csv_metadata();
-            for (const char* key : {"ad", "sigma", "distribution", "seed", "r0", "contact", "margin_over_r0", "area_threshold"})
-                if (!parameters.as_text(key).empty()) header.emplace_back(key, parameters.as_text(key));
-            for (const auto& kv : stats::summary_metadata(result)) header.push_back(kv);
+            const stats::LocalRecord record = stats::local_record(packing, tess, cells, input_info, opt, result, {bins, bin_mode});
+            const auto& header = record.csv_header;
 
             // Every table is built before anything is written, so a failure leaves no partial outputs.
             std::optional<io::CsvWriter> profiles_table, particles_table;
@@ -124,7 +98,7 @@ int main(int argc, char** argv) {
                 std::filesystem::create_directories(distributions, ec);
                 if (ec) io_error(distributions, "cannot create directory: " + ec.message());
             }
-            stats::write_local_h5(cells, result, parameters, provenance, output);
+            stats::write_local_h5(cells, result, record.parameters, record.provenance, output);
             if (profiles_table) profiles_table->commit(profiles);
             if (particles_table) particles_table->commit(particles);
             for (auto& [stem, csv] : distribution_tables)

@@ -107,9 +107,7 @@ int main(int argc, char** argv) {
             opt.top_clip = top_clip;
             opt.floor = floor == "object" ? tess::Floor::object : tess::Floor::clip;
             opt.threads = common.thread_count();
-            if (output == "-" && (cells_csv == "-" || faces_csv == "-")) usage_error("only one output can go to stdout");
-            for (const std::string& target : {output, cells_csv, faces_csv})
-                if (!target.empty() && target != "-") io::check_writable(target);
+            io::check_outputs({{"-o", output}, {"--cells-csv", cells_csv}, {"--faces-csv", faces_csv}});
             io::Packing packing = io::read_packing(input);
             packing.complete();
             tess::Input in;

@@ -37,6 +37,17 @@ void Parameters::resolve_adhesion(bool ad_given, bool r0_given, bool u0_given) {
     }
 }
 
+void Parameters::resolve_continuation(const std::vector<double>& radii, bool r0_given, bool ad_given, bool u0_given,
+                                      bool settling_given) {
+    if (!r0_given && !radii.empty()) {
+        double mean = 0;
+        for (double r : radii) mean += r;
+        r0 = mean / double(radii.size());
+    }
+    resolve_adhesion(ad_given, true, u0_given);
+    if (!settling_given) settling_damping = 0;
+}
+
 void Parameters::validate() const {
     require(n > 0, "--n must be > 0, got " + std::to_string(n));
     require(n < (std::int64_t(1) << 31), "--n must be < 2^31, got " + std::to_string(n));

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/size_distribution.hpp"
 #include "dem/contact_model.hpp"
@@ -76,6 +77,11 @@ struct Parameters {
     /// Ad, r0, u0: fills the one not given from the other two (Ad = γ/(ρ U0² r_p0), seed
     /// Methodology); all three given must agree to 1e-6. Throws usage errors.
     void resolve_adhesion(bool ad_given, bool r0_given, bool u0_given);
+    /// deposit --from: continuing a packing of spheres with radii `radii` (m). r_p0 is their mean
+    /// unless given; Ad and U0 then follow as resolve_adhesion's (r_p0 known); the settling
+    /// damping is off unless given, so a continuation runs the contact physics as it is.
+    void resolve_continuation(const std::vector<double>& radii, bool r0_given, bool ad_given, bool u0_given,
+                              bool settling_given);
     /// The floor's contact options: the pairs' with the normal sub-model floor_normal.
     dem::ContactOptions floor_contact() const {
         dem::ContactOptions o = contact;

@@ -126,4 +126,21 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
     return out;
 }
 
+std::vector<std::size_t> run_order(const std::vector<RunSample>& runs) {
+    std::vector<std::size_t> order(runs.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) {
+        return std::tie(runs[a].identity, runs[a].source) < std::tie(runs[b].identity, runs[b].source);
+    });
+    return order;
+}
+
+std::vector<GroupParams> fit_each_run(const std::vector<RunSample>& runs, const std::vector<std::size_t>& order,
+                                      GroupFitOptions options) {
+    options.spread = SpreadKind::particles;
+    std::vector<GroupParams> out;
+    for (const auto i : order) out.push_back(fit_groups({runs.at(i)}, options).front());
+    return out;
+}
+
 }  // namespace sizetopo::fit

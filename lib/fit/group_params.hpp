@@ -64,6 +64,15 @@ struct GroupParams {
 /// for a group without particles or gaps, and for spread=runs on a group with one run.
 std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitOptions& options);
 
+/// The order in which runs enter outputs (provenance, the --runs table): by (identity, source),
+/// so nothing written depends on the order of the inputs on the command line.
+std::vector<std::size_t> run_order(const std::vector<RunSample>& runs);
+
+/// Each run fitted on its own, in `order` (fitparams --runs): fit_groups of that run alone, with
+/// the standard errors across its particles whatever options.spread says.
+std::vector<GroupParams> fit_each_run(const std::vector<RunSample>& runs, const std::vector<std::size_t>& order,
+                                      GroupFitOptions options);
+
 /// Formats a number the way the keys and CSVs do (shortest round-trip form, e.g. 12, 0.4, 1e-05).
 std::string format_number(double v);
 

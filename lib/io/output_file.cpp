@@ -45,6 +45,18 @@ void check_writable(const std::string& target) {
     if (::access(dir.c_str(), W_OK) != 0) io_error(target, "output directory '" + dir + "' is not writable");
 }
 
+void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+    int to_stdout = 0;
+    std::string names;
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+        to_stdout += outputs[k].second == "-";
+        names += (k == 0 ? "" : k + 1 == outputs.size() ? (outputs.size() == 2 ? " and " : ", and ") : ", ") + outputs[k].first;
+    }
+    if (to_stdout > 1) usage_error("only one of " + names + " can be - (stdout)");
+    for (const auto& [option, target] : outputs)
+        if (!target.empty()) check_writable(target);
+}
+
 void write_output(const std::string& target, std::string_view bytes) {
     if (target == "-") {
         write_all(STDOUT_FILENO, bytes, "stdout");

@@ -3,6 +3,8 @@
 #pragma once
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace sizetopo::io {
 
@@ -25,6 +27,10 @@ private:
 };
 /// Fails early (before any expensive work) when `target`'s directory does not exist or is not writable.
 void check_writable(const std::string& target);
+/// A tool's outputs, each (option, target) with "" for one not asked for: at most one may be "-"
+/// (a usage error naming the options that can be), and every file target must be writable
+/// (check_writable). Call before any expensive work.
+void check_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 /// Reads a whole input file, or stdin for "-". Throws an I/O error naming the file.
 std::string read_input(const std::string& path);
 /// `target` with its extension replaced (e.g. packing.h5 -> packing.xmf).

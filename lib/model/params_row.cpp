@@ -5,6 +5,7 @@
 #include <numbers>
 #include "core/error.hpp"
 #include "io/provenance.hpp"
+#include "model/presets.hpp"
 
 namespace sizetopo::model {
 
@@ -89,6 +90,41 @@ ParamsRow apply_params_row(const io::CsvTable& t, const std::string& key, const 
     }
     p.z_min = out.z_min;
     return out;
+}
+
+double parse_omega_star(const std::string& text) {
+    const bool sr = text.size() > 2 && text.substr(text.size() - 2) == "sr";
+    double v;
+    if (!io::parse_number(sr ? text.substr(0, text.size() - 2) : text, v))
+        usage_error("--omega-star: expected a number in units of pi (or with suffix sr), got '" + text + "'");
+    return sr ? v : v * std::numbers::pi;
+}
+
+ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
+    ModelParams p;
+    if (!c.preset.empty()) apply_preset(c.preset, p);
+    if (!c.params_file.empty() || !c.row_key.empty()) {
+        if (c.params_file.empty() || c.row_key.empty()) usage_error("--params and --row go together");
+        const io::CsvTable table = io::read_csv(c.params_file);
+        prov.input(table);
+        const ParamsRow row = apply_params_row(table, c.row_key, c.pc_column, p);
+        prov.param("params_row", double(row.row));
+        prov.param("p_c_column", row.p_c_column);
+        prov.param("z_min_source", std::string(row.z_min_from_column ? "column z_min" : "ad"));
+    }
+    if (c.distribution) p.sizes.kind = parse_size_kind(*c.distribution);
+    if (c.sigma) p.sizes.sigma = *c.sigma;
+    if (c.r_min) p.sizes.r_min = *c.r_min;
+    if (c.r_max) p.sizes.r_max = *c.r_max;
+    if (c.omega_star) p.omega_star = parse_omega_star(*c.omega_star);
+    if (c.p_c) p.p_c = *c.p_c;
+    if (c.z_min) p.z_min = *c.z_min;
+    if (c.max_neighbours) p.max_neighbours = *c.max_neighbours;
+    if (c.gap) p.gap = *c.gap;
+    if (c.include_next) p.include_next = parse_include_next(*c.include_next);
+    if (c.redistribute) p.redistribution = parse_redistribution(*c.redistribute);
+    if (c.gap_scaling) p.gap_scaling = parse_gap_scaling(*c.gap_scaling);
+    return p;
 }
 
 }  // namespace sizetopo::model

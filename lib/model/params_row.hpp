@@ -1,7 +1,10 @@
-// Model parameters from one row of the params.csv that `fitparams` writes (--params FILE --row KEY).
+// Model parameters from one row of the params.csv that `fitparams` writes (--params FILE --row KEY),
+// and the precedence of granocentric-mc's sources: explicit options > that row > a preset.
 #pragma once
+#include <optional>
 #include <string>
 #include "io/csv.hpp"
+#include "io/provenance.hpp"
 #include "model/granocentric.hpp"
 
 namespace sizetopo::model {
@@ -25,5 +28,23 @@ struct ParamsRow {
 /// errors too.
 ParamsRow apply_params_row(const io::CsvTable& table, const std::string& key, const std::string& pc_column,
                            ModelParams& p);
+
+/// The model parameters a command line gave: "" or nullopt where it gave none.
+struct ModelChoices {
+    std::string preset;                    ///< --preset (presets.hpp)
+    std::string params_file, row_key;      ///< --params FILE --row KEY (both or neither)
+    std::string pc_column;                 ///< --pc-column ("" : p_c_model, else p_c)
+    std::optional<std::string> distribution, omega_star, gap, include_next, redistribute, gap_scaling;
+    std::optional<double> sigma, r_min, r_max, p_c;
+    std::optional<int> z_min, max_neighbours;
+};
+
+/// The model's parameters by precedence: each explicit choice > the --params row > the --preset >
+/// ModelParams' defaults (the ad12 values, monodisperse). Reads the params file and records it,
+/// the row, the p_c column and where z_min came from in `prov`. Usage errors for bad words.
+ModelParams resolve_model_params(const ModelChoices& choices, io::Provenance& prov);
+
+/// --omega-star: "2.2" (units of π) or "6.9115sr" (steradians), in steradians.
+double parse_omega_star(const std::string& text);
 
 }  // namespace sizetopo::model

@@ -2,6 +2,7 @@
 #include "stats/local_output.hpp"
 #include <algorithm>
 #include <cmath>
+#include <variant>
 #include "core/error.hpp"
 #include "io/h5.hpp"
 #include "io/xdmf.hpp"
@@ -171,6 +172,43 @@ std::vector<std::pair<std::string, io::CsvWriter>> distribution_csvs(const Local
     add("ds_over_r0", stats.bulk_gaps, false);
     if (!out.empty()) out.back().second.meta("note", "non-contacting neighbours of bulk particles with d_s > 0: the contact peak at 0 removed");
     return out;
+}
+
+LocalRecord local_record(const io::Packing& packing, const io::Tessellation& tess, const CellComplex& cells,
+                         const CellInputInfo& input, const LocalStatsOptions& opt, const LocalStats& result,
+                         const ProfileBinning& binning) {
+    io::ParameterSet own;  // this tool's effective settings
+    own.set("r0", cells.r0);
+    own.set("r0_source", input.r0_source);
+    own.set("contact", opt.pairs.contact);
+    own.set("contact_tolerance", opt.pairs.contact_tolerance);
+    own.set("area_threshold", opt.pairs.area_threshold);
+    own.set("tess_area_threshold", input.tess_area_threshold);
+    own.set("tess_method", input.tess_method);
+    own.set("margin_over_r0", opt.bulk.margin_over_r0);
+    own.set("surface_cell_over_r0", opt.bulk.surface_cell_over_r0);
+    own.set("surface_median", double(opt.bulk.median_radius));
+    own.set("floor_z", result.bulk.floor_z);
+    own.set("bins", double(binning.bins));
+    own.set("bin_mode", binning.mode);
+    LocalRecord r;
+    r.parameters = packing.parameters;  // the packing's (ad, sigma, distribution, seed, ...), then ours
+    for (const auto& [name, value] : own.items()) {
+        if (std::holds_alternative<double>(value)) {
+            r.parameters.set(name, std::get<double>(value));
+            r.provenance.param(name, io::format_double(std::get<double>(value)));
+        } else {
+            r.parameters.set(name, std::get<std::string>(value));
+            r.provenance.param(name, std::get<std::string>(value));
+        }
+    }
+    r.provenance.input(packing.source, packing.sha256, packing.provenance);
+    r.provenance.input(tess.source, tess.sha256, tess.provenance);
+    r.csv_header = r.provenance.csv_metadata();
+    for (const char* key : {"ad", "sigma", "distribution", "seed", "r0", "contact", "margin_over_r0", "area_threshold"})
+        if (!r.parameters.as_text(key).empty()) r.csv_header.emplace_back(key, r.parameters.as_text(key));
+    for (const auto& kv : summary_metadata(result)) r.csv_header.push_back(kv);
+    return r;
 }
 
 }  // namespace sizetopo::stats

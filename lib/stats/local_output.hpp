@@ -4,10 +4,13 @@
 #include <string>
 #include <vector>
 #include "io/csv.hpp"
+#include "io/packing.hpp"
+#include "io/tess_format.hpp"
 #include "io/parameters.hpp"
 #include "io/provenance.hpp"
 #include "stats/analysis.hpp"
 #include "stats/binning.hpp"
+#include "stats/tess_input.hpp"
 
 namespace sizetopo::stats {
 
@@ -22,6 +25,25 @@ struct ColumnFilter {
 /// per-particle array.
 void write_local_h5(const CellComplex& cells, const LocalStats& stats, const io::ParameterSet& parameters,
                     const io::Provenance& provenance, const std::string& target);
+
+/// What localstats records about one run (docs/localstats.md, "Provenance"): /parameters of
+/// local.h5 (the packing's parameters, then this tool's effective settings), the provenance
+/// (those settings, then the packing's and the tessellation's chains) and the CSV header (the
+/// provenance, the run's keys ad, sigma, distribution, seed, r0, contact, margin_over_r0,
+/// area_threshold, and summary_metadata()).
+struct LocalRecord {
+    io::ParameterSet parameters;
+    io::Provenance provenance;
+    std::vector<std::pair<std::string, std::string>> csv_header;
+};
+/// The profiles' binning as given (recorded, not used here).
+struct ProfileBinning {
+    int bins = 10;
+    std::string mode = "width";
+};
+LocalRecord local_record(const io::Packing& packing, const io::Tessellation& tess, const CellComplex& cells,
+                         const CellInputInfo& input, const LocalStatsOptions& options, const LocalStats& stats,
+                         const ProfileBinning& binning);
 
 /// Summary lines of the CSV headers: global bulk phi, mean Z (both readings), counts.
 std::vector<std::pair<std::string, std::string>> summary_metadata(const LocalStats& stats);

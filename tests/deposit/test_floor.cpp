@@ -120,3 +120,22 @@ TEST(Floor, RecordCarriesEveryContactOption) {
         EXPECT_NE(std::string(e.what()).find("lever_arm"), std::string::npos) << e.what();
     }
 }
+
+// deposit --from: r_p0 = the mean radius unless given, U0 from Ad and r_p0, no settling damping
+// unless given.
+TEST(Floor, ContinuationParameters) {
+    const std::vector<double> radii{1e-6, 2e-6, 3e-6};
+    Parameters p;
+    p.ad = 12;
+    p.resolve_continuation(radii, false, true, false, false);
+    EXPECT_DOUBLE_EQ(p.r0, 2e-6);
+    EXPECT_NEAR(adhesion_number(p.material.surface_energy, p.material.density, p.u0, p.r0), 12, 1e-9);
+    EXPECT_EQ(p.settling_damping, 0.0);
+    Parameters q;
+    q.r0 = 5e-6;
+    q.settling_damping = 0.3;
+    q.resolve_continuation(radii, true, false, false, true);  // r_p0 and the damping given; Ad follows
+    EXPECT_EQ(q.r0, 5e-6);
+    EXPECT_EQ(q.settling_damping, 0.3);
+    EXPECT_NEAR(q.ad, adhesion_number(q.material.surface_energy, q.material.density, q.u0, 5e-6), 1e-12);
+}

@@ -107,3 +107,26 @@ TEST(GroupParams, RejectsOneRunSpreadAndEmptyRuns) {
     EXPECT_THROW(fit_groups({empty}, {}), Error);
     EXPECT_THROW(parse_spread_kind("bootstrap"), Error);
 }
+
+TEST(GroupParams, RunOrderAndPerRunFitsIgnoreTheInputOrder) {
+    std::vector<RunSample> runs{make_run(3, 12, 0.4, 200), make_run(1, 12, 0.4, 200), make_run(2, 0, 0.4, 200)};
+    const auto order = run_order(runs);
+    ASSERT_EQ(order.size(), 3u);
+    EXPECT_EQ(runs[order[0]].source, "run1.h5");
+    EXPECT_EQ(runs[order[1]].source, "run2.h5");
+    EXPECT_EQ(runs[order[2]].source, "run3.h5");
+    GroupFitOptions options;
+    options.spread = SpreadKind::runs;  // ignored per run: one run has no spread across runs
+    const auto each = fit_each_run(runs, order, options);
+    std::reverse(runs.begin(), runs.end());
+    const auto again = fit_each_run(runs, run_order(runs), options);
+    ASSERT_EQ(each.size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(each[k].sem_kind, "particles");
+        EXPECT_EQ(each[k].n_runs, 1);
+        EXPECT_EQ(each[k].omega_tot_mean, again[k].omega_tot_mean);
+        EXPECT_EQ(each[k].ds_scale, again[k].ds_scale);
+    }
+    EXPECT_EQ(each[1].ad, 0.0);  // run2 is the non-adhesive one
+    EXPECT_EQ(each[1].z_min, 0);
+}

@@ -112,3 +112,8 @@ expect_fail "missing params file is an I/O error" 4 "nope.csv" $MC --params nope
 printf 'ds_over_r0,pdf\n0.1,1\n0.2,-1\n' > bad_hist.csv
 expect_fail "negative histogram weight rejected" 3 "bad_hist.csv" $MC --gap hist:bad_hist.csv --cells 10
 expect_fail "unwritable output rejected before running" 4 "no_such_dir" $MC --cells 10 -o no_such_dir/mc.h5
+# One spelling per option across tools: --z-min (as fitparams); the old --zmin stays, hidden.
+check z_min_spellings_agree bash -c "
+  $MC --preset ad12 --z-min 1 --cells 5000 --summary a.csv -q && $MC --preset ad12 --zmin 1 --cells 5000 --summary b.csv -q &&
+  diff <(grep -v '^#' a.csv) <(grep -v '^#' b.csv) && ! diff <(grep -v '^#' a.csv) <($MC --preset ad12 --cells 5000 --summary - -q | grep -v '^#') >/dev/null"
+check old_zmin_hidden_from_help bash -c "$MC --help | grep -q -- '--z-min' && ! $MC --help | grep -q -- '--zmin'"

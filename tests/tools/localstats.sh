@@ -45,3 +45,7 @@ if [ -x "$BIN/tessellate" ] && [ -x "$BIN/convert" ]; then
 else
   skip fcc_chain "tessellate is not built yet"
 fi
+# One spelling per option across tools: --bulk-margin (as deposit); the old --margin stays, hidden.
+check bulk_margin_spellings_agree bash -c "'$LS' '$FIX/sc_packing.h5' '$FIX/sc_tess.h5' -o m1.h5 --bulk-margin 4 --particles-csv m1.csv &&
+  '$LS' '$FIX/sc_packing.h5' '$FIX/sc_tess.h5' -o m2.h5 --margin 4 --particles-csv m2.csv &&
+  diff <(grep -v '^#' m1.csv) <(grep -v '^#' m2.csv) && h5dump -a /parameters/margin_over_r0 m1.h5 | grep -qE '^ *\(0\): 4$'"

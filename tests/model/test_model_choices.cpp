@@ -1,0 +1,72 @@
+// granocentric-mc's parameter precedence (model::resolve_model_params): explicit options > the
+// --params row > the --preset > ModelParams' defaults.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "model/params_row.hpp"
+#include "model/presets.hpp"
+
+using namespace sizetopo;
+using namespace sizetopo::model;
+
+namespace {
+std::string params_csv() {
+    const auto path = std::filesystem::temp_directory_path() / ("sizetopo_choices_" + std::to_string(::getpid()) + ".csv");
+    std::ofstream f(path);
+    f << "ad,sigma,distribution,omega_tot_mean,p_c,ds_model,ds_scale,z_min\n"
+         "12,0.4,lognormal,7.5,0.35,uniform,0.9,3\n";
+    return path.string();
+}
+}  // namespace
+
+TEST(ModelChoices, PrecedenceExplicitRowPresetDefaults) {
+    io::Provenance prov;
+    ModelChoices c;
+    const ModelParams defaults = resolve_model_params(c, prov);
+    EXPECT_EQ(defaults.p_c, ModelParams{}.p_c);
+
+    c.preset = "non-adhesive";
+    ModelParams preset;
+    apply_preset("non-adhesive", preset);
+    const ModelParams from_preset = resolve_model_params(c, prov);
+    EXPECT_EQ(from_preset.p_c, preset.p_c);
+    EXPECT_EQ(from_preset.z_min, preset.z_min);
+    EXPECT_EQ(from_preset.gap, preset.gap);
+
+    const std::string file = params_csv();
+    c.params_file = file;
+    c.row_key = "ad=12";
+    const ModelParams from_row = resolve_model_params(c, prov);  // the row beats the preset
+    EXPECT_EQ(from_row.p_c, 0.35);
+    EXPECT_EQ(from_row.z_min, 3);
+    EXPECT_EQ(from_row.omega_star, 7.5);
+    EXPECT_EQ(from_row.sizes.sigma, 0.4);
+
+    c.p_c = 0.2;  // explicit beats the row
+    c.z_min = 1;
+    c.omega_star = "2.5";
+    c.sigma = 0.1;
+    const ModelParams explicit_ = resolve_model_params(c, prov);
+    EXPECT_EQ(explicit_.p_c, 0.2);
+    EXPECT_EQ(explicit_.z_min, 1);
+    EXPECT_DOUBLE_EQ(explicit_.omega_star, 2.5 * std::numbers::pi);
+    EXPECT_EQ(explicit_.sizes.sigma, 0.1);
+    EXPECT_EQ(explicit_.gap, from_row.gap);  // not given: still the row's
+    std::filesystem::remove(file);
+
+    ModelChoices half;
+    half.row_key = "0";  // --row without --params
+    EXPECT_THROW(resolve_model_params(half, prov), Error);
+}
+
+TEST(ModelChoices, OmegaStarUnits) {
+    EXPECT_DOUBLE_EQ(parse_omega_star("2"), 2 * std::numbers::pi);
+    EXPECT_EQ(parse_omega_star("6.5sr"), 6.5);
+    EXPECT_THROW(parse_omega_star("two"), Error);
+}
