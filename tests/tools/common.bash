@@ -16,3 +16,8 @@ expect_fail() {
   if [ "$(wc -l < "$WORK/.err")" -gt 3 ]; then echo "FAIL $name: more than one line of error"; return; fi
   echo "PASS $name"
 }
+# h5attr FILE PATH: the value of one scalar HDF5 attribute, as h5dump prints it (text unquoted).
+h5attr() { h5dump -a "$2" "$1" 2>/dev/null | sed -n 's/^ *(0): *//p' | head -1 | tr -d '"'; }
+# near A B TOL: |A - B| <= TOL (numbers as awk reads them).
+near() { awk -v a="$1" -v b="$2" -v tol="$3" 'BEGIN{d=a-b; if(d<0)d=-d; exit !(d<=tol)}'; }
+export -f h5attr near

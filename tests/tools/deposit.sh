@@ -8,7 +8,7 @@ SMALL=(--n 20 --footprint 8 --ad 12 --r0 2e-6 --feed-fraction 0.2 --insertion-ga
        --check-every 500 --max-steps 6000 --threads 1 -q)
 
 check run_writes_packing "$D" "${SMALL[@]}" -o run.h5
-check packing_has_contacts_and_parameters bash -c "h5ls -r run.h5 | grep -q '/connectivity/contacts' && h5ls -r run.h5 | grep -q '/observables/kinetic_energy' && h5dump -a /parameters/ad run.h5 | grep -q '12' && h5dump -a /parameters/u0 run.h5 | grep -q 'DATA'"
+check packing_has_contacts_and_parameters bash -c "h5ls -r run.h5 | grep -q '/connectivity/contacts' && h5ls -r run.h5 | grep -q '/observables/kinetic_energy' && [ \"\$(h5attr run.h5 /parameters/ad)\" = 12 ] && near \"\$(h5attr run.h5 /parameters/u0)\" 0.5 1e-12 && [ \"\$(h5attr run.h5 /parameters/n)\" = 20 ] && h5ls run.h5/particles/all/position | grep -q 'Dataset {20, 3}'"
 check xdmf_sidecar_written test -s run.xmf
 check provenance_recorded bash -c "h5ls -r run.h5 | grep -q provenance"
 check summary_on_stderr bash -c "'$D' ${SMALL[*]/-q/} --progress none -o s.h5 2>&1 >/dev/null | grep -q 'phi = '"
@@ -20,7 +20,7 @@ check resume_runs "$D" --resume cut.ckpt.h5 -o resumed.h5 -q
 check resume_bitwise_identical bash -c "h5diff run.h5 resumed.h5 /particles/all/position && h5diff run.h5 resumed.h5 /particles/all/velocity && h5diff run.h5 resumed.h5 /connectivity/normal_force"
 
 check from_continues_packing "$D" --from run.h5 --steps 2000 --r0 2e-6 --ad 12 --gravity 1000 --dt 5e-9 --threads 1 -q -o cont.h5
-check from_keeps_particles bash -c "h5dump -a /parameters/mode cont.h5 | grep -q continue && h5dump -a /parameters/steps cont.h5 | grep -q 2000"
+check from_keeps_particles bash -c "[ \"\$(h5attr cont.h5 /parameters/mode)\" = continue ] && [ \"\$(h5attr cont.h5 /parameters/steps)\" = 2000 ]"
 
 expect_fail n_zero 2 "n must be > 0" "$D" --n 0 -o bad.h5
 expect_fail sigma_negative 2 "sigma" "$D" --n 10 --distribution gaussian --sigma -0.1 -o bad.h5
@@ -38,9 +38,9 @@ if ls bad.h5* >/dev/null 2>&1; then echo "FAIL no_partial_output: bad.h5 exists"
 check trajectory_written "$D" "${SMALL[@]}" -o tr.h5 --trajectory traj.h5 --trajectory-every 1000
 check trajectory_frames_and_sidecar bash -c "h5ls traj.h5/particles/all/position | grep -q 'value *Dataset {6/Inf, 20, 3}' && [ \$(grep -c '<Grid Name=\"frame_' traj.xmf) -eq 6 ] && ! ls traj.h5.tmp.* 2>/dev/null"
 check trajectory_times_increase bash -c "h5dump -y -w 0 -o times.txt -d /particles/all/position/time traj.h5 >/dev/null && [ \$(tr ',' '\n' < times.txt | tr -d ' ' | grep -c .) -eq 6 ] && tr ',' '\n' < times.txt | tr -d ' ' | grep . | sort -g -c -u"
-check trajectory_provenance bash -c "h5dump -a /parameters/provenance/00_deposit/param.trajectory_every traj.h5 | grep -q 1000 && h5dump -a /parameters/trajectory_frames traj.h5 | grep -q 6"
+check trajectory_provenance bash -c "[ \"\$(h5attr traj.h5 /parameters/provenance/00_deposit/param.trajectory_every)\" = 1000 ] && [ \"\$(h5attr traj.h5 /parameters/trajectory_frames)\" = 6 ]"
 check trajectory_interval_in_seconds "$D" "${SMALL[@]}" -o ti.h5 --trajectory ti.traj.h5 --trajectory-interval 1e-5
-check trajectory_interval_is_2000_steps bash -c "h5dump -a /parameters/trajectory_every ti.traj.h5 | grep -q 2000"
+check trajectory_interval_is_2000_steps bash -c "[ \"\$(h5attr ti.traj.h5 /parameters/trajectory_every)\" = 2000 ]"
 # Interrupted: the trajectory's temporary is kept for --resume, which ends with the same frames.
 "$D" "${SMALL[@]}" -o tcut.h5 --trajectory tcut.traj.h5 --trajectory-every 1000 --stop-after-step 2500 2> tcut.err; rc=$?
 if [ "$rc" -eq 5 ] && ls tcut.traj.h5.tmp.* >/dev/null 2>&1 && [ ! -e tcut.traj.h5 ] && grep -q "trajectory kept in" tcut.err; then

@@ -15,8 +15,47 @@ m() { STAGE_LOG=$log make --no-print-directory -s tiny-study TINY_ROOT=$root RUN
 count() { grep -c "^$1\$" $log 2>/dev/null || true; }
 
 check "tiny study runs end to end" m
-check "every run has packing, tessellation and statistics" bash -c "ls $root/gaussian/sigma0.3/ad12/seed1/{packing.h5,tess.h5,local.h5,profiles.csv} $root/gaussian/sigma0.3/ad0.48/seed1/local.h5"
-check "fit, model and compare outputs exist" bash -c "ls $root/fit/params.csv $root/mc/gaussian_sigma0.3_ad12.h5 $root/compare/report.md $root/compare/agreement.csv"
+# csvcol FILE NAME: the values of column NAME, one a line (provenance lines skipped).
+csvcol() { grep -v '^#' "$1" | awk -F, -v name="$2" 'NR==1{for(i=1;i<=NF;i++) if($i==name) c=i; if(!c) exit 1; next} {print $c}'; }
+export -f csvcol
+ads="0.48 2.4 12"
+# Each run's files say what the run is: its Ad, σ and distribution, N = 60 spheres and cells,
+# and a size profile whose counts add up to the bulk particles fitparams counted.
+for ad in $ads; do
+  run=$root/gaussian/sigma0.3/ad$ad/seed1
+  check "run ad$ad: packing, tessellation and statistics of that run" bash -c "
+    [ \"\$(h5attr $run/packing.h5 /parameters/ad)\" = $ad ] && [ \"\$(h5attr $run/packing.h5 /parameters/sigma)\" = 0.3 ] &&
+    [ \"\$(h5attr $run/packing.h5 /parameters/distribution)\" = gaussian ] &&
+    h5ls $run/packing.h5/particles/all/position | grep -q 'Dataset {60, 3}' &&
+    h5ls $run/tess.h5/cells/phi_local | grep -q 'Dataset {60}' &&
+    [ \"\$(h5attr $run/local.h5 /parameters/ad)\" = $ad ] && h5ls $run/local.h5/particles/omega_tot | grep -q 'Dataset {60}' &&
+    bulk=\$(paste -d, <(csvcol $root/fit/params.csv ad) <(csvcol $root/fit/params.csv n_particles) | awk -F, -v ad=$ad '\$1==ad{print \$2}') &&
+    [ \"\$bulk\" -gt 0 ] && [ \"\$(csvcol $run/profiles.csv count | awk '{s+=\$1} END{print s}')\" = \"\$bulk\" ]"
+done
+# params.csv: one row per Ad in order, one run each, a probability, a known gap law, 0 < <Ω_tot> ≤ 4π.
+check "params.csv holds the three cases' fitted parameters" bash -c "
+  [ \"\$(csvcol $root/fit/params.csv ad | tr '\n' ' ')\" = '$ads ' ] && [ \"\$(csvcol $root/fit/params.csv n_runs | sort -u)\" = 1 ] &&
+  csvcol $root/fit/params.csv p_c | awk '!(\$1 > 0 && \$1 < 1){exit 1}' &&
+  ! csvcol $root/fit/params.csv ds_model | grep -qvE '^(rayleigh|uniform)\$' &&
+  csvcol $root/fit/params.csv omega_tot_mean | awk '!(\$1 > 0 && \$1 <= 4*3.14159265358979){exit 1}'"
+# Each model run used its row of params.csv: p_c and the gap law.
+for ad in $ads; do
+  check "model ad$ad runs with its fitted row" bash -c "
+    row=\$(paste -d, <(csvcol $root/fit/params.csv ad) <(csvcol $root/fit/params.csv p_c) <(csvcol $root/fit/params.csv ds_model) <(csvcol $root/fit/params.csv ds_scale) | awk -F, -v ad=$ad '\$1==ad') &&
+    mc=$root/mc/gaussian_sigma0.3_ad$ad.h5 &&
+    near \"\$(h5attr \$mc /parameters/p_c)\" \"\$(echo \$row | cut -d, -f2)\" 1e-6 &&
+    [ \"\$(h5attr \$mc /parameters/gap)\" = \"\$(echo \$row | cut -d, -f3):\$(echo \$row | cut -d, -f4)\" ]"
+done
+# compare: one agreement row per case, matched to its model run, distances in range; the report
+# lists every case with the bulk count of params.csv.
+check "agreement.csv compares each case with its model run" bash -c "
+  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '$ads ' ] &&
+  [ \"\$(csvcol $root/compare/agreement.csv distribution_matches | sort -u)\" = yes ] &&
+  paste -d, <(csvcol $root/compare/agreement.csv case) <(csvcol $root/compare/agreement.csv model_case) | awk -F, '\$1!=\$2{exit 1}' &&
+  for k in ks_phi ks_nb ks_z; do csvcol $root/compare/agreement.csv \$k | awk '!(\$1 >= 0 && \$1 <= 1){exit 1}' || exit 1; done"
+check "report.md lists every case with its bulk particles" bash -c "
+  paste -d, <(csvcol $root/fit/params.csv ad) <(csvcol $root/fit/params.csv n_particles) | while IFS=, read ad n; do
+    grep -qE \"^\\| N σ=0.3 Ad=\$ad \\| 1 \\| \$n \\| gaussian_sigma0.3_ad\$ad.h5 \\|\" $root/compare/report.md || exit 1; done"
 check "first run ran 3 deposits, 3 tessellations, 3 analyses, 1 fit, 3 model runs" \
   test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 1 3"
 
