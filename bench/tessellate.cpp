@@ -1,6 +1,6 @@
 // Benchmark of tessellate's navigation map (issue 6): seconds for 5000 spheres with Gaussian radii
 // (sigma = 0.4) on 1 and 2 threads, peak memory, and 20 000 / 100 000 spheres for linearity.
-// Packings: seeded random sequential addition (tess/random_packing.hpp), periodic in x and y,
+// Packings: seeded random sequential addition (tests/support/random_packing.hpp), periodic in x and y,
 // clipped at the box top, since no `deposit` packing is needed to time the tessellation.
 // `make bench-tess` runs it; SIZES=5000,20000 overrides the sizes.
 #include <sys/resource.h>
@@ -10,7 +10,7 @@
 #include <ctime>
 #include <string>
 #include <vector>
-#include "tess/random_packing.hpp"
+#include "../tests/support/random_packing.hpp"
 #include "tess/tessellation.hpp"
 
 using namespace sizetopo;

@@ -8,7 +8,7 @@
 #include "io/output_file.hpp"
 #include "io/packing.hpp"
 #include "io/provenance.hpp"
-#include "stats/analysis.hpp"
+#include "stats/local_stats.hpp"
 #include "stats/local_output.hpp"
 #include "stats/tess_input.hpp"
 

@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "io/csv.hpp"
 #include "io/h5.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 #include "io/provenance.hpp"
 
 namespace sizetopo::compare {

@@ -5,7 +5,7 @@
 #include "core/error.hpp"
 #include "deposit/deposition.hpp"
 #include "io/h5.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 
 namespace sizetopo::deposit {
 

@@ -11,7 +11,7 @@
 #include "core/rng.hpp"
 #include "dem/time_step.hpp"
 #include "dem/units.hpp"
-#include "deposit/measure.hpp"
+#include "deposit/bulk_measure.hpp"
 #include "deposit/parameters.hpp"
 #include "deposit/system.hpp"
 #include "deposit/trajectory.hpp"

@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "dem/contact_options.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 #include "io/provenance.hpp"
 
 namespace sizetopo::deposit {

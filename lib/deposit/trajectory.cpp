@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 #include "deposit/deposition.hpp"
-#include "deposit/measure.hpp"
+#include "deposit/bulk_measure.hpp"
 #include "io/output_file.hpp"
 
 namespace sizetopo::deposit {

@@ -1,11 +1,11 @@
-// The trajectory of a deposition: its state every K steps as frames of io/trajectory, and what a
+// The trajectory of a deposition: its state every K steps as frames of io/trajectory_file, and what a
 // checkpoint records of it so that a resumed run continues the same file.
 #pragma once
 #include <cstdint>
 #include <memory>
 #include <string>
 
-#include "io/trajectory.hpp"
+#include "io/trajectory_file.hpp"
 
 namespace sizetopo::deposit {
 

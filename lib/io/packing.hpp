@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 #include "core/vec.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 #include "io/provenance.hpp"
 
 namespace sizetopo::io {

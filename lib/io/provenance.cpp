@@ -10,7 +10,7 @@
 #include "core/version.hpp"
 #include "io/csv.hpp"
 #include "io/h5.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 
 namespace sizetopo::io {
 

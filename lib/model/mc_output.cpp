@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include "io/h5.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 
 namespace sizetopo::model {
 

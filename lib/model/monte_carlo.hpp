@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 #include "model/granocentric.hpp"
-#include "model/statistics.hpp"
+#include "model/cell_statistics.hpp"
 
 namespace sizetopo::model {
 

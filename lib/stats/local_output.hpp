@@ -6,9 +6,9 @@
 #include "io/csv.hpp"
 #include "io/packing.hpp"
 #include "io/tess_format.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 #include "io/provenance.hpp"
-#include "stats/analysis.hpp"
+#include "stats/local_stats.hpp"
 #include "stats/binning.hpp"
 #include "stats/tess_input.hpp"
 

@@ -1,5 +1,5 @@
 // Statistic "id": the particle's id from the packing (so rows can be joined back).
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 namespace {

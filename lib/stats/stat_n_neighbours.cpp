@@ -1,6 +1,6 @@
 // Statistic "n_neighbours": navigation-map neighbours n_b, cells sharing a face (paper Fig. 3),
 // after the face-area threshold if one is set.
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 namespace {

@@ -1,6 +1,6 @@
 // Statistic "omega_tot": total solid angle of the neighbours, sum of Eq. 4 over the counted
 // neighbours with each pair's actual d_s (paper Fig. 5a, the model's Omega_tot).
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 namespace {

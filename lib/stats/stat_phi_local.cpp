@@ -1,7 +1,7 @@
 // Statistic "phi_local": local packing fraction (4/3) pi r_p^3 / V_c (paper, Results, Fig. 2 top).
 #include <cmath>
 #include <limits>
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 namespace {

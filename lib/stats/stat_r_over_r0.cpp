@@ -1,5 +1,5 @@
 // Statistic "r_over_r0": normalised radius r = r_p / r_p0, the paper's abscissa (Figs. 2, 3).
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 namespace {

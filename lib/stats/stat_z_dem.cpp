@@ -1,5 +1,5 @@
 // Statistic "z_dem": contacts in the DEM's own list (JKR necks included); only with a contact list.
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 namespace {

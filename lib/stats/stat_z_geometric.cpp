@@ -1,5 +1,5 @@
 // Statistic "z_geometric": contacts by the geometric rule d_s < tolerance r_p0, whatever --contact says.
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 namespace {

@@ -1,6 +1,6 @@
 // Statistic "z_local": local coordination number, neighbours in contact by the chosen criterion
 // (paper, Results: "the distance between the two particles [is] smaller than the sum of their radii").
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 namespace {

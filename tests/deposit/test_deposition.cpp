@@ -10,7 +10,7 @@
 
 #include "core/error.hpp"
 #include "deposit/deposition.hpp"
-#include "deposit/measure.hpp"
+#include "deposit/bulk_measure.hpp"
 #include "dem/jkr.hpp"
 #include "small_deposition.hpp"
 

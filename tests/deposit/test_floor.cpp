@@ -9,7 +9,7 @@
 #include "dem/units.hpp"
 #include "deposit/parameters.hpp"
 #include "deposit/system.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::deposit;

@@ -13,7 +13,7 @@
 #include "deposit/trajectory.hpp"
 #include "io/h5.hpp"
 #include "io/output_file.hpp"
-#include "io/trajectory.hpp"
+#include "io/trajectory_file.hpp"
 #include "small_deposition.hpp"
 
 using namespace sizetopo;

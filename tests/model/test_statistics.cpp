@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include "core/rng.hpp"
-#include "model/statistics.hpp"
+#include "model/cell_statistics.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::model;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include "core/error.hpp"
 #include "lattices.hpp"
-#include "stats/analysis.hpp"
+#include "stats/local_stats.hpp"
 #include "stats/bulk.hpp"
 
 using namespace sizetopo;

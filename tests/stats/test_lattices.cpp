@@ -5,7 +5,7 @@
 #include <set>
 #include "core/error.hpp"
 #include "lattices.hpp"
-#include "stats/analysis.hpp"
+#include "stats/local_stats.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::stats;

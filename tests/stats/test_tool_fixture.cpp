@@ -13,7 +13,7 @@
 #include "io/packing.hpp"
 #include "io/provenance.hpp"
 #include "lattices.hpp"
-#include "stats/analysis.hpp"
+#include "stats/local_stats.hpp"
 #include "stats/tess_input.hpp"
 
 using namespace sizetopo;

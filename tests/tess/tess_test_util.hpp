@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 #include <vector>
-#include "tess/random_packing.hpp"
+#include "../support/random_packing.hpp"
 #include "tess/tessellation.hpp"
 
 namespace sizetopo::tess::testing {

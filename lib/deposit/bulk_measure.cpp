@@ -1,5 +1,5 @@
 // Bed top, exact slab volumes, bulk φ and Z.
-#include "deposit/measure.hpp"
+#include "deposit/bulk_measure.hpp"
 
 #include <algorithm>
 #include <cmath>

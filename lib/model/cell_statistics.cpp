@@ -1,5 +1,5 @@
 // Streaming statistics of Monte Carlo cells: merges, histograms, profiles.
-#include "model/statistics.hpp"
+#include "model/cell_statistics.hpp"
 #include <algorithm>
 #include <cfloat>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Registry of per-particle statistics, one row each, in output column order.
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 

@@ -1,5 +1,5 @@
 // Per-particle statistics as small modules behind one interface: one file per statistic
-// (stat_<name>.cpp) plus one row in statistics_registry.cpp.
+// (stat_<name>.cpp) plus one row in stat_registry.cpp.
 #pragma once
 #include <memory>
 #include <string>

@@ -1,5 +1,5 @@
 // The localstats pipeline on in-memory cells: pairs -> bulk -> statistic modules -> summaries.
-#include "stats/analysis.hpp"
+#include "stats/local_stats.hpp"
 #include <cmath>
 #include <limits>
 #include "core/error.hpp"

@@ -7,7 +7,7 @@
 #include "stats/bulk.hpp"
 #include "stats/cells.hpp"
 #include "stats/pairs.hpp"
-#include "stats/statistics.hpp"
+#include "stats/stat.hpp"
 
 namespace sizetopo::stats {
 

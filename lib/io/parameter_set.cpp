@@ -1,5 +1,5 @@
 // ParameterSet storage.
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 #include "io/h5.hpp"
 #include "io/provenance.hpp"
 

@@ -1,15 +1,35 @@
-// Seeded random sequential addition packings (see random_packing.hpp).
-#include "tess/random_packing.hpp"
+// Seeded random sequential addition (RSA) packings: test and benchmark inputs for tessellate
+// (tests/tess, bench/tessellate.cpp), header-only so that no test code lives in the library.
+#pragma once
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <numbers>
 #include <vector>
+
 #include "core/rng.hpp"
 #include "core/samplers.hpp"
+#include "tess/tessellation.hpp"
 
 namespace sizetopo::tess {
 
-Input random_sequential_packing(const RsaSpec& spec) {
+struct RsaSpec {
+    std::size_t count = 1000;
+    double mean_radius = 1.0;
+    double relative_sd = 0.4;    ///< Gaussian radii, truncated to [min_fraction, 1 + (1 - min_fraction)] x mean
+    double min_fraction = 0.1;
+    double volume_fraction = 0.3;  ///< sets the box height from the box edge and the drawn radii
+    double aspect = 1.0;           ///< box height / box edge
+    double min_gap = 0.0;          ///< smallest allowed surface-to-surface gap
+    std::uint64_t seed = 1;
+};
+
+/// Spheres placed one at a time, largest first, at uniform random positions in a box periodic in
+/// x and y, with centres in [r, H - r] in z, rejecting overlaps (Widom 1966). Radii come from
+/// sizetopo::TruncatedNormalSampler on stream 1, positions from stream 2 of `seed`. Stops early
+/// (fewer spheres) if a sphere finds no room after many tries.
+inline Input random_sequential_packing(const RsaSpec& spec) {
     Rng radius_rng(spec.seed, 1), position_rng(spec.seed, 2);
     const double sd = spec.relative_sd * spec.mean_radius;
     std::vector<double> radii(spec.count, spec.mean_radius);
@@ -65,5 +85,6 @@ Input random_sequential_packing(const RsaSpec& spec) {
     }
     return in;
 }
+
 
 }  // namespace sizetopo::tess

@@ -1,6 +1,6 @@
 // Trajectory writer (H5MD step/time/value elements with an id fill value for absent particles,
 // written frame by frame to disk) and reader.
-#include "io/trajectory.hpp"
+#include "io/trajectory_file.hpp"
 
 #include <unistd.h>
 
