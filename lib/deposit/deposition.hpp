@@ -11,8 +11,8 @@
 #include "core/rng.hpp"
 #include "dem/time_step.hpp"
 #include "dem/units.hpp"
+#include "deposit/bulk_measure.hpp"
 #include "deposit/flight.hpp"
-#include "deposit/measure.hpp"
 #include "deposit/parameters.hpp"
 #include "deposit/system.hpp"
 #include "deposit/trajectory.hpp"
@@ -36,6 +36,11 @@ struct RunControl {
 
 enum class StopReason { rest, steps, time_limit, wall_limit, interrupted };
 const char* to_string(StopReason);
+
+/// Contacts of `system` at a sliding, twisting or rolling limit now: those whose slots report
+/// it (dem::ContactResult::at_limit, within 0.1 %), the floor's by the floor's law. The network
+/// settling gate waits for none.
+std::size_t contacts_at_limit(const System& system);
 
 class Deposition {
 public:
@@ -116,7 +121,7 @@ private:
     /// The step at which admit_falling() takes falling sphere s when nothing is awake.
     std::int64_t admission_step(const FallingSphere& s) const;
     static constexpr std::int64_t admission_horizon = 64;
-    /// Contacts at a sliding, twisting or rolling limit now (within 0.1 %).
+    /// contacts_at_limit() of this deposition's system.
     std::size_t slipping_contacts() const;
 
     Parameters params_;

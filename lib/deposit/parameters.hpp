@@ -3,9 +3,11 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/size_distribution.hpp"
 #include "dem/contact_model.hpp"
+#include "dem/contact_options.hpp"
 #include "dem/material.hpp"
 
 namespace sizetopo::io { class ParameterSet; }
@@ -13,12 +15,9 @@ namespace sizetopo::io { class ParameterSet; }
 namespace sizetopo::deposit {
 
 /// The DEM core's defaults plus a rolling dashpot β = 0.5, a quarter of critical (not in the
-/// seed; contact_rolling.hpp: without one a deposited bed never comes to rest).
-inline dem::ContactOptions deposition_contact_options() {
-    dem::ContactOptions o;
-    o.rolling_damping = 0.5;
-    return o;
-}
+/// seed; contact_rolling.hpp: without one a deposited bed never comes to rest). The difference
+/// is stated in the option table's row (dem/contact_options.cpp).
+inline dem::ContactOptions deposition_contact_options() { return dem::contact_defaults(dem::ContactTool::deposit); }
 
 /// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and dem-model.md §3.2/§4 proposals
 /// (E, ν, α, insertion gap, feed, rest thresholds).
@@ -93,6 +92,11 @@ struct Parameters {
     /// Ad, r0, u0: fills the one not given from the other two (Ad = γ/(ρ U0² r_p0), seed
     /// Methodology); all three given must agree to 1e-6. Throws usage errors.
     void resolve_adhesion(bool ad_given, bool r0_given, bool u0_given);
+    /// deposit --from: continuing a packing of spheres with radii `radii` (m). r_p0 is their mean
+    /// unless given; Ad and U0 then follow as resolve_adhesion's (r_p0 known); the settling
+    /// damping is off unless given, so a continuation runs the contact physics as it is.
+    void resolve_continuation(const std::vector<double>& radii, bool r0_given, bool ad_given, bool u0_given,
+                              bool settling_given);
     /// The floor's contact options: the pairs' with the normal sub-model floor_normal.
     dem::ContactOptions floor_contact() const {
         dem::ContactOptions o = contact;

@@ -9,7 +9,7 @@
 #include "dem/units.hpp"
 #include "deposit/parameters.hpp"
 #include "deposit/system.hpp"
-#include "io/parameters.hpp"
+#include "io/parameter_set.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::deposit;
@@ -88,4 +88,54 @@ TEST(Floor, ParametersRecordTheFloorNormalAndTheSdsOptions) {
     Parameters bad;
     bad.floor_normal = "dmt";
     EXPECT_THROW(bad.validate(), Error);
+}
+
+// Every contact option goes through the record (the option table's record keys) and back.
+TEST(Floor, RecordCarriesEveryContactOption) {
+    Parameters p;
+    p.contact.rolling = "sds";
+    p.contact.rupture = dem::Rupture::lammps;
+    p.contact.lever_arm = dem::LeverArm::radius;
+    p.contact.friction = 0.45;
+    p.contact.rolling_damping = 0.125;
+    p.contact.rolling_gamma = 1e-6;
+    p.contact.synchronized_history = true;
+    io::ParameterSet record;
+    p.record(record);
+    EXPECT_EQ(record.as_text("rupture"), "lammps");
+    EXPECT_EQ(record.number("mu"), 0.45);
+    EXPECT_EQ(record.number("rolling_damping"), 0.125);
+    EXPECT_EQ(record.as_text("rolling_stiffness"), "auto");
+    const Parameters q = Parameters::from_record(record, "test");
+    EXPECT_EQ(dem::describe(q.contact), dem::describe(p.contact));
+    // An unreadable word is bad data naming the file and the attribute.
+    io::ParameterSet bad = record;
+    bad.set("lever_arm", "sideways");
+    try {
+        Parameters::from_record(bad, "run.h5");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ExitCode::bad_data);
+        EXPECT_NE(std::string(e.what()).find("run.h5: /parameters"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("lever_arm"), std::string::npos) << e.what();
+    }
+}
+
+// deposit --from: r_p0 = the mean radius unless given, U0 from Ad and r_p0, no settling damping
+// unless given.
+TEST(Floor, ContinuationParameters) {
+    const std::vector<double> radii{1e-6, 2e-6, 3e-6};
+    Parameters p;
+    p.ad = 12;
+    p.resolve_continuation(radii, false, true, false, false);
+    EXPECT_DOUBLE_EQ(p.r0, 2e-6);
+    EXPECT_NEAR(adhesion_number(p.material.surface_energy, p.material.density, p.u0, p.r0), 12, 1e-9);
+    EXPECT_EQ(p.settling_damping, 0.0);
+    Parameters q;
+    q.r0 = 5e-6;
+    q.settling_damping = 0.3;
+    q.resolve_continuation(radii, true, false, false, true);  // r_p0 and the damping given; Ad follows
+    EXPECT_EQ(q.r0, 5e-6);
+    EXPECT_EQ(q.settling_damping, 0.3);
+    EXPECT_NEAR(q.ad, adhesion_number(q.material.surface_energy, q.material.density, q.u0, 5e-6), 1e-12);
 }
