@@ -1,5 +1,6 @@
 // gnuplot rendering.
 #include "compare/figure.hpp"
+#include "compare/style.hpp"
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,7 +17,11 @@ namespace sizetopo::compare {
 namespace {
 std::string gp_quoted(const std::string& s) {
     std::string q = "\"";
-    for (char c : s) { if (c == '"' || c == '\\') q += '\\'; q += c; }
+    for (char c : s) {
+        if (c == '\n') { q += "\\n"; continue; }  // a line break inside a title
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+    }
     return q + "\"";
 }
 // A legend entry shown literally: '_' and '^' escaped from gnuplot's enhanced-text markup.
@@ -35,17 +40,23 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
     s += "set encoding utf8\nset datafile missing 'NaN'\n";
     if (!f.title.empty()) s += "set title " + gp_quoted(f.title) + "\n";
     s += "set xlabel " + gp_quoted(f.xlabel) + "\nset ylabel " + gp_quoted(f.ylabel) + "\n";
-    s += "set key " + f.key + " box opaque\nset grid\n";
-    if (f.log_x) s += "set logscale x\nset format x '10^{%T}'\n";
-    if (f.x_range) s += "set xrange [" + num(f.x_range->first) + ":" + num(f.x_range->second) + "]\n";
-    if (f.y_range) s += "set yrange [" + num(f.y_range->first) + ":" + num(f.y_range->second) + "]\n";
     bool three_d = false;
+    for (const Series& se : f.series) three_d |= se.style == SeriesStyle::points3d;
+    s += "set key " + f.key + " " + style::key_font + "\nset grid lc rgb '#d0d0d0'\n";
+    if (!three_d) s += "set border 3\nset tics nomirror out\n";
+    if (f.log_x) s += "set logscale x\nset format x '10^{%T}'\n";
+    if (f.log_y) s += "set logscale y\nset format y '10^{%T}'\n";
+    // A NaN bound of a range is left to gnuplot ("*").
+    auto bound = [](double v) { return std::isfinite(v) ? num(v) : std::string("*"); };
+    if (f.x_range) s += "set xrange [" + bound(f.x_range->first) + ":" + bound(f.x_range->second) + "]\n";
+    if (f.y_range) s += "set yrange [" + bound(f.y_range->first) + ":" + bound(f.y_range->second) + "]\n";
     for (size_t i = 0; i < f.series.size(); ++i) {
         const Series& se = f.series[i];
-        three_d |= se.style == SeriesStyle::points3d;
+        if (se.key_only) continue;
         s += "$d" + std::to_string(i) + " << EOD\n";
         for (size_t k = 0; k < se.x.size(); ++k) {
             s += num(se.x[k]) + " " + num(se.y[k]);
+            if (se.style == SeriesStyle::labels) s += " " + gp_quoted(k < se.text.size() ? se.text[k] : "");
             if (se.style == SeriesStyle::errorbars) s += " " + num(k < se.yerr.size() ? se.yerr[k] : 0.0);
             if (se.style == SeriesStyle::points3d)
                 s += " " + num(se.z[k]) + " " + num(k < se.colour.size() ? se.colour[k] : 0.0) + " " + num(k < se.size.size() ? se.size[k] : 1.0);
@@ -60,26 +71,36 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
     s += three_d ? "splot " : "plot ";
     for (size_t i = 0; i < f.series.size(); ++i) {
         const Series& se = f.series[i];
-        const std::string d = "$d" + std::to_string(i);
+        const std::string d = se.key_only ? std::string("keyentry") : "$d" + std::to_string(i);
         if (i) s += ", \\\n     ";
+        const std::string pt = " pt " + std::to_string(se.point_type) + " ps " + num(se.point_size);
+        const std::string lt = " lw " + num(se.line_width) + " dt " + std::to_string(se.dash);
+        auto cols = [&](const char* u) { return se.key_only ? std::string() : std::string(" using ") + u; };
         switch (se.style) {
-            case SeriesStyle::points: s += d + " using 1:2 with points pt 7 ps 0.8"; break;
-            case SeriesStyle::lines: s += d + " using 1:2 with lines lw 2 dt " + std::to_string(se.dash); break;
-            case SeriesStyle::errorbars: s += d + " using 1:2:3 with yerrorbars pt 7 ps 0.8"; break;
-            case SeriesStyle::steps: s += d + " using 1:2 with histeps lw 2 dt " + std::to_string(se.dash); break;
+            case SeriesStyle::points: s += d + cols("1:2") + " with points" + pt; break;
+            case SeriesStyle::lines: s += d + cols("1:2") + " with lines" + lt; break;
+            case SeriesStyle::errorbars: s += d + cols("1:2:3") + " with yerrorbars" + pt + " lw 1.5"; break;
+            case SeriesStyle::steps: s += d + cols("1:2") + " with steps" + lt; break;
             case SeriesStyle::points3d: s += d + " using 1:2:3:5:4 with points pt 7 ps variable lc palette"; break;
+            case SeriesStyle::labels: s += d + " using 1:2:3 with labels font ',16'"; break;
         }
-        s += " title " + literal_title(se.title);
+        if (!se.rgb.empty() && se.style != SeriesStyle::points3d) s += (se.style == SeriesStyle::labels ? " tc rgb " : " lc rgb ") + gp_quoted(se.rgb);
+        if (!se.options.empty()) s += " " + se.options;
+        s += se.title.empty() ? std::string(" notitle") : " title " + literal_title(se.title);
     }
     return s + "\n";
 }
 
 bool render(const Figure& f, const std::string& base) {
     bool any = false;
-    for (const auto& se : f.series) any |= !se.x.empty();
+    for (const auto& se : f.series) any |= !se.x.empty() && !se.key_only;
     if (!any) return false;
     struct Target { std::string ext, terminal; };
-    const Target targets[] = {{".png", "pngcairo size 1000,720 font 'sans,14'"}, {".svg", "svg size 1000,720 dynamic font 'sans,14'"}};
+    int rows = 0;   // key rows: titled series over the key's columns
+    for (const auto& se : f.series) rows += !se.title.empty();
+    const int columns = f.key.find("maxcols 2") != std::string::npos ? 2 : 1;
+    rows = f.key.find("outside below") != std::string::npos ? (rows + columns - 1) / columns : 0;
+    const Target targets[] = {{".png", style::png_terminal(rows)}, {".svg", style::svg_terminal(rows)}};
     for (const auto& t : targets) {
         const std::string out = base + t.ext;
         io::check_writable(out);

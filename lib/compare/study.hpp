@@ -1,10 +1,18 @@
 // `compare`: agreement between the DEM cases and the model runs (KS and W1 distances of the
 // phi_local, n_b and Z_local distributions, profile errors weighted by the DEM standard errors,
 // global phi and mean Z), the paper's figures, and a Markdown report.
+//
+// The work is split along its seams: inputs (study.cpp), case matching and agreement
+// (agreement.cpp), per-run statistics and the paper's claims (claims.cpp), the figures
+// (figures.cpp, in the style of style.hpp) and the report (report.cpp).
 #pragma once
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 #include "compare/inputs.hpp"
+#include "io/csv.hpp"
+#include "io/provenance.hpp"
 
 namespace sizetopo::compare {
 
@@ -40,10 +48,50 @@ Profile size_profile(const std::vector<double>& r, const std::vector<double>& q,
 /// Linear interpolation of (x, y) at `at` (NaN outside the range).
 std::vector<double> interpolate(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& at);
 
-/// Matches each DEM case with its model run: same distribution, sigma and Ad; else (with a
-/// warning on stderr) the run with the same Ad, or the only one.
+/// The agreement of one DEM case with one model run.
 Agreement agree(const DemCase& dem, const ModelCase& model, double bin_width);
-/// Runs the whole comparison.
+/// The model run for a DEM case: same distribution, sigma and Ad; else (with a warning on stderr)
+/// the run with the same Ad, or the only one; nullptr when none fits.
+const ModelCase* match_model(const DemCase& dem, const std::vector<ModelCase>& models);
+/// The row of a case without a model run (distances NaN).
+Agreement unmatched(const DemCase& dem);
+/// Global packing fraction sum V_p / sum V_c of the pooled bulk (V_c = V_p / phi_local).
+double phi_global(const DemCase& dem);
+double mean_of(const std::vector<double>& v);
+
+/// One DEM run's own statistics (before pooling), the unit of the across-seed standard errors.
+/// p_c and the gap law come from fitparams' own code (fit::fit_groups on this run alone).
+struct RunStats {
+    CaseKey key;
+    std::string source;
+    std::size_t n_particles = 0;
+    double omega_mean = NAN;                ///< sr
+    double p_c_pooled = NAN, p_c_bernoulli = NAN;  ///< sum Z / sum n_b; (<Z> - z_min)/(<n_b> - z_min)
+    int z_min = 0;
+    double rayleigh_scale = NAN;            ///< maximum-likelihood Rayleigh scale of d_s, r_p0
+    double phi_global = NAN, z_mean = NAN, nb_mean = NAN;
+};
+RunStats run_stats(const DemCase& run);
+
+/// Everything one comparison reads and computes, handed to the figures and the report.
+struct Study {
+    CompareOptions options;
+    std::vector<RunStats> runs;             ///< one per DEM input, input order
+    std::vector<DemCase> cases;             ///< pooled over seeds, sorted
+    std::vector<ModelCase> models;
+    std::vector<const ModelCase*> matched;  ///< per case (nullptr: none)
+    std::vector<Agreement> rows;            ///< per case
+    std::optional<io::CsvTable> params, laws;
+    io::Provenance provenance;
+};
+
+/// Reads the inputs, pools the runs into cases and matches the model runs (errors as documented).
+Study load_study(const CompareOptions& options);
+/// Computes the agreement rows of a loaded study.
+void compute_agreement(Study& study);
+/// The agreement table (agreement.csv), with provenance.
+io::CsvWriter agreement_table(const Study& study);
+/// Runs the whole comparison: agreement table, figures, report.
 void run_compare(const CompareOptions& options);
 
 }  // namespace sizetopo::compare

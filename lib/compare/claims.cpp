@@ -1,0 +1,339 @@
+// Per-run statistics and the paper's claims computed from them (claims.hpp). Rules and their
+// sources are stated in each row and in docs/compare.md.
+#include "compare/claims.hpp"
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <set>
+#include "compare/style.hpp"
+#include "core/error.hpp"
+#include "fit/group_params.hpp"
+
+namespace sizetopo::compare {
+
+RunStats run_stats(const DemCase& run) {
+    RunStats s;
+    s.key = run.key;
+    s.source = run.sources.empty() ? std::string() : run.sources.front();
+    s.n_particles = run.r.size();
+    s.phi_global = phi_global(run);
+    s.z_mean = mean_of(run.z);
+    s.nb_mean = mean_of(run.nb);
+    // The same numbers fitparams makes from this run alone (one piece of code for p_c and d_s).
+    fit::RunSample sample;
+    sample.source = s.source;
+    sample.identity = s.source;
+    sample.ad = run.key.ad;
+    sample.sigma = run.key.sigma;
+    sample.distribution = run.key.distribution;
+    sample.omega_tot = run.omega;
+    for (double z : run.z) sample.z_local.push_back(int(std::lround(z)));
+    for (double n : run.nb) sample.n_neighbours.push_back(int(std::lround(n)));
+    sample.gaps_over_r0 = run.gaps;
+    try {
+        const auto g = fit::fit_groups({sample}, fit::GroupFitOptions{});
+        s.omega_mean = g.front().omega_tot_mean;
+        s.p_c_pooled = g.front().p_c_pooled;
+        s.p_c_bernoulli = g.front().p_c_bernoulli;
+        s.z_min = g.front().z_min;
+        for (const auto& f : g.front().ds_fits)
+            if (f.law == "rayleigh") s.rayleigh_scale = f.parameter;
+    } catch (const Error& e) {
+        std::cerr << "compare: warning: " << e.what() << " (its claims' values left out)\n";
+    }
+    return s;
+}
+
+Estimate across_runs(const std::vector<double>& values) {
+    Estimate e;
+    std::vector<double> v;
+    for (double x : values) if (std::isfinite(x)) v.push_back(x);
+    e.n = int(v.size());
+    if (v.empty()) return e;
+    e.mean = mean_of(v);
+    if (v.size() >= 2) {
+        double ss = 0;
+        for (double x : v) ss += (x - e.mean) * (x - e.mean);
+        e.se = std::sqrt(ss / double(v.size() - 1) / double(v.size()));
+    }
+    return e;
+}
+
+std::string verdict_text(Verdict v) {
+    switch (v) {
+        case Verdict::agrees: return "agrees";
+        case Verdict::differs: return "differs";
+        case Verdict::holds: return "holds";
+        case Verdict::fails: return "does not hold";
+        case Verdict::undecided: return "undecided";
+        case Verdict::no_data: return "no data";
+    }
+    return "";
+}
+
+Verdict numeric_verdict(const Estimate& ours, double expected, double rounding) {
+    if (ours.n == 0) return Verdict::no_data;
+    if (!std::isfinite(ours.se)) return Verdict::undecided;
+    return std::abs(ours.mean - expected) <= 2 * ours.se + rounding ? Verdict::agrees : Verdict::differs;
+}
+
+double profile_distance(const Profile& a, const Profile& b, double min_count) {
+    double sum = 0;
+    int bins = 0;
+    for (size_t i = 0; i < a.r.size(); ++i)
+        for (size_t j = 0; j < b.r.size(); ++j) {
+            if (std::abs(a.r[i] - b.r[j]) > 1e-9 * std::max(1.0, std::abs(a.r[i]))) continue;
+            if (a.count[i] < min_count || b.count[j] < min_count) continue;
+            const double se = std::hypot(a.sem[i], b.sem[j]);
+            if (!(se > 0)) continue;
+            const double z = (a.mean[i] - b.mean[j]) / se;
+            sum += z * z;
+            ++bins;
+        }
+    return bins ? std::sqrt(sum / bins) : NAN;
+}
+
+namespace {
+std::string num(double v, int digits = 3) {
+    if (!std::isfinite(v)) return "–";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
+}
+// "2.08π ± 0.012π (4 runs)" style text of an estimate (scale 1/π gives the π unit).
+std::string estimate_text(const Estimate& e, const std::string& unit = "", double scale = 1) {
+    if (e.n == 0) return "–";
+    std::string s = num(e.mean * scale) + unit;
+    s += std::isfinite(e.se) ? " ± " + num(e.se * scale, 2) + unit : std::string(" (no SE)");
+    return s + " (" + std::to_string(e.n) + (e.n == 1 ? " run)" : " runs)");
+}
+
+using RunPick = std::function<bool(const RunStats&)>;
+Estimate pick(const Study& s, const RunPick& which, double RunStats::*field) {
+    std::vector<double> v;
+    for (const auto& r : s.runs) if (which(r)) v.push_back(r.*field);
+    return across_runs(v);
+}
+
+Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, double expected, double rounding, const RunPick& which,
+                    double RunStats::*field, const std::string& unit = "", double scale = 1) {
+    Claim c;
+    c.claim = std::move(claim);
+    c.paper = std::move(paper_text);
+    const Estimate e = pick(s, which, field);
+    c.value = e.mean * scale;
+    c.se = e.se * scale;
+    c.n = e.n;
+    c.expected = expected;
+    c.ours = estimate_text(e, unit, scale);
+    c.verdict = numeric_verdict(Estimate{e.mean * scale, e.se * scale, e.n}, expected, rounding);
+    if (std::isfinite(c.value) && c.verdict != Verdict::no_data)
+        c.ours += ", " + std::string(c.value >= expected ? "+" : "−") + num(std::abs(c.value / expected - 1) * 100, 2) + " %";
+    c.rule = "agrees if |ours − paper| ≤ 2 SE + " + num(rounding) + unit + " (half the paper's last digit); each run one measurement";
+    return c;
+}
+
+// The profiles of the study's cases for one quantity.
+std::vector<Profile> profiles(const Study& s, std::vector<double> DemCase::*field) {
+    std::vector<Profile> p;
+    for (const auto& c : s.cases) p.push_back(size_profile(c.r, c.*field, s.options.bin_width));
+    return p;
+}
+
+// Largest (or smallest) pairwise profile distance over pairs the predicate accepts; n = pairs.
+std::pair<double, int> pair_distance(const Study& s, const std::vector<Profile>& p, const std::function<bool(size_t, size_t)>& accept,
+                                     bool largest, std::string* which = nullptr) {
+    double best = NAN;
+    int pairs = 0;
+    for (size_t i = 0; i < p.size(); ++i)
+        for (size_t j = i + 1; j < p.size(); ++j) {
+            if (!accept(i, j)) continue;
+            const double d = profile_distance(p[i], p[j]);
+            if (!std::isfinite(d)) continue;
+            ++pairs;
+            if (!std::isfinite(best) || (largest ? d > best : d < best)) {
+                best = d;
+                if (which) *which = style::case_label(s.cases[i].key) + " vs " + style::case_label(s.cases[j].key);
+            }
+        }
+    return {best, pairs};
+}
+
+Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text, const std::vector<Profile>& p,
+                       const std::function<bool(size_t, size_t)>& accept, bool expect_same) {
+    Claim c;
+    c.claim = std::move(claim);
+    c.paper = std::move(paper_text);
+    std::string which;
+    const auto [d, pairs] = pair_distance(s, p, accept, expect_same, &which);
+    c.n = pairs;
+    c.value = d;
+    if (pairs == 0) {
+        c.verdict = Verdict::no_data;
+        c.ours = "no pair of cases to compare";
+    } else {
+        c.verdict = (expect_same ? d <= 2 : d > 2) ? Verdict::holds : Verdict::fails;
+        c.ours = std::string(expect_same ? "largest" : "smallest") + " profile distance " + num(d) + " SE over " + std::to_string(pairs) +
+                 (pairs == 1 ? " pair" : " pairs") + " (" + which + ")";
+    }
+    c.rule = std::string("profile distance: rms over shared size bins (≥ 10 particles each) of the difference in combined SE; ") +
+             (expect_same ? "holds if every pair ≤ 2" : "holds if every pair > 2");
+    return c;
+}
+
+// Per Ad (sorted, non-adhesive first): the estimate over runs of `field`.
+std::map<double, Estimate> by_ad(const Study& s, double RunStats::*field) {
+    std::map<double, std::vector<double>> v;
+    for (const auto& r : s.runs) v[r.key.ad].push_back(r.*field);
+    std::map<double, Estimate> out;
+    for (auto& [ad, x] : v) out[ad] = across_runs(x);
+    return out;
+}
+
+// Holds if the per-Ad means fall strictly as Ad grows, each step by more than 2 combined SE when
+// both SE are known; the text lists the means.
+Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, double RunStats::*field, const std::string& extra_rule,
+                     const std::function<bool(double last)>& end_check) {
+    Claim c;
+    c.claim = std::move(claim);
+    c.paper = std::move(paper_text);
+    const auto e = by_ad(s, field);
+    c.n = int(e.size());
+    if (e.size() < 2) {
+        c.verdict = Verdict::no_data;
+        c.ours = e.empty() ? "no runs" : "one Ad only";
+    } else {
+        bool falls = true, decided = true;
+        const Estimate* prev = nullptr;
+        for (auto& [ad, est] : e) {
+            c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + num(est.mean) +
+                      (std::isfinite(est.se) ? " ± " + num(est.se, 2) : std::string());
+            if (prev) {
+                const double step = prev->mean - est.mean, se = std::hypot(prev->se, est.se);
+                if (!(step > 0)) falls = false;
+                else if (std::isfinite(se) && step <= 2 * se) decided = false;
+            }
+            prev = &est;
+        }
+        const bool end_ok = end_check(e.rbegin()->second.mean);
+        c.value = e.rbegin()->second.mean;
+        c.verdict = !falls || !end_ok ? Verdict::fails : decided ? Verdict::holds : Verdict::undecided;
+    }
+    c.rule = "per Ad, mean ± SE over runs; holds if the means fall as Ad grows, each step > 2 combined SE" + extra_rule;
+    return c;
+}
+}  // namespace
+
+std::vector<Claim> evaluate_claims(const Study& s) {
+    std::vector<Claim> out;
+    const RunPick nonadh = [](const RunStats& r) { return r.key.ad == 0; };
+    const RunPick ad12 = [](const RunStats& r) { return r.key.ad == 12; };
+    out.push_back(numeric_claim(s, "⟨Ω_tot⟩, non-adhesive", "≈ 3.2π (jammed packings)", paper::omega_nonadhesive_over_pi, 0.05, nonadh,
+                                &RunStats::omega_mean, "π", 1 / M_PI));
+    out.push_back(numeric_claim(s, "⟨Ω_tot⟩ at Ad = 12", "≈ 2.2π", paper::omega_ad12_over_pi, 0.05, ad12, &RunStats::omega_mean, "π", 1 / M_PI));
+    out.push_back(numeric_claim(s, "p_c non-adhesive, pooled ΣZ/Σn_b", "≈ 0.41", paper::p_c_nonadhesive, 0.005, nonadh, &RunStats::p_c_pooled));
+    out.push_back(numeric_claim(s, "p_c non-adhesive, Bernoulli (⟨Z⟩−z_min)/(⟨n_b⟩−z_min)", "≈ 0.41", paper::p_c_nonadhesive, 0.005, nonadh,
+                                &RunStats::p_c_bernoulli));
+    out.push_back(numeric_claim(s, "p_c at Ad = 12, pooled ΣZ/Σn_b", "≈ 0.3", paper::p_c_ad12, 0.05, ad12, &RunStats::p_c_pooled));
+    out.push_back(numeric_claim(s, "p_c at Ad = 12, Bernoulli (z_min = 2), as fitparams", "≈ 0.3", paper::p_c_ad12, 0.05, ad12,
+                                &RunStats::p_c_bernoulli));
+    out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12, &RunStats::rayleigh_scale,
+                                " r_p0"));
+
+    // Shapes of the size profiles (Figs. 2 and 3).
+    const auto nb = profiles(s, &DemCase::nb), phi = profiles(s, &DemCase::phi), z = profiles(s, &DemCase::z);
+    {
+        Claim c;
+        c.claim = "⟨n_b⟩(r) quasi-linear";
+        c.paper = "quasi-linear in r (Fig. 3)";
+        int linear = 0, fitted = 0;
+        double worst = NAN;
+        for (const Profile& p : nb) {
+            // Weighted straight line through the bins with >= 10 particles; weighted R^2.
+            double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+            std::vector<size_t> use;
+            for (size_t k = 0; k < p.r.size(); ++k)
+                if (p.count[k] >= 10 && p.sem[k] > 0) use.push_back(k);
+            if (use.size() < 3) continue;
+            for (size_t k : use) {
+                const double w = 1 / (p.sem[k] * p.sem[k]);
+                sw += w; sx += w * p.r[k]; sy += w * p.mean[k]; sxx += w * p.r[k] * p.r[k]; sxy += w * p.r[k] * p.mean[k];
+            }
+            const double b = (sw * sxy - sx * sy) / (sw * sxx - sx * sx), a = (sy - b * sx) / sw, ybar = sy / sw;
+            double res = 0, tot = 0;
+            for (size_t k : use) {
+                const double w = 1 / (p.sem[k] * p.sem[k]);
+                res += w * std::pow(p.mean[k] - a - b * p.r[k], 2);
+                tot += w * std::pow(p.mean[k] - ybar, 2);
+            }
+            const double r2 = tot > 0 ? 1 - res / tot : NAN;
+            ++fitted;
+            if (r2 >= 0.95) ++linear;
+            if (!std::isfinite(worst) || r2 < worst) worst = r2;
+        }
+        c.n = fitted;
+        c.value = worst;
+        c.verdict = fitted == 0 ? Verdict::no_data : linear == fitted ? Verdict::holds : Verdict::fails;
+        c.ours = fitted ? std::to_string(linear) + " of " + std::to_string(fitted) + " cases linear; lowest weighted R² " + num(worst) : "–";
+        c.rule = "weighted straight line through the size bins (≥ 10 particles); holds if weighted R² ≥ 0.95 in every case";
+        out.push_back(c);
+    }
+    out.push_back(same_curve_claim(s, "⟨n_b⟩(r) independent of distribution, σ and Ad", "one curve (Fig. 3)", nb,
+                                   [](size_t, size_t) { return true; }, true));
+    out.push_back(same_curve_claim(s, "⟨φ_local⟩(r): one curve per Ad whatever σ and distribution", "one curve per Ad (Fig. 2a)", phi,
+                                   [&](size_t i, size_t j) { return s.cases[i].key.ad == s.cases[j].key.ad; }, true));
+    out.push_back(monotone_claim(s, "global φ rises as Ad falls", "⟨φ_local⟩(r) rises as Ad falls (Fig. 2a)", &RunStats::phi_global, "",
+                                 [](double) { return true; }));
+    out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): one curve for all Ad ≥ 0.48", "one curve (Fig. 2b)", z,
+                                   [&](size_t i, size_t j) { return s.cases[i].key.ad >= 0.48 && s.cases[j].key.ad >= 0.48; }, true));
+    out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): non-adhesive a separate branch", "separate from Ad ≥ 0.48 (Fig. 2b)", z,
+                                   [&](size_t i, size_t j) {
+                                       const double a = s.cases[i].key.ad, b = s.cases[j].key.ad;
+                                       return (a == 0 && b >= 0.48) || (b == 0 && a >= 0.48);
+                                   }, false));
+    out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): Ad = 0.015 close to non-adhesive", "close (Fig. 2b)", z,
+                                   [&](size_t i, size_t j) {
+                                       const double a = s.cases[i].key.ad, b = s.cases[j].key.ad;
+                                       return (a == 0 && b == 0.015) || (b == 0 && a == 0.015);
+                                   }, true));
+    // Global values against the adhesive loose packing (ALP) limits phi = 1/8, Z = 2 (Liu et al.
+    // 2015, the paper's ref. Liu15) and random loose packing (Onoda & Liniger 1990: 0.555; Song,
+    // Wang & Makse 2008: 0.536).
+    out.push_back(monotone_claim(s, "global φ falls towards 1/8 (ALP) as Ad grows", "φ → 1/8 as Ad grows", &RunStats::phi_global,
+                                 "; and the largest Ad's φ > 1/8", [](double last) { return last > 0.125; }));
+    out.push_back(monotone_claim(s, "⟨Z⟩ falls towards 2 (ALP) as Ad grows", "Z → 2 as Ad grows", &RunStats::z_mean,
+                                 "; and the largest Ad's ⟨Z⟩ > 2", [](double last) { return last > 2; }));
+    {
+        Claim c = numeric_claim(s, "global φ, non-adhesive, vs random loose packing", "near RLP, 0.536–0.555", 0.5455, 0.0095, nonadh,
+                                &RunStats::phi_global);
+        c.rule = "agrees if |ours − 0.5455| ≤ 2 SE + 0.0095 (the span of the two RLP values)";
+        out.push_back(c);
+    }
+    {
+        Claim c;
+        c.claim = "model vs DEM: φ_local distributions";
+        c.paper = "the model reproduces the DEM PDFs (Fig. 7)";
+        int ok = 0, n = 0;
+        double worst = 0;
+        for (const auto& a : s.rows) {
+            if (!std::isfinite(a.ks_phi) || a.n_particles == 0) continue;
+            ++n;
+            const double crit = 1.36 / std::sqrt(double(a.n_particles));
+            ok += a.ks_phi <= crit;
+            worst = std::max(worst, a.ks_phi / crit);
+        }
+        c.n = n;
+        c.value = worst;
+        c.verdict = n == 0 ? Verdict::no_data : ok == n ? Verdict::holds : Verdict::fails;
+        c.ours = n ? std::to_string(ok) + " of " + std::to_string(n) + " cases within sampling noise; worst KS " + num(worst, 2) +
+                         "× its 5 % critical value"
+                   : "–";
+        c.rule = "KS ≤ 1.36/√n (5 % level, n bulk particles; optimistic, neighbours are correlated) in every case";
+        out.push_back(c);
+    }
+    return out;
+}
+
+}  // namespace sizetopo::compare

@@ -1,0 +1,48 @@
+// The paper's claims, tested on the data: each a row (claim, the paper's value or words, ours as
+// mean ± standard error over runs, a verdict by a stated rule). A re-analysis regenerates them.
+#pragma once
+#include <string>
+#include <vector>
+#include "compare/study.hpp"
+
+namespace sizetopo::compare {
+
+/// The paper's own numbers (Liu, Chen, Wu & Li; section "Modified granocentric model"): used by
+/// the claims and drawn as reference marks on the figures.
+namespace paper {
+inline constexpr double omega_nonadhesive_over_pi = 3.2;  ///< <Omega_tot> of jammed non-adhesive packings (after Clusel et al. 2009)
+inline constexpr double omega_ad12_over_pi = 2.2;         ///< <Omega_tot> at Ad = 12 (Omega*_tot of its MC example)
+inline constexpr double p_c_nonadhesive = 0.41;           ///< after Clusel et al. 2009
+inline constexpr double p_c_ad12 = 0.3;                   ///< "around 0.3 for the adhesive particles"; the MC example at Ad = 12
+inline constexpr double rayleigh_ad12 = 1.28;             ///< Rayleigh scale of d_s / r_p0 at Ad = 12
+}  // namespace paper
+
+/// Mean and standard error over independent runs (SE = sample SD / sqrt(n); NaN below 2 runs).
+struct Estimate {
+    double mean = NAN, se = NAN;
+    int n = 0;
+};
+Estimate across_runs(const std::vector<double>& values);
+
+enum class Verdict { agrees, differs, holds, fails, undecided, no_data };
+std::string verdict_text(Verdict v);
+
+struct Claim {
+    std::string claim, paper, ours, rule;
+    Verdict verdict = Verdict::no_data;
+    double value = NAN, se = NAN, expected = NAN;  ///< numeric claims: ours, its SE, the paper's
+    int n = 0;                                     ///< runs (numeric claims) or cases (shape claims)
+};
+
+/// Verdict of a number against the paper's: agrees when |ours - paper| <= 2 SE + half a unit of
+/// the paper's last printed digit (`rounding`); undecided with fewer than 2 runs; no data without any.
+Verdict numeric_verdict(const Estimate& ours, double expected, double rounding);
+
+/// rms over the shared size bins (>= `min_count` particles in both) of the difference of two
+/// profiles in units of their combined standard error; NaN without shared bins.
+double profile_distance(const Profile& a, const Profile& b, double min_count = 10);
+
+/// Every claim row the data can speak to, in a fixed order.
+std::vector<Claim> evaluate_claims(const Study& study);
+
+}  // namespace sizetopo::compare

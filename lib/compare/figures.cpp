@@ -1,0 +1,422 @@
+// The paper's figures (figures.hpp), all in the style of style.hpp.
+#include "compare/figures.hpp"
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <set>
+#include "compare/claims.hpp"
+#include "compare/style.hpp"
+#include "core/error.hpp"
+#include "fit/distribution_fit.hpp"
+#include "fit/exp_law.hpp"
+#include "io/packing.hpp"
+
+namespace sizetopo::compare {
+
+namespace {
+std::string num(double v, int digits = 3) {
+    if (!std::isfinite(v)) return "–";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
+}
+
+style::Palette palette(const Study& s) {
+    std::vector<CaseKey> keys;
+    for (const auto& c : s.cases) keys.push_back(c.key);
+    return style::Palette(keys);
+}
+
+Series styled(Series s, const style::CaseLook& look, bool model_line) {
+    s.rgb = look.rgb;
+    s.point_type = look.point_type;
+    if (model_line) s.dash = look.dash;
+    return s;
+}
+
+Series key_entry(std::string title, SeriesStyle style, int dash = 1, int point_type = 7, const std::string& rgb = style::reference_colour) {
+    Series s;
+    s.title = std::move(title);
+    s.style = style;
+    s.key_only = true;
+    s.dash = dash;
+    s.point_type = point_type;
+    s.rgb = rgb;
+    return s;
+}
+
+// "4 cases, 1–3 runs each, 1632–1734 bulk particles per case": the N and seeds of a caption.
+std::string cases_sentence(const Study& s) {
+    int rmin = 1 << 30, rmax = 0;
+    size_t pmin = size_t(-1), pmax = 0;
+    for (const auto& c : s.cases) {
+        rmin = std::min(rmin, int(c.sources.size()));
+        rmax = std::max(rmax, int(c.sources.size()));
+        pmin = std::min(pmin, c.r.size());
+        pmax = std::max(pmax, c.r.size());
+    }
+    auto span = [](auto a, auto b) { return a == b ? std::to_string(a) : std::to_string(a) + "–" + std::to_string(b); };
+    return std::to_string(s.cases.size()) + (s.cases.size() == 1 ? " case" : " cases") + ", " + span(rmin, rmax) +
+           (rmax == 1 ? " run (seed)" : " runs (seeds)") + " each, " + span(pmin, pmax) + " bulk particles per case, seeds pooled";
+}
+
+std::string bin_text(double w) { return num(w) + " r_p0"; }
+
+// Key entries explaining the DEM marker and, per size distribution, the dash of its model lines.
+void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, const std::string& dem_text) {
+    if (!dem_text.empty()) f.series.push_back(key_entry(dem_text, dem_style, 1, 6));
+    const style::Palette pal = palette(s);
+    std::set<std::pair<std::string, double>> sizes;
+    for (size_t i = 0; i < s.cases.size(); ++i)
+        if (s.matched[i]) sizes.insert({s.cases[i].key.distribution, s.cases[i].key.sigma});
+    for (const auto& [d, sigma] : sizes)
+        f.series.push_back(key_entry("model, " + style::size_label(d, sigma), SeriesStyle::lines, pal.of({d, sigma, 0}).dash));
+}
+}  // namespace
+
+Figure profile_figure(const Study& s, ProfileQuantity q) {
+    const style::Palette pal = palette(s);
+    Figure f;
+    f.xlabel = "r_p / r_{p0}  (particle radius / mean radius)";
+    std::vector<double> DemCase::*field = &DemCase::phi;
+    std::vector<double> ModelCase::*model_field = &ModelCase::profile_phi;
+    std::string what = "⟨φ_local⟩";
+    switch (q) {
+        case ProfileQuantity::phi: f.ylabel = "⟨φ_{local}⟩  (local packing fraction)"; break;
+        case ProfileQuantity::z:
+            f.ylabel = "⟨Z_{local}⟩  (contacts per particle)";
+            field = &DemCase::z; model_field = &ModelCase::profile_z; what = "⟨Z_local⟩"; break;
+        case ProfileQuantity::nb:
+            f.ylabel = "⟨n_b⟩  (neighbours per particle)";
+            field = &DemCase::nb; model_field = &ModelCase::profile_nb; what = "⟨n_b⟩"; break;
+    }
+    for (size_t i = 0; i < s.cases.size(); ++i) {
+        const auto look = pal.of(s.cases[i].key);
+        const Profile p = size_profile(s.cases[i].r, s.cases[i].*field, s.options.bin_width);
+        f.series.push_back(styled(Series::of(style::case_label(s.cases[i].key), SeriesStyle::errorbars, p.r, p.mean, p.sem), look, false));
+        if (s.matched[i] && !(s.matched[i]->*model_field).empty()) {
+            // The model line over the DEM's size range only (the model's own tails have few cells).
+            std::vector<double> x, y;
+            const auto& mr = s.matched[i]->profile_r;
+            for (size_t k = 0; k < mr.size(); ++k)
+                if (!p.r.empty() && mr[k] >= p.r.front() - s.options.bin_width && mr[k] <= p.r.back() + s.options.bin_width) {
+                    x.push_back(mr[k]);
+                    y.push_back((s.matched[i]->*model_field)[k]);
+                }
+            f.series.push_back(styled(Series::of("", SeriesStyle::lines, x, y), look, true));
+        }
+    }
+    explain_points_and_lines(f, s, SeriesStyle::errorbars, "DEM mean ± SE (bins of " + bin_text(s.options.bin_width) + ")");
+    f.caption = what + " against the radius r_p / r_p0: DEM (points, mean ± standard error over the bulk particles in bins of " +
+                bin_text(s.options.bin_width) + ") and the model run for each case (broken line of the same colour, its dash by size distribution). Colour: Ad; marker: size "
+                "distribution and σ. " + cases_sentence(s) + ".";
+    return f;
+}
+
+Figure omega_cdf_figure(const Study& s) {
+    const style::Palette pal = palette(s);
+    Figure f;
+    f.xlabel = "Ω_{tot} / π  (total solid angle of the neighbours, Ω in sr)";
+    f.ylabel = "CDF";
+    f.y_range = std::make_pair(0.0, 1.0);
+    for (size_t i = 0; i < s.cases.size(); ++i) {
+        const auto look = pal.of(s.cases[i].key);
+        std::vector<double> x = s.cases[i].omega, y(x.size());
+        std::sort(x.begin(), x.end());
+        for (size_t k = 0; k < x.size(); ++k) { y[k] = (k + 1.0) / double(x.size()); x[k] /= M_PI; }
+        f.series.push_back(styled(Series::of(style::case_label(s.cases[i].key), SeriesStyle::steps, x, y), look, false));
+        if (s.matched[i] && !x.empty()) {
+            std::vector<double> mx, my;
+            for (double t = x.front() - 0.2; t <= x.back() + 0.2; t += 0.01) { mx.push_back(t); my.push_back(s.matched[i]->omega(t * M_PI)); }
+            f.series.push_back(styled(Series::of("", SeriesStyle::lines, mx, my), look, true));
+        }
+    }
+    // The paper's means as vertical reference lines.
+    for (auto [v, text] : {std::pair{paper::omega_ad12_over_pi, "paper 2.2π, Ad = 12"}, std::pair{paper::omega_nonadhesive_over_pi, "paper 3.2π, non-adhesive"}}) {
+        Series ref = Series::of("", SeriesStyle::lines, {v, v}, {0.0, 1.0});
+        ref.rgb = style::reference_colour;
+        ref.dash = 3;
+        ref.line_width = 1.5;
+        f.series.push_back(ref);
+        Series label = Series::of("", SeriesStyle::labels, {v}, {0.5});
+        label.text = {text};
+        label.rgb = style::reference_colour;
+        label.options = "rotate by 90 center offset char -0.7,0";
+        f.series.push_back(label);
+    }
+    f.series.push_back(key_entry("DEM (solid steps)", SeriesStyle::lines, 1));
+    explain_points_and_lines(f, s, SeriesStyle::lines, "");
+    f.series.push_back(key_entry("paper's ⟨Ω_tot⟩ (dotted)", SeriesStyle::lines, 3));
+    f.caption = "Cumulative distribution of the total solid angle Ω_tot occupied by each bulk particle's neighbours, in units of π: DEM "
+                "(solid steps) and the model (broken line of the same colour, its dash by size distribution). Dotted black lines: the paper's ⟨Ω_tot⟩, 2.2π at Ad = 12 and 3.2π for "
+                "non-adhesive packings. " + cases_sentence(s) + ".";
+    return f;
+}
+
+Figure phi_pdf_figure(const Study& s) {
+    const style::Palette pal = palette(s);
+    Figure f;
+    f.xlabel = "φ_{local}  (local packing fraction)";
+    f.ylabel = "PDF  (per unit φ_{local})";
+    f.y_range = std::make_pair(0.0, NAN);
+    double phi_max = 0;
+    for (const auto& c : s.cases) for (double v : c.phi) if (std::isfinite(v)) phi_max = std::max(phi_max, v);
+    f.x_range = std::make_pair(0.0, std::min(1.0, std::ceil(10 * phi_max + 1) / 10));
+    const double w = 0.02;
+    for (size_t i = 0; i < s.cases.size(); ++i) {
+        const auto look = pal.of(s.cases[i].key);
+        std::map<long, double> h;
+        for (double v : s.cases[i].phi) if (std::isfinite(v)) h[long(std::floor(v / w))] += 1;
+        std::vector<double> x, y;
+        for (auto& [b, n] : h) { x.push_back((b + 0.5) * w); y.push_back(n / (w * double(s.cases[i].phi.size()))); }
+        f.series.push_back(styled(Series::of(style::case_label(s.cases[i].key), SeriesStyle::points, x, y), look, false));
+        if (s.matched[i]) {
+            std::vector<double> mx;
+            const auto& e = s.matched[i]->phi_edges;
+            for (size_t k = 0; k + 1 < e.size(); ++k) mx.push_back(0.5 * (e[k] + e[k + 1]));
+            f.series.push_back(styled(Series::of("", SeriesStyle::lines, mx, s.matched[i]->phi_density), look, true));
+        }
+    }
+    explain_points_and_lines(f, s, SeriesStyle::points, "DEM (histogram, bins of 0.02)");
+    f.caption = "Probability density of the local packing fraction φ_local: DEM (points, histogram of the bulk particles in bins of "
+                "0.02) and the model (broken line of the same colour, its dash by size distribution). " + cases_sentence(s) + ".";
+    return f;
+}
+
+Figure ds_pdf_figure(const Study& s) {
+    const style::Palette pal = palette(s);
+    Figure f;
+    f.xlabel = "d_s / r_{p0}  (surface gap of non-contacting neighbours / mean radius)";
+    f.ylabel = "PDF  (per unit d_s / r_{p0})";
+    f.x_range = std::make_pair(0.0, 5.0);
+    f.y_range = std::make_pair(0.0, NAN);
+    std::map<double, std::vector<double>> gaps;
+    std::map<double, std::set<std::string>> pooled;
+    for (const auto& c : s.cases) {
+        gaps[c.key.ad].insert(gaps[c.key.ad].end(), c.gaps.begin(), c.gaps.end());
+        pooled[c.key.ad].insert(style::size_label(c.key.distribution, c.key.sigma));
+    }
+    std::string pooling;
+    for (auto& [ad, g] : gaps) {
+        if (g.size() < 2) continue;
+        const std::string colour = pal.of_ad(ad);
+        const double w = 0.1;
+        std::map<long, double> h;
+        for (double v : g) h[long(std::floor(v / w))] += 1;
+        std::vector<double> x, y;
+        for (auto& [b, n] : h) { x.push_back((b + 0.5) * w); y.push_back(n / (w * double(g.size()))); }
+        Series pts = Series::of(style::ad_label(ad) + " (" + std::to_string(pooled[ad].size()) + (pooled[ad].size() == 1 ? " size distribution)" : " size distributions pooled)"),
+                                SeriesStyle::points, x, y);
+        pts.rgb = colour;
+        f.series.push_back(pts);
+        std::string sizes;
+        for (auto& l : pooled[ad]) sizes += (sizes.empty() ? "" : ", ") + l;
+        pooling += (pooling.empty() ? "" : "; ") + style::ad_label(ad) + ": " + sizes + " (" + std::to_string(g.size()) + " gaps)";
+        // The law fitted to the pooled sample by fitparams' own code (smallest KS distance).
+        std::size_t best = 0;
+        try {
+            const auto fits = fit::fit_all_laws(g, 0.95, "gaps at " + style::ad_label(ad), best);
+            const auto& law = fit::distribution_law(fits[best].law);
+            std::vector<double> lx, ly;
+            const double p = fits[best].parameter, hstep = 1e-4;
+            for (double v = 0.01; v <= 5.0; v += 0.02) {
+                lx.push_back(v);
+                ly.push_back((law.cdf(v + hstep, p) - law.cdf(std::max(0.0, v - hstep), p)) / (v + hstep - std::max(0.0, v - hstep)));
+            }
+            std::string law_name = fits[best].law;
+            law_name[0] = char(std::toupper(law_name[0]));
+            Series line = Series::of(law_name + " fit, " + (fits[best].law == "rayleigh" ? "scale " : "parameter ") + num(p) + " r_p0",
+                                     SeriesStyle::lines, lx, ly);
+            line.rgb = colour;
+            line.dash = 1;
+            f.series.push_back(line);
+        } catch (const Error& e) {
+            std::cerr << "compare: warning: Fig. 6: " << e.what() << "\n";
+        }
+    }
+    {   // The paper's Rayleigh law at Ad = 12.
+        const double sc = paper::rayleigh_ad12;
+        std::vector<double> x, y;
+        for (double v = 0.0; v <= 5.0; v += 0.02) { x.push_back(v); y.push_back(v / (sc * sc) * std::exp(-v * v / (2 * sc * sc))); }
+        Series ref = Series::of("paper, Ad = 12: Rayleigh scale 1.28 r_p0", SeriesStyle::lines, x, y);
+        ref.rgb = style::reference_colour;
+        ref.dash = 3;
+        f.series.push_back(ref);
+    }
+    f.key = "outside below center vertical maxcols 1 box";
+    f.caption = "Probability density of the surface gap d_s between a bulk particle and its non-contacting neighbours (d_s > 0; the "
+                "contact peak at d_s = 0 removed), one colour per Ad with the runs of every σ and size distribution at that Ad pooled "
+                "(" + pooling + "), the law fitted to each pooled sample (solid) and the paper's Rayleigh law of scale 1.28 r_p0 at "
+                "Ad = 12 (dotted black). Histogram bins of 0.1 r_p0.";
+    if (gaps.empty()) f.series.clear();
+    return f;
+}
+
+double law_value(const std::string& form, double a, double b, double c, double ad) {
+    for (const auto& f : fit::law_forms())
+        if (f->name() == form) return a + b * std::exp(c * f->abscissa(ad));
+    return NAN;
+}
+
+Figure vs_ad_figure(const Study& s, AdPanel panel) {
+    Figure f;
+    if (!s.params || s.params->rows.empty()) return f;
+    const io::CsvTable& t = *s.params;
+    const bool omega = panel == AdPanel::omega;
+    const double scale = omega ? 1 / M_PI : 1.0;
+    const char* column = omega ? "omega_tot_mean" : "p_c";
+    const char* sem = omega ? "omega_tot_sem" : "p_c_sem";
+    f.xlabel = "Ad  (adhesion number; non-adhesive placed at 10^{-5})";
+    f.ylabel = omega ? "⟨Ω_{tot}⟩ / π  (Ω in sr)" : "p_c  (contact probability)";
+    f.log_x = true;
+    std::vector<CaseKey> keys;
+    for (size_t r = 0; r < t.rows.size(); ++r) keys.push_back({t.text(r, "distribution"), t.number(r, "sigma"), t.number(r, "ad")});
+    const style::Palette pal(keys);
+    double lo = INFINITY, hi = 0;
+    std::map<std::string, int> shown;   // size label -> point type, for the key
+    std::map<double, std::vector<double>> values_at_ad;   // sorted y of the points at one Ad
+    for (size_t r = 0; r < t.rows.size(); ++r) values_at_ad[keys[r].ad].push_back(t.number(r, column) * scale);
+    for (auto& [ad, v] : values_at_ad) std::sort(v.begin(), v.end());
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+        const auto look = pal.of(keys[r]);
+        const double x = style::plot_ad(keys[r].ad), y = t.number(r, column) * scale, e = t.has(sem) ? t.number(r, sem) * scale : 0.0;
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+        Series p = Series::of("", SeriesStyle::errorbars, {x}, {y}, {std::isfinite(e) ? e : 0.0});
+        p.rgb = look.rgb;
+        p.point_type = look.point_type;
+        f.series.push_back(p);
+        const std::string size = style::size_label(keys[r].distribution, keys[r].sigma);
+        shown[size] = look.point_type;
+        Series label = Series::of("", SeriesStyle::labels, {x}, {y});
+        label.text = {size};
+        label.rgb = look.rgb;
+        // Left of the point, stacked by value among the points at the same Ad so that no two overlap.
+        const auto& ys = values_at_ad[keys[r].ad];
+        const double rank = double(std::lower_bound(ys.begin(), ys.end(), y) - ys.begin()) - 0.5 * double(ys.size() - 1);
+        label.options = "right offset char -1.2," + num(1.1 * rank);
+        f.series.push_back(label);
+    }
+    for (auto& [size, pt] : shown) f.series.push_back(key_entry(size + " (fitparams, ± SE)", SeriesStyle::points, 1, pt, "#555555"));
+    std::string law_text;
+    if (s.laws && s.laws->has("form") && s.laws->has("a") && s.laws->has("b") && s.laws->has("c")) {
+        const io::CsvTable& l = *s.laws;
+        const std::string qcol = l.has("quantity") ? "quantity" : l.has("parameter") ? "parameter" : "";
+        const std::string want = omega ? "omega_tot" : "p_c";
+        int dash = 1;
+        for (size_t r = 0; r < l.rows.size(); ++r) {
+            if (!qcol.empty() && l.text(r, qcol) != want) continue;
+            if (l.has("subset") && l.text(r, "subset") != "all") continue;
+            const std::string form = l.text(r, "form");
+            const double a = l.number(r, "a"), b = l.number(r, "b"), c = l.number(r, "c");
+            if (!std::isfinite(law_value(form, a, b, c, 1.0))) {
+                std::cerr << "compare: warning: " << l.source << ": law form '" << form << "' unknown to this version (not drawn)\n";
+                continue;
+            }
+            auto err = [&](const char* col) { return l.has(col) ? " ± " + num(l.number(r, col) * (col[0] == 'c' ? 1 : scale), 2) : std::string(); };
+            std::string formula = form == "exp_ad" ? "a + b·exp(c·Ad)" : form == "exp_log10_ad" ? "a + b·exp(c·log10 Ad)" : form;
+            // Solid over the data's range, dotted beyond it (an extrapolation).
+            std::vector<double> ix, iy, ex, ey;
+            for (double lg = std::log10(lo) - 0.5; lg <= std::log10(hi) + 0.5001; lg += 0.02) {
+                const double ad = std::pow(10.0, lg), y = law_value(form, a, b, c, ad) * scale;
+                (ad >= lo * 0.999 && ad <= hi * 1.001 ? ix : ex).push_back(ad);
+                (ad >= lo * 0.999 && ad <= hi * 1.001 ? iy : ey).push_back(y);
+            }
+            Series in = Series::of("fit " + formula, SeriesStyle::lines, ix, iy);
+            in.rgb = "#555555";
+            in.dash = dash;
+            f.series.push_back(in);
+            // The coefficients (± one standard error) on a key line of their own.
+            Series coefficients = key_entry("a = " + num(a * scale) + err("a_err") + ", b = " + num(b * scale) + err("b_err") + ", c = " + num(c) +
+                                            err("c_err"), SeriesStyle::points, 1, 7, "#FFFFFF");
+            coefficients.point_size = 0;
+            f.series.push_back(coefficients);
+            // Extrapolation below and above the data, separated by a gap (NaN) so no line joins them.
+            std::vector<double> bx, by;
+            for (size_t k = 0; k < ex.size(); ++k) {
+                if (k && ex[k - 1] < lo && ex[k] > hi) { bx.push_back(NAN); by.push_back(NAN); }
+                bx.push_back(ex[k]);
+                by.push_back(ey[k]);
+            }
+            Series out = Series::of("", SeriesStyle::lines, bx, by);
+            out.rgb = "#555555";
+            out.dash = 3;
+            out.line_width = 1.5;
+            f.series.push_back(out);
+            law_text += (law_text.empty() ? "" : "; ") + formula;
+            dash = 2;
+        }
+        if (!law_text.empty()) f.series.push_back(key_entry("law beyond the data: extrapolation (dotted)", SeriesStyle::lines, 3, 7, "#555555"));
+    }
+    // The paper's values.
+    const double ref_nonadh = omega ? paper::omega_nonadhesive_over_pi : paper::p_c_nonadhesive;
+    const double ref_ad12 = omega ? paper::omega_ad12_over_pi : paper::p_c_ad12;
+    Series ref = Series::of("paper: " + num(ref_nonadh) + (omega ? "π" : "") + " non-adhesive, " + num(ref_ad12) + (omega ? "π" : "") + " at Ad = 12",
+                            SeriesStyle::points, {style::plot_ad(0), 12.0}, {ref_nonadh, ref_ad12});
+    ref.rgb = style::reference_colour;
+    ref.point_type = 3;   // asterisk
+    ref.point_size = 2.5;
+    f.series.push_back(ref);
+    // y range: every point, error bar and reference mark inside the axes with a margin.
+    double ylo = INFINITY, yhi = -INFINITY;
+    for (const auto& se : f.series)
+        for (size_t k = 0; k < se.y.size(); ++k) {
+            const double e = k < se.yerr.size() ? se.yerr[k] : 0.0;
+            if (std::isfinite(se.y[k]) && se.style != SeriesStyle::lines) { ylo = std::min(ylo, se.y[k] - e); yhi = std::max(yhi, se.y[k] + e); }
+        }
+    const double pad = 0.08 * std::max(yhi - ylo, 0.05 * std::abs(yhi));
+    f.y_range = std::make_pair(ylo - pad, yhi + pad);
+    lo = std::min(lo, style::plot_ad(0));
+    hi = std::max(hi, 12.0);
+    f.x_range = std::make_pair(lo / 3, hi * 3);
+    f.key = "outside below center vertical maxcols 1 box";
+    f.caption = std::string(omega ? "The mean total solid angle ⟨Ω_tot⟩ (units of π)" : "The contact probability p_c (the Bernoulli reading the "
+                            "model draws with, fitparams' p_c)") + " against Ad, one point per case of params.csv (mean ± SE; labelled "
+                "by size distribution and σ, coloured by Ad; the non-adhesive case at Ad = 10⁻⁵ as in the paper)" +
+                (law_text.empty() ? std::string(", no law (laws.csv needs three or more Ad values)") : ", the exponential laws of laws.csv fitted "
+                 "to all cases (" + law_text + "; coefficients ± one standard error in the key) drawn solid over the data's Ad range and dotted "
+                 "beyond it") + ". Asterisks: the paper's values (" + num(ref_nonadh) + (omega ? "π" : "") + " non-adhesive, " + num(ref_ad12) +
+                (omega ? "π" : "") + " at Ad = 12).";
+    return f;
+}
+
+std::vector<DrawnFigure> draw_figures(const Study& s, const std::string& directory) {
+    std::vector<DrawnFigure> made;
+    const std::string dir = directory + "/";
+    auto draw = [&](const Figure& f, const std::string& name) {
+        if (render(f, dir + name)) made.push_back({dir + name, f.caption});
+    };
+    draw(profile_figure(s, ProfileQuantity::phi), "fig2_phi_local");
+    draw(profile_figure(s, ProfileQuantity::z), "fig2_z_local");
+    draw(profile_figure(s, ProfileQuantity::nb), "fig3_n_b");
+    draw(omega_cdf_figure(s), "fig5a_omega_tot_cdf");
+    draw(vs_ad_figure(s, AdPanel::omega), "fig5b_omega_tot_vs_ad");
+    draw(vs_ad_figure(s, AdPanel::p_c), "fig5d_p_c_vs_ad");
+    draw(ds_pdf_figure(s), "fig6_ds_pdf");
+    draw(phi_pdf_figure(s), "fig7_phi_local_pdf");
+    if (!s.options.packing.empty()) {   // Fig. 1a: the packing coloured by r / r_p0.
+        const io::Packing pk = io::read_packing(s.options.packing);
+        const double r0 = pk.parameters.number("r0").value_or(mean_of(pk.radius));
+        Series p = Series::of("packing", SeriesStyle::points3d, {}, {});
+        for (size_t i = 0; i < pk.size(); ++i) {
+            p.x.push_back(pk.position[i][0] / r0);
+            p.y.push_back(pk.position[i][1] / r0);
+            p.z.push_back(pk.position[i][2] / r0);
+            p.colour.push_back(pk.radius[i] / r0);
+            p.size.push_back(0.6 * pk.radius[i] / r0);
+        }
+        Figure f;
+        f.xlabel = "x / r_{p0}";
+        f.ylabel = "y / r_{p0}";
+        f.zlabel = "z / r_{p0}";
+        f.colour_label = "r_p / r_{p0}";
+        f.series = {p};
+        f.caption = "The packing " + s.options.packing + " (" + std::to_string(pk.size()) + " spheres), coloured by r_p / r_p0.";
+        draw(f, "fig1a_packing");
+    }
+    return made;
+}
+
+}  // namespace sizetopo::compare

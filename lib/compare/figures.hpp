@@ -1,0 +1,37 @@
+// The paper's figures from a loaded study, in the one style (style.hpp): each built as a Figure
+// description (which the tests inspect) with its caption, then rendered.
+#pragma once
+#include <string>
+#include <vector>
+#include "compare/figure.hpp"
+#include "compare/study.hpp"
+
+namespace sizetopo::compare {
+
+enum class ProfileQuantity { phi, z, nb };
+/// Fig. 2a, 2b, 3: <phi_local>(r), <Z_local>(r), <n_b>(r); DEM points ± SE and model lines.
+Figure profile_figure(const Study& s, ProfileQuantity q);
+/// Fig. 5a: CDF of Omega_tot / pi, DEM (solid) and model (dashed), the paper's means marked.
+Figure omega_cdf_figure(const Study& s);
+/// Fig. 7: PDF of phi_local, DEM points and model lines.
+Figure phi_pdf_figure(const Study& s);
+/// Fig. 6: PDF of d_s / r_p0 per Ad (runs of every sigma and distribution pooled), the law
+/// fitted to each pooled sample, the paper's Rayleigh 1.28 r_p0 at Ad = 12.
+Figure ds_pdf_figure(const Study& s);
+enum class AdPanel { omega, p_c };
+/// Fig. 5b, 5d: <Omega_tot> and p_c of params.csv against Ad, each point labelled, the laws of
+/// laws.csv over the data's range (dotted beyond it: extrapolation), the paper's values marked.
+/// Empty (no series) without --params.
+Figure vs_ad_figure(const Study& s, AdPanel panel);
+/// y of a law row of laws.csv at Ad, through the fit library's form (fit::law_forms()); NaN for
+/// an unknown form.
+double law_value(const std::string& form, double a, double b, double c, double ad);
+
+struct DrawnFigure {
+    std::string base;     ///< path without extension (BASE.png, BASE.svg)
+    std::string caption;
+};
+/// Builds and renders every figure the inputs allow into `dir`.
+std::vector<DrawnFigure> draw_figures(const Study& s, const std::string& dir);
+
+}  // namespace sizetopo::compare

@@ -1,0 +1,233 @@
+// The Markdown report (report.hpp).
+#include "compare/report.hpp"
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+#include "compare/claims.hpp"
+#include "compare/style.hpp"
+
+namespace sizetopo::compare {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string num(double v, int digits = 4) {
+    if (!std::isfinite(v)) return "–";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
+}
+std::string range_text(const std::vector<double>& v, int digits = 3) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (double x : v) if (std::isfinite(x)) { lo = std::min(lo, x); hi = std::max(hi, x); }
+    if (!std::isfinite(lo)) return "–";
+    return num(lo, digits) == num(hi, digits) ? num(lo, digits) : num(lo, digits) + "–" + num(hi, digits);
+}
+std::string list_text(const std::set<std::string>& v) {
+    std::string s;
+    size_t k = 0;
+    for (auto& x : v) s += (k++ ? (k == v.size() ? " and " : ", ") : "") + x;
+    return s;
+}
+// "6–10 % below", "2–5 % above", or "−3 to +4 % off" for percentages.
+std::string signed_range(const std::vector<double>& pct) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (double x : pct) if (std::isfinite(x)) { lo = std::min(lo, x); hi = std::max(hi, x); }
+    if (!std::isfinite(lo)) return "–";
+    if (hi <= 0) return range_text({-hi, -lo}, 2) + " % below";
+    if (lo >= 0) return range_text({lo, hi}, 2) + " % above";
+    return num(lo, 2) + " to +" + num(hi, 2) + " % off";
+}
+bool is_under(const fs::path& p, const fs::path& dir) {
+    const auto rel = p.lexically_relative(dir);
+    return !rel.empty() && *rel.begin() != "..";
+}
+
+std::string summary(const Study& s, const std::vector<Claim>& claims) {
+    std::set<std::string> sizes, ads;
+    std::set<int> seeds_per_case;
+    size_t particles = 0;
+    for (const auto& c : s.cases) {
+        sizes.insert(style::size_label(c.key.distribution, c.key.sigma));
+        ads.insert(style::ad_label(c.key.ad));
+        seeds_per_case.insert(int(c.sources.size()));
+        particles += c.r.size();
+    }
+    std::string md = "## Summary\n\n";
+    md += "- **What ran:** " + std::to_string(s.runs.size()) + " DEM runs in " + std::to_string(s.cases.size()) + " cases (" + list_text(sizes) +
+          "; " + list_text(ads) + "), " + (*seeds_per_case.rbegin() == 1 ? std::string("one seed per case") :
+          std::to_string(*seeds_per_case.begin()) + "–" + std::to_string(*seeds_per_case.rbegin()) + " seeds per case") + ", " +
+          std::to_string(particles) + " bulk particles; " + std::to_string(s.models.size()) + " model runs.\n";
+    if (*seeds_per_case.rbegin() == 1)
+        md += "- **Errors:** each case has one seed, so no case has an across-seed standard error; a claim at one Ad takes each run "
+              "at that Ad (every σ and distribution, which the paper reads as equivalent) as one measurement.\n";
+    int agree = 0, differ = 0, open = 0;
+    std::string numbers, shapes;
+    for (const auto& c : claims) {
+        if (c.verdict == Verdict::no_data) continue;
+        const bool numeric = std::isfinite(c.expected);
+        (c.verdict == Verdict::agrees || c.verdict == Verdict::holds ? agree : c.verdict == Verdict::undecided ? open : differ)++;
+        if (numeric) numbers += "  - " + c.claim + ": ours " + c.ours + "; paper " + c.paper + " — **" + verdict_text(c.verdict) + "**\n";
+        else shapes += std::string(shapes.empty() ? "" : "; ") + c.claim + " — **" + verdict_text(c.verdict) + "**";
+    }
+    if (!shapes.empty()) shapes = "  - " + shapes + ".\n";
+    md += "- **The paper's claims** (table below): " + std::to_string(agree) + " agree or hold, " + std::to_string(differ) +
+          " differ or do not hold, " + std::to_string(open) + " undecided; the others have no data here.\n" + numbers + shapes;
+    std::vector<double> ks, crit_ratio, prof_phi, prof_z, prof_nb, dphi;
+    for (const auto& a : s.rows) {
+        if (!std::isfinite(a.ks_phi)) continue;
+        ks.push_back(a.ks_phi);
+        crit_ratio.push_back(a.ks_phi / (1.36 / std::sqrt(double(a.n_particles))));
+        prof_phi.push_back(a.profile_phi);
+        prof_z.push_back(a.profile_z);
+        prof_nb.push_back(a.profile_nb);
+        dphi.push_back(100 * (a.phi_global_model / a.phi_global_dem - 1));
+    }
+    if (!ks.empty())
+        md += "- **DEM against the model:** the φ_local distributions are " + range_text(ks, 2) + " apart in KS distance (" +
+              range_text(crit_ratio, 2) + " times what sampling noise alone would give); the size profiles differ by " + range_text(prof_phi, 2) +
+              " (φ_local), " + range_text(prof_z, 2) + " (Z) and " + range_text(prof_nb, 2) + " (n_b) standard errors rms; the model's global φ is " + signed_range(dphi) + " the DEM's.\n";
+    return md + "\n";
+}
+
+std::string claims_table(const std::vector<Claim>& claims) {
+    std::string md = "## The paper's claims\n\nComputed from the data at every run of `compare` (a re-analysis regenerates them). "
+                     "Ours: mean ± standard error over runs (each run, i.e. each seed of each case, one measurement).\n\n"
+                     "| claim | paper | ours | verdict | rule |\n|---|---|---|---|---|\n";
+    for (const auto& c : claims) md += "| " + c.claim + " | " + c.paper + " | " + c.ours + " | **" + verdict_text(c.verdict) + "** | " + c.rule + " |\n";
+    return md + "\n";
+}
+
+std::string agreement_section(const Study& s) {
+    std::string md = "## Agreement of DEM and model\n\n"
+        "How to read the distances. **KS** is the largest gap between the two cumulative distributions: KS = 0.2 means that at some "
+        "value of φ_local (or n_b, Z) 20 % of the particles lie on one side in the DEM and not in the model. With n independent DEM "
+        "particles against a much larger model sample, sampling noise alone gives KS below 1.36/√n in 95 % of cases (column "
+        "\"KS 5 %\"; neighbouring particles are correlated, so the true noise is somewhat larger). **W1** (Wasserstein-1) is the "
+        "mean shift that turns one distribution into the other, in the quantity's own units (0.03 in φ_local; 1 neighbour in n_b). "
+        "**profile** is the rms over the size bins of (model − DEM)/SE of the DEM bin mean: about 1 is agreement within the DEM's "
+        "statistical error, above 3 a real difference of shape or level.\n\n"
+        "| case | runs | KS φ | KS 5 % | W1 φ | KS n_b | W1 n_b | KS Z | W1 Z | profile φ | profile Z | profile n_b | φ_global DEM | φ_global model | ⟨Z⟩ DEM | ⟨Z⟩ model |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& a : s.rows)
+        md += "| " + style::case_label(a.key) + " | " + std::to_string(a.n_runs) + " | " + num(a.ks_phi) + " | " +
+              num(1.36 / std::sqrt(double(std::max<size_t>(1, a.n_particles))), 2) + " | " + num(a.w1_phi) + " | " + num(a.ks_nb) + " | " +
+              num(a.w1_nb) + " | " + num(a.ks_z) + " | " + num(a.w1_z) + " | " + num(a.profile_phi, 3) + " | " + num(a.profile_z, 3) + " | " +
+              num(a.profile_nb, 3) + " | " + num(a.phi_global_dem) + " | " + num(a.phi_global_model) + " | " + num(a.z_mean_dem) + " | " +
+              num(a.z_mean_model) + " |\n";
+    // In words, per case: the worst of the three distributions.
+    md += "\n";
+    for (const auto& a : s.rows) {
+        if (!std::isfinite(a.ks_phi)) { md += "- " + style::case_label(a.key) + ": no model run.\n"; continue; }
+        const double crit = 1.36 / std::sqrt(double(a.n_particles));
+        auto word = [&](double ks) { return ks <= crit ? "within sampling noise" : ks <= 3 * crit ? "close, beyond sampling noise" : "clearly different"; };
+        md += "- " + style::case_label(a.key) + ": φ_local " + word(a.ks_phi) + " (the model's φ_global " +
+              (a.phi_global_model > a.phi_global_dem ? "above" : "below") + " the DEM's by " + num(std::abs(a.phi_global_model - a.phi_global_dem), 2) +
+              "), n_b " + word(a.ks_nb) + ", Z " + word(a.ks_z) + "; size profiles off by " + num(a.profile_phi, 2) + " (φ), " +
+              num(a.profile_z, 2) + " (Z), " + num(a.profile_nb, 2) + " (n_b) SE rms.\n";
+    }
+    return md + "\n";
+}
+}  // namespace
+
+std::string compact_command(const std::string& command_line, const std::string& run_dir) {
+    std::istringstream in(command_line);
+    std::string token, out;
+    const fs::path cwd = fs::current_path(), root = fs::absolute(run_dir).lexically_normal();
+    bool first = true;
+    while (in >> token) {
+        std::string t = token;
+        if (first) t = fs::path(token).filename().string();
+        else if (token.find('/') != std::string::npos && token[0] != '-') {
+            const fs::path p = fs::absolute(token).lexically_normal();
+            if (is_under(p, root)) t = p.lexically_relative(root).string();
+            else if (is_under(p, cwd)) t = p.lexically_relative(cwd).string();
+        }
+        out += (first ? "" : " ") + t;
+        first = false;
+    }
+    return out;
+}
+
+std::string compact_provenance(const std::vector<io::ProvenanceRecord>& chain, const std::string& run_dir) {
+    std::vector<std::string> order;
+    std::map<std::string, std::pair<int, const io::ProvenanceRecord*>> seen;
+    for (const auto& rec : chain) {
+        const std::string key = rec.get("tool") + " " + rec.get("version");
+        if (!seen.count(key)) { order.push_back(key); seen[key] = {0, &rec}; }
+        seen[key].first++;
+    }
+    std::string md;
+    for (const auto& key : order) {
+        const auto& [n, rec] = seen[key];
+        md += "- `" + rec->get("tool") + "` " + rec->get("version") + (n > 1 ? " ×" + std::to_string(n) + ", the first" : std::string()) + ": `" +
+              compact_command(rec->get("command_line"), run_dir) + "`\n";
+    }
+    return md;
+}
+
+std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figures) {
+    const auto claims = evaluate_claims(s);
+    const fs::path report_dir = fs::absolute(s.options.report).parent_path();
+    // The run directory of the pipelines' layout (ROOT/compare/report.md) is ROOT.
+    const fs::path run_dir = report_dir.filename() == "compare" ? report_dir.parent_path() : report_dir;
+
+    std::string md = "# sizetopo study report\n\n";
+    md += summary(s, claims);
+    md += claims_table(claims);
+
+    md += "## Cases\n\nSize distributions: Gaussian and log-normal of standard deviation σ in units of the mean radius r_p0 "
+          "(the paper's N and LN); Ad is the adhesion number, Ad = 0 the non-adhesive case.\n\n"
+          "| case | runs (seeds) | bulk particles | model run |\n|---|---|---|---|\n";
+    for (size_t i = 0; i < s.rows.size(); ++i)
+        md += "| " + style::case_label(s.rows[i].key) + " | " + std::to_string(s.rows[i].n_runs) + " | " + std::to_string(s.rows[i].n_particles) + " | " +
+              (s.matched[i] ? fs::path(s.matched[i]->source).filename().string() + (s.rows[i].distribution_matches ? "" : " (other distribution!)") : "none") +
+              " |\n";
+    if (s.params) {
+        const io::CsvTable& t = *s.params;
+        auto col = [&](size_t r, const char* c, double scale = 1.0) { return t.has(c) ? num(t.number(r, c) * scale) : std::string("–"); };
+        md += "\n## Fitted model parameters (fitparams)\n\np_c is the Bernoulli reading (⟨Z⟩ − z_min)/(⟨n_b⟩ − z_min) the model draws "
+              "with; the pooled reading ΣZ/Σn_b beside it. SE: across runs with two or more runs, else across particles (column \"SE over\").\n\n"
+              "| case | runs | particles | ⟨Ω_tot⟩/π | SE | p_c | SE | p_c pooled | z_min | d_s law | scale/r_p0 | SE over |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        for (size_t r = 0; r < t.rows.size(); ++r)
+            md += "| " + style::case_label({t.text(r, "distribution"), t.number(r, "sigma"), t.number(r, "ad")}) + " | " + t.text(r, "n_runs") + " | " +
+                  t.text(r, "n_particles") + " | " + col(r, "omega_tot_mean", 1 / M_PI) + " | " + col(r, "omega_tot_sem", 1 / M_PI) + " | " +
+                  col(r, "p_c") + " | " + col(r, "p_c_sem") + " | " + col(r, "p_c_pooled") + " | " + (t.has("z_min") ? t.text(r, "z_min") : "–") +
+                  " | " + t.text(r, "ds_model") + " | " + col(r, "ds_scale") + " | " + (t.has("sem_kind") ? t.text(r, "sem_kind") : "–") + " |\n";
+    }
+    if (s.laws) {
+        const io::CsvTable& l = *s.laws;
+        md += "\n## Laws in Ad (fitparams)\n\ny = a + b·exp(c·x), x = Ad or log10 Ad; ± one standard error.\n\n"
+              "| quantity | subset | law | a | b | c | points | χ²/dof |\n|---|---|---|---|---|---|---|---|\n";
+        auto pm = [&](size_t r, const char* c, const char* e) {
+            return num(l.number(r, c)) + (l.has(e) ? " ± " + num(l.number(r, e), 2) : std::string());
+        };
+        for (size_t r = 0; r < l.rows.size(); ++r)
+            md += "| " + (l.has("quantity") ? l.text(r, "quantity") : "") + " | " + (l.has("subset") ? l.text(r, "subset") : "") + " | " +
+                  (l.has("formula") ? l.text(r, "formula") : l.text(r, "form")) + " | " + pm(r, "a", "a_err") + " | " + pm(r, "b", "b_err") + " | " +
+                  pm(r, "c", "c_err") + " | " + (l.has("n_points") ? l.text(r, "n_points") : "") + " | " +
+                  (l.has("chi2_red") ? num(l.number(r, "chi2_red"), 3) : "") + " |\n";
+        md += "\nWith three points a three-coefficient law passes through every point (χ²/dof undefined): its coefficients describe, "
+              "they do not test.\n";
+    }
+    md += "\n" + agreement_section(s);
+    if (!figures.empty()) {
+        md += "## Figures\n\n";
+        int k = 0;
+        for (const auto& f : figures) {
+            const std::string name = fs::path(f.base).filename().string();
+            md += "![" + name + "](" + fs::relative(fs::absolute(f.base + ".png"), report_dir).string() + ")\n\n**Figure " +
+                  std::to_string(++k) + "** (`" + name + "`, SVG beside it). " + f.caption + "\n\n";
+        }
+    }
+    md += "## Provenance\n\nEach tool once (×N: how many runs of it), paths relative to the run directory " + run_dir.filename().string() +
+          "/; the whole chain, with every input's checksum, is in agreement.csv.\n\n";
+    md += compact_provenance(s.provenance.chain(), run_dir.string());
+    return md;
+}
+
+}  // namespace sizetopo::compare
