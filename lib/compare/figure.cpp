@@ -31,6 +31,18 @@ std::string literal_title(const std::string& s) {
     return gp_quoted(t);
 }
 std::string num(double v) { return std::isfinite(v) ? io::format_double(v) : "NaN"; }
+int titled(const Figure& f) {
+    int n = 0;
+    for (const auto& se : f.series) n += !se.title.empty();
+    return n;
+}
+// A two-column key below the axes with few entries becomes one column (two would not fit the width).
+std::string key_of(const Figure& f) {
+    std::string k = f.key;
+    const auto at = k.find("maxcols 2");
+    if (at != std::string::npos && titled(f) <= 10) k.replace(at, 9, "maxcols 1");
+    return k;
+}
 }  // namespace
 
 std::string gnuplot_script(const Figure& f, const std::string& terminal, const std::string& output) {
@@ -42,7 +54,7 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
     s += "set xlabel " + gp_quoted(f.xlabel) + "\nset ylabel " + gp_quoted(f.ylabel) + "\n";
     bool three_d = false;
     for (const Series& se : f.series) three_d |= se.style == SeriesStyle::points3d;
-    s += "set key " + f.key + " " + style::key_font + "\nset grid lc rgb '#d0d0d0'\n";
+    s += "set key " + key_of(f) + " " + style::key_font + "\nset grid lc rgb '#d0d0d0'\n";
     if (!three_d) s += "set border 3\nset tics nomirror out\n";
     if (f.log_x) s += "set logscale x\nset format x '10^{%T}'\n";
     if (f.log_y) s += "set logscale y\nset format y '10^{%T}'\n";
@@ -96,10 +108,9 @@ bool render(const Figure& f, const std::string& base) {
     for (const auto& se : f.series) any |= !se.x.empty() && !se.key_only;
     if (!any) return false;
     struct Target { std::string ext, terminal; };
-    int rows = 0;   // key rows: titled series over the key's columns
-    for (const auto& se : f.series) rows += !se.title.empty();
-    const int columns = f.key.find("maxcols 2") != std::string::npos ? 2 : 1;
-    rows = f.key.find("outside below") != std::string::npos ? (rows + columns - 1) / columns : 0;
+    const std::string key = key_of(f);   // key rows: titled series over the key's columns
+    const int columns = key.find("maxcols 2") != std::string::npos ? 2 : 1;
+    const int rows = key.find("outside below") != std::string::npos ? (titled(f) + columns - 1) / columns : 0;
     const Target targets[] = {{".png", style::png_terminal(rows)}, {".svg", style::svg_terminal(rows)}};
     for (const auto& t : targets) {
         const std::string out = base + t.ext;

@@ -58,6 +58,6 @@ std::string svg_terminal(int key_rows = 0);
 /// The key's place: below the axes, never on the data.
 inline const std::string key_outside = "outside below center horizontal maxcols 2 box";
 /// Key text a little smaller than the axes' (long entries must fit the column width).
-inline const std::string key_font = "font ',18' samplen 2.5";
+inline const std::string key_font = "font ',18' samplen 4";
 
 }  // namespace sizetopo::compare::style

@@ -189,3 +189,182 @@ TEST(CompareStudy, FiguresAndReportAreWritten) {
     }
     EXPECT_TRUE(std::filesystem::exists(dir() + "/report.md"));
 }
+
+// --- the figures' content, the claims and the report (figures.hpp, claims.hpp, report.hpp) ---------
+#include <fstream>
+#include <map>
+#include <set>
+#include "compare/claims.hpp"
+#include "compare/figures.hpp"
+#include "compare/report.hpp"
+#include "compare/style.hpp"
+
+namespace {
+// Two cases (Ad 12 and 2.4, Gaussian sigma 0.4), each with its model; `seeds` runs of the Ad 12 case.
+Study two_case_study(int seeds, const std::string& params = "", const std::string& laws = "") {
+    CompareOptions o;
+    for (int k = 0; k < seeds; ++k) {
+        const std::string p = dir() + "/c12_" + std::to_string(k) + ".h5";
+        write_local(p, "gaussian", 0.4, 12, 0.3, 10, 12, 4, 6, 1000 + 10 * k);
+        o.dem.push_back(p);
+    }
+    write_local(dir() + "/c24.h5", "gaussian", 0.4, 2.4, 0.35, 11, 13, 5, 7, 1000);
+    o.dem.push_back(dir() + "/c24.h5");
+    write_model(dir() + "/m12.h5", "gaussian", 0.4, "ad=12,sigma=0.4,distribution=gaussian");
+    write_model(dir() + "/m24.h5", "gaussian", 0.4, "ad=2.4,sigma=0.4,distribution=gaussian");
+    o.model = {dir() + "/m12.h5", dir() + "/m24.h5"};
+    o.params = params;
+    o.laws = laws;
+    o.report = dir() + "/compare/report.md";
+    Study s = load_study(o);
+    compute_agreement(s);
+    return s;
+}
+
+// Every titled data series' colour, keyed by title, and the colour of the untitled lines that follow it.
+void expect_one_colour_per_case(const Figure& f, size_t cases) {
+    std::map<std::string, std::string> colour_of_case;
+    std::string last;
+    std::set<std::string> colours;
+    for (const auto& se : f.series) {
+        if (se.key_only) continue;
+        if (!se.title.empty()) { last = se.rgb; colour_of_case[se.title] = se.rgb; colours.insert(se.rgb); }
+        else if (se.style == SeriesStyle::lines && !se.rgb.empty() && se.rgb != style::reference_colour) EXPECT_EQ(se.rgb, last) << "model line colour";
+    }
+    EXPECT_EQ(colour_of_case.size(), cases);
+    EXPECT_EQ(colours.size(), cases) << "two Ad values: two colours";
+}
+}  // namespace
+
+TEST(CompareFigures, ProfilesNameEveryCaseAndShareColoursWithTheirModelLines) {
+    const Study s = two_case_study(1);
+    for (auto q : {ProfileQuantity::phi, ProfileQuantity::z, ProfileQuantity::nb}) {
+        const Figure f = profile_figure(s, q);
+        std::set<std::string> titles;
+        for (const auto& se : f.series) if (!se.key_only && !se.title.empty()) titles.insert(se.title);
+        EXPECT_EQ(titles, (std::set<std::string>{"Gaussian σ = 0.4, Ad = 12", "Gaussian σ = 0.4, Ad = 2.4"}));
+        expect_one_colour_per_case(f, 2);
+        for (const auto& se : f.series) {
+            if (se.key_only || se.x.empty()) continue;
+            // DEM radii lie in [0.6, 1.4]: bins of 0.1 centred 0.65..1.35; model lines cut to that range +- a bin.
+            EXPECT_GE(*std::min_element(se.x.begin(), se.x.end()), 0.5 - 1e-12) << se.title;
+            EXPECT_LE(*std::max_element(se.x.begin(), se.x.end()), 1.5 + 1e-12) << se.title;
+        }
+        EXPECT_NE(f.caption.find("2 cases, 1 run"), std::string::npos) << f.caption;
+        EXPECT_NE(f.key.find("outside"), std::string::npos);
+    }
+}
+
+TEST(CompareFigures, DistributionFiguresMarkThePapersValues) {
+    const Study s = two_case_study(1);
+    const Figure a = omega_cdf_figure(s);
+    expect_one_colour_per_case(a, 2);
+    std::set<double> marks;
+    for (const auto& se : a.series) if (se.rgb == style::reference_colour && se.style == SeriesStyle::lines && !se.key_only) marks.insert(se.x[0]);
+    EXPECT_EQ(marks, (std::set<double>{2.2, 3.2}));
+    const Figure d = ds_pdf_figure(s);
+    std::set<std::string> titles;
+    for (const auto& se : d.series) if (!se.key_only && se.style == SeriesStyle::points) titles.insert(se.title);
+    EXPECT_EQ(titles, (std::set<std::string>{"Ad = 12 (1 size distribution)", "Ad = 2.4 (1 size distribution)"}));
+    EXPECT_NE(d.caption.find("pooled"), std::string::npos);
+    bool paper_law = false;
+    for (const auto& se : d.series) paper_law |= se.title.find("1.28") != std::string::npos;
+    EXPECT_TRUE(paper_law);
+    expect_one_colour_per_case(phi_pdf_figure(s), 2);
+}
+
+TEST(CompareFigures, LawsAreDrawnOverTheDataAndMarkedBeyondIt) {
+    // params.csv with three Ad values and a laws.csv row of each form.
+    {
+        std::ofstream p(dir() + "/params.csv");
+        p << "ad,sigma,distribution,n_runs,n_particles,omega_tot_mean,omega_tot_sem,p_c,p_c_sem,ds_model,ds_scale\n";
+        for (double ad : {0.48, 2.4, 12.0}) p << ad << ",0.4,gaussian,1,1000," << (2.2 + 1 / ad) * M_PI << ",0.01,0.3,0.01,rayleigh,1.2\n";
+        std::ofstream l(dir() + "/laws.csv");
+        l << "quantity,subset,form,a,a_err,b,b_err,c,c_err\n"
+             "omega_tot,all,exp_log10_ad,6.9,0.1,1.0,0.1,-1.0,0.1\n"
+             "omega_tot,all,no_such_form,1,0,1,0,1,0\n";
+    }
+    testing::internal::CaptureStderr();
+    const Study s = two_case_study(1, dir() + "/params.csv", dir() + "/laws.csv");
+    const Figure f = vs_ad_figure(s, AdPanel::omega);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("no_such_form"), std::string::npos) << "an unknown law form is named, not drawn";
+    int labels = 0, laws = 0;
+    for (const auto& se : f.series) {
+        if (se.style == SeriesStyle::labels) { ++labels; EXPECT_EQ(se.text[0], "Gaussian σ = 0.4"); }
+        if (se.style == SeriesStyle::lines && se.title.rfind("fit ", 0) == 0) {
+            ++laws;
+            EXPECT_NEAR(se.x.front(), 0.48, 0.48 * 0.05);
+            EXPECT_NEAR(se.x.back(), 12, 12 * 0.05);
+            // through the fit library's form: y = a + b exp(c log10 Ad), over pi
+            EXPECT_NEAR(se.y.front(), (6.9 + std::exp(-std::log10(se.x.front()))) / M_PI, 1e-9);
+        }
+        if (se.style == SeriesStyle::lines && se.title.empty() && se.dash == 3)
+            for (double x : se.x) if (std::isfinite(x)) EXPECT_TRUE(x < 0.48 || x > 12) << x;
+    }
+    EXPECT_EQ(labels, 3);
+    EXPECT_EQ(laws, 1);
+    bool paper = false;
+    for (const auto& se : f.series) paper |= se.title.rfind("paper", 0) == 0 && se.y == std::vector<double>{3.2, 2.2};
+    EXPECT_TRUE(paper);
+    EXPECT_NEAR(law_value("exp_ad", 1, 2, -1, 2), 1 + 2 * std::exp(-2.0), 1e-15);
+    EXPECT_TRUE(std::isnan(law_value("log10", 1, 2, -1, 2)));
+}
+
+TEST(CompareFigures, RenderedFigureCarriesTheLegend) {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+    const Study s = two_case_study(1);
+    const std::string base = dir() + "/legend_check";
+    ASSERT_TRUE(render(profile_figure(s, ProfileQuantity::phi), base));
+    std::ifstream in(base + ".svg");
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(svg.find("Gaussian σ = 0.4, Ad = 12"), std::string::npos);
+    EXPECT_NE(svg.find("rgb(  0, 114, 178)"), std::string::npos) << "Okabe-Ito blue";
+}
+
+TEST(CompareClaims, VerdictsFollowTheirRules) {
+    EXPECT_EQ(numeric_verdict({2.25, 0.01, 3}, 2.2, 0.05), Verdict::agrees);
+    EXPECT_EQ(numeric_verdict({2.40, 0.01, 3}, 2.2, 0.05), Verdict::differs);
+    EXPECT_EQ(numeric_verdict({2.2, NAN, 1}, 2.2, 0.05), Verdict::undecided);
+    EXPECT_EQ(numeric_verdict({}, 2.2, 0.05), Verdict::no_data);
+    const Estimate e = across_runs({1, 2, 3});
+    EXPECT_DOUBLE_EQ(e.mean, 2);
+    EXPECT_DOUBLE_EQ(e.se, 1 / std::sqrt(3.0));
+}
+
+TEST(CompareClaims, OmegaAtAd12IsPooledOverSeeds) {
+    // Every constructed particle has Omega_tot = 2.2 pi: the claim agrees exactly, with SE 0 over 3 seeds.
+    const Study s = two_case_study(3);
+    const auto claims = evaluate_claims(s);
+    const auto it = std::find_if(claims.begin(), claims.end(), [](const Claim& c) { return c.claim == "⟨Ω_tot⟩ at Ad = 12"; });
+    ASSERT_NE(it, claims.end());
+    EXPECT_EQ(it->n, 3);
+    EXPECT_NEAR(it->value, 2.2, 1e-12);
+    EXPECT_NEAR(it->se, 0, 1e-12);
+    EXPECT_EQ(it->verdict, Verdict::agrees);
+    // p_c pooled = sum Z / sum n_b = 5 / 11 for the constructed Ad 12 runs.
+    const auto pc = std::find_if(claims.begin(), claims.end(), [](const Claim& c) { return c.claim == "p_c at Ad = 12, pooled ΣZ/Σn_b"; });
+    EXPECT_NEAR(pc->value, 5.0 / 11, 1e-12);
+    EXPECT_EQ(pc->verdict, Verdict::differs);
+    const auto nonadh = std::find_if(claims.begin(), claims.end(), [](const Claim& c) { return c.claim == "⟨Ω_tot⟩, non-adhesive"; });
+    EXPECT_EQ(nonadh->verdict, Verdict::no_data);
+    const Study one = two_case_study(1);
+    const auto c1 = evaluate_claims(one);
+    EXPECT_EQ(std::find_if(c1.begin(), c1.end(), [](const Claim& c) { return c.claim == "⟨Ω_tot⟩ at Ad = 12"; })->verdict, Verdict::undecided);
+}
+
+TEST(CompareReport, SummaryFirstProvenanceCompact) {
+    const Study s = two_case_study(2);
+    const std::string md = report_markdown(s, {});
+    const auto summary = md.find("## Summary"), claims = md.find("## The paper's claims"), prov = md.find("## Provenance");
+    ASSERT_NE(summary, std::string::npos);
+    EXPECT_LT(summary, claims);
+    EXPECT_LT(claims, prov);
+    EXPECT_EQ(md.find("## "), summary) << "the summary is the first section";
+    EXPECT_NE(md.find("3 DEM runs in 2 cases"), std::string::npos) << md.substr(0, 400);
+    EXPECT_EQ(compact_command("/x/build/bin/tessellate out/s/g/packing.h5 -o out/s/g/tess.h5 --top-clip 2e-4", "out/s"),
+              "tessellate g/packing.h5 -o g/tess.h5 --top-clip 2e-4");
+    std::vector<io::ProvenanceRecord> chain{{{{"tool", "localstats"}, {"version", "v1"}, {"command_line", "/a/b/localstats out/s/r1/p.h5"}}},
+                                            {{{"tool", "localstats"}, {"version", "v1"}, {"command_line", "/a/b/localstats out/s/r2/p.h5"}}}};
+    EXPECT_EQ(compact_provenance(chain, "out/s"), "- `localstats` v1 ×2, the first: `localstats r1/p.h5`\n");
+}
