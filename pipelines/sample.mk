@@ -10,6 +10,7 @@ sample: tools $(call DEPS_STAMP,sample)
 	@$(MAKE) --no-print-directory $(SAMPLE_STAGES)
 	@scripts/sample_report.sh $(SAMPLE_OUT) > $(SAMPLE_OUT)/report.md.tmp && mv $(SAMPLE_OUT)/report.md.tmp $(SAMPLE_OUT)/report.md
 	@echo "sample report: $(SAMPLE_OUT)/report.md"
+	@! grep -q '\*\*FAIL\*\*' $(SAMPLE_OUT)/report.md || { echo "make sample: a check FAILED (see the report's Checks)" >&2; exit 1; }
 
 # --- convert: import the lattice, export it for OVITO and LAMMPS -----------------------------------
 sample-convert: $(SAMPLE_OUT)/fcc_lattice.h5 $(SAMPLE_OUT)/fcc_lattice.xyz $(SAMPLE_OUT)/fcc_lattice.dump
