@@ -48,17 +48,23 @@ bool is_under(const fs::path& p, const fs::path& dir) {
 
 std::string summary(const Study& s, const std::vector<Claim>& claims) {
     std::set<std::string> sizes, ads;
+    std::set<double> ad_values;   // ordered by value, not by text
     std::set<int> seeds_per_case;
     size_t particles = 0;
     for (const auto& c : s.cases) {
         sizes.insert(style::size_label(c.key.distribution, c.key.sigma));
-        ads.insert(style::ad_label(c.key.ad));
+        ad_values.insert(c.key.ad);
         seeds_per_case.insert(int(c.sources.size()));
         particles += c.r.size();
     }
+    std::vector<std::string> ad_text;
+    for (double ad : ad_values) ad_text.push_back(style::ad_label(ad));
+    std::string ads_joined;
+    for (size_t k = 0; k < ad_text.size(); ++k) ads_joined += (k ? (k + 1 == ad_text.size() ? " and " : ", ") : "") + ad_text[k];
+    (void)ads;
     std::string md = "## Summary\n\n";
     md += "- **What ran:** " + std::to_string(s.runs.size()) + " DEM runs in " + std::to_string(s.cases.size()) + " cases (" + list_text(sizes) +
-          "; " + list_text(ads) + "), " + (*seeds_per_case.rbegin() == 1 ? std::string("one seed per case") :
+          "; " + ads_joined + "), " + (*seeds_per_case.rbegin() == 1 ? std::string("one seed per case") :
           std::to_string(*seeds_per_case.begin()) + "–" + std::to_string(*seeds_per_case.rbegin()) + " seeds per case") + ", " +
           std::to_string(particles) + " bulk particles; " + std::to_string(s.models.size()) + " model runs.\n";
     if (*seeds_per_case.rbegin() == 1)
