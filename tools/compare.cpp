@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
             app.add_option("-o,--output", opt.output, "agreement table CSV (or - for stdout)");
             app.add_option("--figures", opt.figures, "directory for the figures (PNG and SVG)");
             app.add_option("--report", opt.report, "Markdown report");
+            app.add_option("--claims", opt.claims, "the paper's claims tested on the data, as CSV");
             app.add_option("--bin-width", opt.bin_width, "width of the DEM size bins in r/r_p0 (default 0.1)")->check(CLI::PositiveNumber);
         },
         [&] { compare::run_compare(opt); });

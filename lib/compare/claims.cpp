@@ -226,6 +226,39 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
 }
 }  // namespace
 
+std::vector<CaseOverSeeds> cases_over_seeds(const Study& s) {
+    std::map<CaseKey, std::vector<const RunStats*>> by_case;
+    for (const auto& r : s.runs) by_case[r.key].push_back(&r);
+    std::vector<CaseOverSeeds> out;
+    for (auto& [key, runs] : by_case) {
+        CaseOverSeeds c;
+        c.key = key;
+        c.seeds = int(runs.size());
+        auto est = [&](double RunStats::*f, double scale = 1.0) {
+            std::vector<double> v;
+            for (auto* r : runs) v.push_back(r->*f * scale);
+            return across_runs(v);
+        };
+        c.omega_over_pi = est(&RunStats::omega_mean, 1 / M_PI);
+        c.p_c_pooled = est(&RunStats::p_c_pooled);
+        c.p_c_bernoulli = est(&RunStats::p_c_bernoulli);
+        c.rayleigh_scale = est(&RunStats::rayleigh_scale);
+        c.phi_global = est(&RunStats::phi_global);
+        c.z_mean = est(&RunStats::z_mean);
+        out.push_back(c);
+    }
+    return out;
+}
+
+io::CsvWriter claims_csv(const Study& s, const std::vector<Claim>& claims) {
+    io::CsvWriter t({"claim", "paper", "paper_value", "ours_mean", "ours_se", "n", "verdict", "ours", "rule"});
+    t.meta(s.provenance.csv_metadata());
+    for (const auto& c : claims)
+        t.row({c.claim, c.paper, io::format_double(c.expected), io::format_double(c.value), io::format_double(c.se), std::to_string(c.n),
+               verdict_text(c.verdict), c.ours, c.rule});
+    return t;
+}
+
 std::vector<Claim> evaluate_claims(const Study& s) {
     std::vector<Claim> out;
     const RunPick nonadh = [](const RunStats& r) { return r.key.ad == 0; };

@@ -44,5 +44,15 @@ double profile_distance(const Profile& a, const Profile& b, double min_count = 1
 
 /// Every claim row the data can speak to, in a fixed order.
 std::vector<Claim> evaluate_claims(const Study& study);
+/// The claims as CSV (claims.csv: one row per claim, with provenance).
+io::CsvWriter claims_csv(const Study& study, const std::vector<Claim>& claims);
+
+/// One case's per-run values pooled over its seeds: mean ± SE across seeds.
+struct CaseOverSeeds {
+    CaseKey key;
+    int seeds = 0;
+    Estimate omega_over_pi, p_c_pooled, p_c_bernoulli, rayleigh_scale, phi_global, z_mean;
+};
+std::vector<CaseOverSeeds> cases_over_seeds(const Study& study);
 
 }  // namespace sizetopo::compare

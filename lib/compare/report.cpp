@@ -192,6 +192,15 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
         md += "| " + style::case_label(s.rows[i].key) + " | " + std::to_string(s.rows[i].n_runs) + " | " + std::to_string(s.rows[i].n_particles) + " | " +
               (s.matched[i] ? fs::path(s.matched[i]->source).filename().string() + (s.rows[i].distribution_matches ? "" : " (other distribution!)") : "none") +
               " |\n";
+    {
+        md += "\n## Cases over seeds\n\nEach run's own values (p_c and the Rayleigh scale by fitparams' code on that run alone), "
+              "mean ± standard error across the case's seeds (no SE with one seed).\n\n"
+              "| case | seeds | ⟨Ω_tot⟩/π | p_c pooled | p_c Bernoulli | Rayleigh scale/r_p0 | φ_global | ⟨Z⟩ |\n|---|---|---|---|---|---|---|---|\n";
+        auto pm = [](const Estimate& e) { return num(e.mean) + (std::isfinite(e.se) ? " ± " + num(e.se, 2) : std::string()); };
+        for (const auto& c : cases_over_seeds(s))
+            md += "| " + style::case_label(c.key) + " | " + std::to_string(c.seeds) + " | " + pm(c.omega_over_pi) + " | " + pm(c.p_c_pooled) + " | " +
+                  pm(c.p_c_bernoulli) + " | " + pm(c.rayleigh_scale) + " | " + pm(c.phi_global) + " | " + pm(c.z_mean) + " |\n";
+    }
     if (s.params) {
         const io::CsvTable& t = *s.params;
         auto col = [&](size_t r, const char* c, double scale = 1.0) { return t.has(c) ? num(t.number(r, c) * scale) : std::string("–"); };

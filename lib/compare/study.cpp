@@ -1,6 +1,7 @@
 // compare's inputs and its sequence: read, pool, match, agree, draw, report.
 #include "compare/study.hpp"
 #include <filesystem>
+#include "compare/claims.hpp"
 #include "compare/figures.hpp"
 #include "compare/report.hpp"
 #include "core/error.hpp"
@@ -42,6 +43,7 @@ Study load_study(const CompareOptions& opt) {
 void run_compare(const CompareOptions& opt) {
     io::check_writable(opt.output);
     if (!opt.report.empty()) io::check_writable(opt.report);
+    if (!opt.claims.empty()) io::check_writable(opt.claims);
     Study s = load_study(opt);
     compute_agreement(s);
     const io::CsvWriter table = agreement_table(s);
@@ -51,6 +53,7 @@ void run_compare(const CompareOptions& opt) {
         figures = draw_figures(s, opt.figures);
     }
     table.commit(opt.output);
+    if (!opt.claims.empty()) claims_csv(s, evaluate_claims(s)).commit(opt.claims);
     if (!opt.report.empty()) io::write_output(opt.report, report_markdown(s, figures));
 }
 

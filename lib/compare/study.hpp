@@ -24,6 +24,7 @@ struct CompareOptions {
     std::string output = "-";         ///< agreement CSV
     std::string figures;              ///< directory for PNG/SVG (empty: no figures)
     std::string report;               ///< Markdown report (empty: none)
+    std::string claims;               ///< the paper's claims as CSV (empty: none)
     double bin_width = 0.1;           ///< of the DEM size profiles, in r/r_p0
 };
 

@@ -368,3 +368,29 @@ TEST(CompareReport, SummaryFirstProvenanceCompact) {
                                             {{{"tool", "localstats"}, {"version", "v1"}, {"command_line", "/a/b/localstats out/s/r2/p.h5"}}}};
     EXPECT_EQ(compact_provenance(chain, "out/s"), "- `localstats` v1 ×2, the first: `localstats r1/p.h5`\n");
 }
+
+TEST(CompareClaims, CasesOverSeedsAndTheClaimsCsv) {
+    const Study s = two_case_study(3);
+    const auto cases = cases_over_seeds(s);
+    ASSERT_EQ(cases.size(), 2u);
+    // sorted by case: Ad 2.4 (1 seed, p_c pooled 6/12) before Ad 12 (3 seeds, 5/11 in every seed)
+    EXPECT_EQ(cases[0].key.ad, 2.4);
+    EXPECT_EQ(cases[0].seeds, 1);
+    EXPECT_NEAR(cases[0].p_c_pooled.mean, 0.5, 1e-12);
+    EXPECT_TRUE(std::isnan(cases[0].omega_over_pi.se));
+    EXPECT_EQ(cases[1].seeds, 3);
+    EXPECT_NEAR(cases[1].p_c_pooled.mean, 5.0 / 11, 1e-12);
+    EXPECT_NEAR(cases[1].p_c_pooled.se, 0, 1e-12);
+
+    CompareOptions o = s.options;
+    o.output = dir() + "/agreement_claims.csv";
+    o.claims = dir() + "/claims.csv";
+    o.report.clear();
+    run_compare(o);
+    const io::CsvTable t = io::read_csv(o.claims);
+    EXPECT_EQ(t.rows.size(), evaluate_claims(s).size());
+    EXPECT_EQ(t.text(1, "claim"), "⟨Ω_tot⟩ at Ad = 12");
+    EXPECT_EQ(t.text(1, "verdict"), "agrees");
+    EXPECT_NEAR(t.number(1, "ours_mean"), 2.2, 1e-12);
+    EXPECT_FALSE(t.meta("provenance.00.tool").empty());
+}
