@@ -77,7 +77,12 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
         s += "EOD\n";
     }
     if (three_d) {
-        s += "set zlabel " + gp_quoted(f.zlabel) + " rotate parallel\nset view equal xyz\nset view 65,30\nset palette rgbformulae 33,13,10\n";
+        s += "set zlabel " + gp_quoted(f.zlabel) + " rotate parallel\nset view equal xyz\nset view 65,30\n";
+        // viridis (style.hpp), not a rainbow: ordered values, colour-blind safe.
+        const auto v = style::viridis(9);
+        s += "set palette defined (";
+        for (size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + std::to_string(k) + " " + gp_quoted(v[k]);
+        s += ")\n";
         s += "set cblabel " + gp_quoted(f.colour_label) + "\nunset key\n";
     }
     s += three_d ? "splot " : "plot ";

@@ -94,7 +94,11 @@ Figure profile_figure(const Study& s, ProfileQuantity q) {
     }
     for (size_t i = 0; i < s.cases.size(); ++i) {
         const auto look = pal.of(s.cases[i].key);
-        const Profile p = size_profile(s.cases[i].r, s.cases[i].*field, s.options.bin_width);
+        // Bins of fewer than 5 particles are left out of the figure (their means are noise; the table keeps them).
+        const Profile all = size_profile(s.cases[i].r, s.cases[i].*field, s.options.bin_width);
+        Profile p;
+        for (size_t k = 0; k < all.r.size(); ++k)
+            if (all.count[k] >= 5) { p.r.push_back(all.r[k]); p.count.push_back(all.count[k]); p.mean.push_back(all.mean[k]); p.sem.push_back(all.sem[k]); }
         f.series.push_back(styled(Series::of(style::case_label(s.cases[i].key), SeriesStyle::errorbars, p.r, p.mean, p.sem), look, false));
         if (s.matched[i] && !(s.matched[i]->*model_field).empty()) {
             // The model line over the DEM's size range only (the model's own tails have few cells).
@@ -110,7 +114,7 @@ Figure profile_figure(const Study& s, ProfileQuantity q) {
     }
     explain_points_and_lines(f, s, SeriesStyle::errorbars, "DEM mean ± SE (bins of " + bin_text(s.options.bin_width) + ")");
     f.caption = what + " against the radius r_p / r_p0: DEM (points, mean ± standard error over the bulk particles in bins of " +
-                bin_text(s.options.bin_width) + ") and the model run for each case (broken line of the same colour, its dash by size distribution). Colour: Ad; marker: size "
+                bin_text(s.options.bin_width) + "; bins of fewer than 5 particles not drawn) and the model run for each case (broken line of the same colour, its dash by size distribution). Colour: Ad; marker: size "
                 "distribution and σ. " + cases_sentence(s) + ".";
     return f;
 }
