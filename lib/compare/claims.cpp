@@ -317,6 +317,11 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                    [](size_t, size_t) { return true; }, true));
     out.push_back(same_curve_claim(s, "⟨φ_local⟩(r): one curve per Ad whatever σ and distribution", "one curve per Ad (Fig. 2a)", phi,
                                    [&](size_t i, size_t j) { return s.cases[i].key.ad == s.cases[j].key.ad; }, true));
+    out.push_back(same_curve_claim(s, "⟨φ_local⟩(r): Ad = 0.015 close to non-adhesive", "quite close (Fig. 2a)", phi,
+                                   [&](size_t i, size_t j) {
+                                       const double a = s.cases[i].key.ad, b = s.cases[j].key.ad;
+                                       return (a == 0 && b == 0.015) || (b == 0 && a == 0.015);
+                                   }, true));
     out.push_back(monotone_claim(s, "global φ rises as Ad falls", "⟨φ_local⟩(r) rises as Ad falls (Fig. 2a)", &RunStats::phi_global, "",
                                  [](double) { return true; }));
     out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): one curve for all Ad ≥ 0.48", "one curve (Fig. 2b)", z,
@@ -344,18 +349,43 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         c.rule = "agrees if |ours − 0.5455| ≤ 2 SE + 0.0095 (the span of the two RLP values)";
         out.push_back(c);
     }
-    {
+    // Model against DEM, per quantity: the KS distance against its 5 % value for n independent particles.
+    struct Quantity { const char* name; double Agreement::*ks; double Agreement::*profile; const char* paper_distribution; const char* paper_profile; };
+    const Quantity quantities[] = {
+        {"φ_local", &Agreement::ks_phi, &Agreement::profile_phi, "fairly good agreement (Fig. 7)", "model lines on the DEM points (Fig. 2a)"},
+        {"n_b", &Agreement::ks_nb, &Agreement::profile_nb, "not shown in the paper", "model lines on the DEM points (Fig. 3)"},
+        {"Z_local", &Agreement::ks_z, &Agreement::profile_z, "not shown in the paper", "model lines on the DEM points (Fig. 2b)"}};
+    for (const Quantity& q : quantities) {
         Claim c;
-        c.claim = "model vs DEM: φ_local distributions";
-        c.paper = "the model reproduces the DEM PDFs (Fig. 7)";
+        c.claim = std::string("model vs DEM: ⟨") + q.name + "⟩(r) profiles";
+        c.paper = q.paper_profile;
         int ok = 0, n = 0;
         double worst = 0;
         for (const auto& a : s.rows) {
-            if (!std::isfinite(a.ks_phi) || a.n_particles == 0) continue;
+            if (!std::isfinite(a.*q.profile)) continue;
+            ++n;
+            ok += a.*q.profile <= 2;
+            worst = std::max(worst, a.*q.profile);
+        }
+        c.n = n;
+        c.value = worst;
+        c.verdict = n == 0 ? Verdict::no_data : ok == n ? Verdict::holds : Verdict::fails;
+        c.ours = n ? std::to_string(ok) + " of " + std::to_string(n) + " cases within 2 SE rms; worst " + num(worst, 2) + " SE" : "–";
+        c.rule = "profile error (rms over size bins of (model − DEM)/SE) ≤ 2 in every case";
+        out.push_back(c);
+    }
+    for (const Quantity& q : quantities) {
+        Claim c;
+        c.claim = std::string("model vs DEM: ") + q.name + " distributions";
+        c.paper = q.paper_distribution;
+        int ok = 0, n = 0;
+        double worst = 0;
+        for (const auto& a : s.rows) {
+            if (!std::isfinite(a.*q.ks) || a.n_particles == 0) continue;
             ++n;
             const double crit = 1.36 / std::sqrt(double(a.n_particles));
-            ok += a.ks_phi <= crit;
-            worst = std::max(worst, a.ks_phi / crit);
+            ok += a.*q.ks <= crit;
+            worst = std::max(worst, a.*q.ks / crit);
         }
         c.n = n;
         c.value = worst;

@@ -72,14 +72,15 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
               "at that Ad (every σ and distribution, which the paper reads as equivalent) as one measurement.\n";
     int agree = 0, differ = 0, open = 0;
     std::string numbers, shapes;
+    std::map<Verdict, std::string> by_verdict;   // the shape claims, grouped
     for (const auto& c : claims) {
         if (c.verdict == Verdict::no_data) continue;
         const bool numeric = std::isfinite(c.expected);
         (c.verdict == Verdict::agrees || c.verdict == Verdict::holds ? agree : c.verdict == Verdict::undecided ? open : differ)++;
         if (numeric) numbers += "  - " + c.claim + ": ours " + c.ours + "; paper " + c.paper + " — **" + verdict_text(c.verdict) + "**\n";
-        else shapes += std::string(shapes.empty() ? "" : "; ") + c.claim + " — **" + verdict_text(c.verdict) + "**";
+        else by_verdict[c.verdict] += std::string(by_verdict[c.verdict].empty() ? "" : "; ") + c.claim;
     }
-    if (!shapes.empty()) shapes = "  - " + shapes + ".\n";
+    for (auto& [v, list] : by_verdict) shapes += "  - **" + verdict_text(v) + ":** " + list + ".\n";
     md += "- **The paper's claims** (table below): " + std::to_string(agree) + " agree or hold, " + std::to_string(differ) +
           " differ or do not hold, " + std::to_string(open) + " undecided; the others have no data here.\n" + numbers + shapes;
     std::vector<double> ks, crit_ratio, prof_phi, prof_z, prof_nb, dphi;
