@@ -10,10 +10,12 @@
 #include "compare/style.hpp"
 #include "core/error.hpp"
 #include "fit/group_params.hpp"
+#include "fit/run_input.hpp"
+#include "io/h5.hpp"
 
 namespace sizetopo::compare {
 
-RunStats run_stats(const DemCase& run) {
+RunStats run_stats(const io::H5In& in, const DemCase& run) {
     RunStats s;
     s.key = run.key;
     s.source = run.sources.empty() ? std::string() : run.sources.front();
@@ -21,18 +23,14 @@ RunStats run_stats(const DemCase& run) {
     s.phi_global = phi_global(run);
     s.z_mean = mean_of(run.z);
     s.nb_mean = mean_of(run.nb);
-    // The same numbers fitparams makes from this run alone (one piece of code for p_c and d_s).
-    fit::RunSample sample;
-    sample.source = s.source;
-    sample.identity = s.source;
-    sample.ad = run.key.ad;
-    sample.sigma = run.key.sigma;
-    sample.distribution = run.key.distribution;
-    sample.omega_tot = run.omega;
-    for (double z : run.z) sample.z_local.push_back(int(std::lround(z)));
-    for (double n : run.nb) sample.n_neighbours.push_back(int(std::lround(n)));
-    sample.gaps_over_r0 = run.gaps;
+    // The same numbers fitparams makes from this run alone (one piece of code for reading the run,
+    // p_c and d_s). The grouping keys are compare's (fitparams' may be absent, e.g. no seed).
     try {
+        fit::RunSample sample = fit::read_run_sample(in);
+        sample.ad = run.key.ad;
+        sample.sigma = run.key.sigma;
+        sample.distribution = run.key.distribution;
+        s.gaps = sample.gaps_over_r0;
         const auto g = fit::fit_groups({sample}, fit::GroupFitOptions{});
         s.omega_mean = g.front().omega_tot_mean;
         s.p_c_pooled = g.front().p_c_pooled;

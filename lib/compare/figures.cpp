@@ -198,9 +198,10 @@ Figure ds_pdf_figure(const Study& s) {
     f.y_range = std::make_pair(0.0, NAN);
     std::map<double, std::vector<double>> gaps;
     std::map<double, std::set<std::string>> pooled;
-    for (const auto& c : s.cases) {
-        gaps[c.key.ad].insert(gaps[c.key.ad].end(), c.gaps.begin(), c.gaps.end());
-        pooled[c.key.ad].insert(style::size_label(c.key.distribution, c.key.sigma));
+    // The gaps as fitparams reads them (each pair of bulk particles once), pooled over the runs at one Ad.
+    for (const auto& r : s.runs) {
+        gaps[r.key.ad].insert(gaps[r.key.ad].end(), r.gaps.begin(), r.gaps.end());
+        pooled[r.key.ad].insert(style::size_label(r.key.distribution, r.key.sigma));
     }
     std::string pooling;
     for (auto& [ad, g] : gaps) {

@@ -19,7 +19,7 @@ Study load_study(const CompareOptions& opt) {
     for (auto& p : opt.dem) {
         const io::H5In in = io::H5In::open(p);
         runs.push_back(read_dem_run(in));
-        s.runs.push_back(run_stats(runs.back()));
+        s.runs.push_back(run_stats(in, runs.back()));
         s.provenance.input(in);
     }
     for (auto& p : opt.model) {

@@ -61,7 +61,8 @@ double phi_global(const DemCase& dem);
 double mean_of(const std::vector<double>& v);
 
 /// One DEM run's own statistics (before pooling), the unit of the across-seed standard errors.
-/// p_c and the gap law come from fitparams' own code (fit::fit_groups on this run alone).
+/// Omega_tot, p_c and the gap law come from fitparams' own code: its reader of local.h5
+/// (fit::read_run_sample, each bulk pair's gap once) and fit::fit_groups on this run alone.
 struct RunStats {
     CaseKey key;
     std::string source;
@@ -71,8 +72,10 @@ struct RunStats {
     int z_min = 0;
     double rayleigh_scale = NAN;            ///< maximum-likelihood Rayleigh scale of d_s, r_p0
     double phi_global = NAN, z_mean = NAN, nb_mean = NAN;
+    std::vector<double> gaps;               ///< d_s / r_p0 > 0 of non-contacting neighbour pairs, each pair once (Fig. 6)
 };
-RunStats run_stats(const DemCase& run);
+/// `in` is the run's local.h5, `run` what compare read from it.
+RunStats run_stats(const io::H5In& in, const DemCase& run);
 
 /// Everything one comparison reads and computes, handed to the figures and the report.
 struct Study {

@@ -35,20 +35,27 @@ void write_local(const std::string& path, const std::string& distribution, doubl
     r.push_back(1); phi.push_back(0.99); nb.push_back(99); z.push_back(99); om.push_back(0); included.push_back(0);
     out.write("/particles/r_over_r0", r);
     out.write("/particles/phi_local", phi);
-    out.write("/particles/z_local", z);
-    out.write("/particles/n_neighbours", nb);
+    // integers, as localstats writes them (fitparams' reader, which compare uses per run, insists)
+    std::vector<std::int32_t> zi(z.begin(), z.end()), nbi(nb.begin(), nb.end());
+    out.write("/particles/z_local", zi);
+    out.write("/particles/n_neighbours", nbi);
     out.write("/particles/omega_tot", om, "sr");
     out.write("/particles/included", included);
     // Every particle has two neighbour pairs: one contact (d_s = 0) and one gap of 0.5 + (i mod 10)/10.
-    std::vector<double> ds, offsets{0};
+    std::vector<double> ds;
+    std::vector<std::int64_t> offsets{0};
     std::vector<std::int32_t> contact;
+    std::vector<std::int64_t> neighbours;   // both of particle i's neighbours are particle i + 1 (the last one's: 0)
     for (int i = 0; i <= n; ++i) {
         ds.push_back(0.0); contact.push_back(1);
         ds.push_back(0.5 + (i % 10) / 10.0); contact.push_back(0);
-        offsets.push_back(2.0 * (i + 1));
+        neighbours.push_back((i + 1) % (n + 1));
+        neighbours.push_back((i + 1) % (n + 1));
+        offsets.push_back(2 * (i + 1));
     }
     out.write("/pairs/ds_over_r0", ds);
     out.write("/pairs/in_contact", contact);
+    out.write("/pairs/neighbours", neighbours);
     out.write("/pairs/offsets", offsets);
     out.group("/parameters");
     out.attr("/parameters", "distribution", distribution);
