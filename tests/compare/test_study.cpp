@@ -236,7 +236,7 @@ void expect_one_colour_per_case(const Figure& f, size_t cases) {
     for (const auto& se : f.series) {
         if (se.key_only) continue;
         if (!se.title.empty()) { last = se.rgb; colour_of_case[se.title] = se.rgb; colours.insert(se.rgb); }
-        else if (se.style == SeriesStyle::lines && !se.rgb.empty() && se.rgb != style::reference_colour) EXPECT_EQ(se.rgb, last) << "model line colour";
+        else if (se.style == SeriesStyle::lines && !se.rgb.empty() && se.rgb != style::reference_colour) { EXPECT_EQ(se.rgb, last) << "model line colour"; }
     }
     EXPECT_EQ(colour_of_case.size(), cases);
     EXPECT_EQ(colours.size(), cases) << "two Ad values: two colours";
@@ -307,13 +307,25 @@ TEST(CompareFigures, LawsAreDrawnOverTheDataAndMarkedBeyondIt) {
             EXPECT_NEAR(se.y.front(), (6.9 + std::exp(-std::log10(se.x.front()))) / M_PI, 1e-9);
         }
         if (se.style == SeriesStyle::lines && se.title.empty() && se.dash == 3)
-            for (double x : se.x) if (std::isfinite(x)) EXPECT_TRUE(x < 0.48 || x > 12) << x;
+            for (double x : se.x) {
+                if (std::isfinite(x)) { EXPECT_TRUE(x < 0.48 || x > 12) << x; }
+            }
     }
     EXPECT_EQ(labels, 3);
     EXPECT_EQ(laws, 1);
     bool paper = false;
     for (const auto& se : f.series) paper |= se.title.rfind("paper", 0) == 0 && se.y == std::vector<double>{3.2, 2.2};
     EXPECT_TRUE(paper);
+    // Fig. 5d: the p_c of params.csv, no p_c law in laws.csv, the paper's 0.41 and 0.3 marked.
+    const Figure d = vs_ad_figure(s, AdPanel::p_c);
+    bool paper_pc = false, any_law = false;
+    for (const auto& se : d.series) {
+        paper_pc |= se.title.rfind("paper", 0) == 0 && se.y == std::vector<double>{0.41, 0.3};
+        any_law |= se.title.rfind("fit ", 0) == 0;
+        if (se.style == SeriesStyle::errorbars) { EXPECT_EQ(se.y[0], 0.3); }
+    }
+    EXPECT_TRUE(paper_pc);
+    EXPECT_FALSE(any_law);
     EXPECT_NEAR(law_value("exp_ad", 1, 2, -1, 2), 1 + 2 * std::exp(-2.0), 1e-15);
     EXPECT_TRUE(std::isnan(law_value("log10", 1, 2, -1, 2)));
 }
