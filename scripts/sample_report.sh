@@ -43,7 +43,10 @@ echo "  (tessellate → localstats → fitparams → granocentric-mc → compare
 if [ -n "$rows" ]; then
   echo "- **Checks:** $(( $(printf '%s' "$rows" | grep -c '^|') - fail )) of $(printf '%s' "$rows" | grep -c '^|') pass$([ $fail -gt 0 ] && echo " — **$fail FAIL**")."
 fi
-[ -f "$dir/stored/compare/report.md" ] && echo "- **Stored deposits:** see [their report](stored/compare/report.md); its summary is below."
+if [ -f "$dir/stored/compare/report.md" ]; then
+  claims=$(grep -m1 '^- \*\*The paper.s claims\*\*' "$dir/stored/compare/report.md" | sed 's/^- \*\*The paper.s claims\*\* (table below): //; s/; the others have no data here\.//')
+  echo "- **Stored deposits** (4 DEM packings, N = 2000): the paper's claims tested on them: ${claims:-none}; details in their summary below."
+fi
 echo
 if [ -n "$rows" ]; then
   echo "## Checks"
