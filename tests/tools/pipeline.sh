@@ -55,7 +55,7 @@ check "agreement.csv compares each case with its model run" bash -c "
   for k in ks_phi ks_nb ks_z; do csvcol $root/compare/agreement.csv \$k | awk '!(\$1 >= 0 && \$1 <= 1){exit 1}' || exit 1; done"
 check "report.md lists every case with its bulk particles" bash -c "
   paste -d, <(csvcol $root/fit/params.csv ad) <(csvcol $root/fit/params.csv n_particles) | while IFS=, read ad n; do
-    grep -qE \"^\\| N σ=0.3 Ad=\$ad \\| 1 \\| \$n \\| gaussian_sigma0.3_ad\$ad.h5 \\|\" $root/compare/report.md || exit 1; done"
+    grep -qE \"^\\| Gaussian σ = 0.3, Ad = \$ad \\| 1 \\| \$n \\| gaussian_sigma0.3_ad\$ad.h5 \\|\" $root/compare/report.md || exit 1; done"
 check "first run ran 3 deposits, 3 tessellations, 3 analyses, 1 fit, 3 model runs" \
   test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 1 3"
 
