@@ -118,6 +118,8 @@ Deposition::Deposition(const io::Packing& packing, const Parameters& p, std::int
     for (double r : packing.radius) radii_.push_back(r / q.r0);
     setup(q);
     continue_mode_ = true;
+    fill_over_ = true;  // a continued packing: no fill, no fill damping, everything awake
+    system_->set_quiet_damping(0.0, 0);
     inserted_ = q.n;
     step_limit_ = steps;
     const double L = units_.length, V = units_.velocity();
