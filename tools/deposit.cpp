@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     cli::CommonOptions common;
     deposit::Parameters p;
     deposit::RunControl control;
-    std::string output, distribution = "mono", from, resume, sleeping = "on";
+    std::string output, distribution = "mono", from, resume, sleeping = "on", settling_gate = "fill";
     std::optional<cli::ContactCommandLine> contact_cli;
     std::int64_t steps = 0;
     deposit::TrajectoryOptions traj;
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
             app.add_option("--rest-kinetic", p.rest_kinetic, "rest: KE < this x N 1/2 m U0^2 (default 1e-8)")->group(n);
             app.add_option("--rest-speed", p.rest_speed, "rest: max|v| < this x U0 (default 1e-4)")->group(n);
             settling_opt = app.add_option("--settling-damping", p.settling_damping, "lambda of Cundall's local damping from --settling-gate on, until rest (default 0.7; 0: none; with --from: 0 unless given)")->group(n);
-            app.add_option("--settling-gate", p.settling_gate, "when the settling damping starts: network (once everything landed and the contact network stayed fixed for --rest-checks checks) or fill (as soon as the last sphere reached the bed; default)")->check(CLI::IsMember({"network", "fill"}))->group(n);
+            app.add_option("--settling-gate", settling_gate, "when the settling damping starts: network (once everything landed and the contact network stayed fixed for --rest-checks checks) or fill (as soon as the last sphere reached the bed; default)")->check(CLI::IsMember({"network", "fill"}))->group(n);
             app.add_option("--sleeping", sleeping, "on: pay only for the spheres that move: a sphere of the bed stops being integrated when it and everything within --sleep-hops contacts of it have been below --sleep-speed for --rest-checks checks, until one of its contacts forms or breaks, a touching sphere is faster than --wake-speed or its contact force moves by --wake-force; released spheres fall in closed form until within reach; time with nothing awake is skipped; off: integrate every sphere at every step (default on)")->check(CLI::IsMember({"on", "off"}))->group(n);
             app.add_option("--sleep-speed", p.sleep_speed, "during the fill a sphere of the bed is quiet below this x U0, for v and for Omega r (default 1e-2); once the last sphere has reached the bed everything wakes and spheres sleep below --rest-speed")->group(n);
             app.add_option("--fill-damping", p.fill_damping, "with sleeping: lambda of the local damping, from the first insertion on, on spheres of the bed none of whose contacts formed or broke within --rest-checks x --check-every steps, so that the bed in place stops ringing and sleeps while arrivals keep the model's dissipation (default 0.7; 0: none)")->group(n);
@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
             traj.interval_given = interval_opt->count() > 0;
             deposit::check_trajectory_options(traj, output, !resume.empty());
             p.sleeping = sleeping == "on";
+            p.settling_gate = deposit::parse_settling_gate(settling_gate, "--settling-gate");
             if (control.checkpoint.empty() && output != "-") control.checkpoint = output + ".ckpt.h5";
             if (!control.checkpoint.empty()) io::check_writable(control.checkpoint);
             io::Provenance provenance;

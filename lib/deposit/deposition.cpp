@@ -198,7 +198,7 @@ void Deposition::sample_and_check_rest() {
         std::fill(quiet_checks_.begin(), quiet_checks_.end(), 0);
     }
     if (params_.settling_damping > 0 && settling_start_ < 0) {
-        if (params_.settling_gate == "fill") {
+        if (params_.settling_gate == SettlingGate::fill) {
             if (fill_over) settling_start_ = time_;
         } else {
             const std::size_t n_obs = obs_contacts_.size();
@@ -256,7 +256,7 @@ bool Deposition::landed() const {
 
 bool Deposition::settling() const {
     if (settling_start_ < 0 || params_.settling_damping <= 0) return false;
-    return params_.settling_gate == "fill" || landed();
+    return params_.settling_gate == SettlingGate::fill || landed();
 }
 
 std::size_t contacts_at_limit(const System& system) {
@@ -292,7 +292,7 @@ std::int64_t Deposition::next_due_step(const RunControl& control, bool idle) con
     at(continue_mode_ ? step_limit_ : params_.max_steps);
     at(first_step_at(params_.max_time / units_.time()));
     if (!continue_mode_ && inserted_ < params_.n) at(first_step_at(double(inserted_) * insertion_interval_));
-    if (settling_start_ >= 0 && params_.settling_gate != "fill") at(after);  // the gate follows landed()
+    if (settling_start_ >= 0 && params_.settling_gate == SettlingGate::network) at(after);  // the gate follows landed()
     if (idle) {
         const auto& falling = falling_.spheres();
         for (const auto& f : falling) at(admission_step(f));

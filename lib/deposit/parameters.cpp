@@ -17,6 +17,14 @@ void require(bool ok, const std::string& message) {
 }
 }  // namespace
 
+const char* to_string(SettlingGate g) { return g == SettlingGate::fill ? "fill" : "network"; }
+
+SettlingGate parse_settling_gate(const std::string& word, const std::string& where) {
+    if (word == "fill") return SettlingGate::fill;
+    if (word == "network") return SettlingGate::network;
+    usage_error(where + " must be network or fill, got '" + word + "'");
+}
+
 void Parameters::resolve_adhesion(bool ad_given, bool r0_given, bool u0_given) {
     const double gamma = material.surface_energy, rho = material.density;
     if (!ad_given) {
@@ -76,8 +84,6 @@ void Parameters::validate() const {
     require(rest_checks > 0, "--rest-checks must be > 0");
     require(rest_kinetic > 0 && rest_speed > 0, "rest thresholds must be > 0");
     require(settling_damping >= 0 && settling_damping < 1, "--settling-damping must lie in [0, 1), got " + num(settling_damping));
-    require(settling_gate == "network" || settling_gate == "fill",
-            "--settling-gate must be network or fill, got '" + settling_gate + "'");
     require(sleep_hops >= 1, "--sleep-hops must be >= 1, got " + std::to_string(sleep_hops));
     require(sleep_speed > 0, "--sleep-speed must be > 0 (in U0), got " + num(sleep_speed));
     require(fill_damping >= 0 && fill_damping < 1, "--fill-damping must lie in [0, 1), got " + num(fill_damping));
@@ -128,7 +134,7 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("rest_kinetic", rest_kinetic);
     out.set("rest_speed", rest_speed);
     out.set("settling_damping", settling_damping);
-    out.set("settling_gate", settling_gate);
+    out.set("settling_gate", to_string(settling_gate));
     out.set("sleeping", sleeping ? "true" : "false");
     out.set("sleep_speed_over_u0", sleep_speed);
     out.set("fill_damping", fill_damping);
@@ -199,7 +205,8 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.rest_kinetic = number("rest_kinetic", p.rest_kinetic);
     p.rest_speed = number("rest_speed", p.rest_speed);
     p.settling_damping = number("settling_damping", 0.0);  // records older than the option had none
-    p.settling_gate = text("settling_gate", "network");  // records older than the option had the network gate
+    // Records older than the option had the network gate.
+    p.settling_gate = parse_settling_gate(text("settling_gate", "network"), where + ": /parameters/settling_gate");
     p.sleeping = text("sleeping", "false") == "true";  // records older than the option did not sleep
     p.sleep_speed = number("sleep_speed_over_u0", p.rest_speed);  // records older than the option slept below the rest speed
     p.fill_damping = number("fill_damping", 0.0);  // records older than the option had none

@@ -19,6 +19,12 @@ namespace sizetopo::deposit {
 /// is stated in the option table's row (dem/contact_options.cpp).
 inline dem::ContactOptions deposition_contact_options() { return dem::contact_defaults(dem::ContactTool::deposit); }
 
+/// When the settling damping starts (Parameters::settling_gate).
+enum class SettlingGate { fill, network };
+const char* to_string(SettlingGate);
+/// "fill" or "network"; anything else is a usage error naming `where`.
+SettlingGate parse_settling_gate(const std::string& word, const std::string& where);
+
 /// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and dem-model.md §3.2/§4 proposals
 /// (E, ν, α, insertion gap, feed, rest thresholds).
 struct Parameters {
@@ -59,7 +65,7 @@ struct Parameters {
     /// been fixed (same contact count, none at a sliding, twisting or rolling limit) for
     /// rest_checks checks, so the damping cannot change which contacts exist, after an undamped
     /// sway of tens of ms in a 5000-sphere bed (measured: Z 0.010 higher, φ the same, at N = 1000).
-    std::string settling_gate = "fill";
+    SettlingGate settling_gate = SettlingGate::fill;
     /// Paying only for the spheres that move (docs/deposit.md, "What sleeps, what wakes"), from
     /// the first insertion on: a sphere of the bed that has been below the rest speed (rest_speed
     /// U0, for v and for Ω r) for rest_checks consecutive checks, with every sphere within

@@ -121,7 +121,7 @@ TEST(Deposition, SettlingDampsTheRingingWithoutChangingTheStructure) {
     // with the network gate it has the same contacts, and the settled positions lie well inside
     // its ringing.
     auto p = small_adhesive(60, 8);
-    p.settling_gate = "network";
+    p.settling_gate = SettlingGate::network;
     p.sleeping = false;  // integrate everything: the fill's damping would quieten the ringing bed too
     p.max_steps = 60000;
     Deposition settled(p);
@@ -169,11 +169,11 @@ TEST(Deposition, TheFillGateSettlesAtTheLastLandingWithNearlyTheSameContacts) {
     // (docs/deposit.md, "Settling": measured at N = 1000, Z 0.010 lower, φ the same).
     auto p = small_adhesive(60, 8);
     p.max_steps = 80000;
-    ASSERT_EQ(p.settling_gate, "fill");
+    ASSERT_EQ(p.settling_gate, SettlingGate::fill);
     Deposition fill(p);
     ASSERT_EQ(fill.run(RunControl{}), StopReason::rest);
     auto q = p;
-    q.settling_gate = "network";
+    q.settling_gate = SettlingGate::network;
     Deposition network(q);
     ASSERT_EQ(network.run(RunControl{}), StopReason::rest);
     // The last sphere is inserted insertion_gap r_p0 above the bed top at U0 (plus g): it lands
