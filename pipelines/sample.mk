@@ -64,8 +64,9 @@ sample-stored: $(SAMPLE_STORED_ROOT)/compare/report.md
 
 # --- the whole chain, live, to show deposit working: deposit -> tessellate -> localstats ->
 # fitparams -> granocentric-mc -> compare on the tiny study (3 Ad values, N = 60 fast grains;
-# pipelines/study.mk), in seconds.
+# pipelines/study.mk), in seconds. A pipeline check, not results: its deposits stop at
+# --max-steps before rest, and its report says so.
 SAMPLE_STAGES += sample-study
 sample-study:
 	@$(MAKE) --no-print-directory -s tiny-study TINY_ROOT=$(SAMPLE_OUT)/study
-	@echo "study report: $(SAMPLE_OUT)/study/compare/report.md"
+	@echo "study report (a pipeline check, not results: its deposits are not at rest): $(SAMPLE_OUT)/study/compare/report.md"

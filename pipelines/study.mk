@@ -110,6 +110,10 @@ SMALL_N ?= 1000
 SMALL_MC_CELLS ?= 1000000
 SMALL_DEPOSIT_OPTS ?= --r-min 0.25 --feed-fraction 0.2 --dt 5e-9 --max-time 0.004 --threads 1
 $(eval $(call study,$(SMALL_ROOT),$(SMALL_DISTS),$(SMALL_SIGMAS),$(SMALL_ADS),$(SMALL_SEEDS),$(SMALL_N),$(SMALL_MC_CELLS),$(SMALL_DEPOSIT_OPTS)))
+# Its deposits stop at the time limit, not at rest: fitparams and compare use them only when told
+# (--allow-unfinished), and mark their outputs so.
+$(SMALL_ROOT)/%: FIT_OPTS := --allow-unfinished $(FIT_OPTS)
+$(SMALL_ROOT)/%: COMPARE_OPTS := --allow-unfinished $(COMPARE_OPTS)
 
 .PHONY: paper paper-small paper-runs paper-small-runs
 paper: tools $(PAPER_ROOT)/compare/report.md
@@ -130,8 +134,11 @@ TINY_N ?= 60
 TINY_MC_CELLS ?= 20000
 # Small, fast grains under strong gravity and a step limit: the tiny study tests the pipeline's
 # mechanics in seconds, not the physics (tests/deposit and tests/tools/deposit.sh do that).
-TINY_DEPOSIT_OPTS ?= --footprint 8 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --check-every 500 --max-steps 150000 --threads 1
+TINY_DEPOSIT_OPTS ?= --footprint 8 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --check-every 500 --max-steps 150000 --threads 1 --bulk-margin 1
 TINY_LOCAL_OPTS ?= --margin 1
 $(eval $(call study,$(TINY_ROOT),$(TINY_DISTS),$(TINY_SIGMAS),$(TINY_ADS),$(TINY_SEEDS),$(TINY_N),$(TINY_MC_CELLS),$(TINY_DEPOSIT_OPTS),$(TINY_LOCAL_OPTS)))
+# Its deposits stop at --max-steps, not at rest: a pipeline check, marked so by fitparams and compare.
+$(TINY_ROOT)/%: FIT_OPTS := --allow-unfinished $(FIT_OPTS)
+$(TINY_ROOT)/%: COMPARE_OPTS := --allow-unfinished $(COMPARE_OPTS)
 .PHONY: tiny-study
 tiny-study: tools $(TINY_ROOT)/compare/report.md

@@ -29,6 +29,8 @@ if [ -f "$dir/stored/compare/report.md" ]; then
   echo "See [stored/compare/report.md](stored/compare/report.md): four packings of 2000 spheres made by \`deposit\` (data/sample/deposits; Gaussian σ = 0.1 and 0.3, Ad = 12 and 2.4), their fitted model parameters, the agreement table and the paper's figures."
 fi
 if [ -f "$dir/study/compare/report.md" ]; then
-  echo; echo "## The whole chain, live (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
-  echo "See [study/compare/report.md](study/compare/report.md): agreement table, fitted parameters and the paper's figures for the tiny live study."
+  echo; echo "## A pipeline check, not results: the whole chain, live (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
+  echo "See [study/compare/report.md](study/compare/report.md): the tiny live study (N = 60, three Ad values, one seed) shows every stage running."
+  echo "Its deposits stop at --max-steps before the rest criterion (at_rest = false), fitparams and compare take them only with --allow-unfinished,"
+  echo "and its three-point laws have no degrees of freedom: none of its numbers is a result."
 fi

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
             app.add_option("-o,--output", opt.output, "agreement table CSV (or - for stdout)");
             app.add_option("--figures", opt.figures, "directory for the figures (PNG and SVG)");
             app.add_option("--report", opt.report, "Markdown report");
+            app.add_flag("--allow-unfinished", opt.allow_unfinished, "use DEM runs whose packing is not at rest (refused otherwise); the report is marked a pipeline check");
+            app.add_flag("--allow-duplicates", opt.allow_duplicates, "pool DEM runs measured on the same packing (refused otherwise)");
             app.add_option("--bin-width", opt.bin_width, "width of the DEM size bins in r/r_p0 (default 0.1)")->check(CLI::PositiveNumber);
         },
         [&] { compare::run_compare(opt); });

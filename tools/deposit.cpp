@@ -1,5 +1,6 @@
 // deposit: ballistic deposition of adhesive polydisperse microspheres into an xy-periodic box
 // onto a floor, until at rest; also continues stored packings (--from) and checkpoints (--resume).
+#include <cstdio>
 #include <iostream>
 
 #include "cli/app.hpp"
@@ -182,11 +183,18 @@ int main(int argc, char** argv) {
                 trajectory->commit(parameters, provenance);
             }
             io::write_packing(packing, output, provenance);
-            if (!common.quiet) {
-                std::cerr << run->summary() << "\n";
-                if (stop != deposit::StopReason::rest && stop != deposit::StopReason::steps)
-                    std::cerr << "deposit: warning: stopped by " << deposit::to_string(stop)
-                              << " before the rest criterion was met; the packing is not at rest\n";
+            if (!common.quiet) std::cerr << run->summary() << "\n";
+            // Not at rest (any limit but --from's --steps): said even with --quiet (docs/deposit.md).
+            if (!run->at_rest() && packing.parameters.as_text("mode") != "continue")
+                std::cerr << "deposit: warning: stopped by " << deposit::to_string(stop) << " after " << run->step()
+                          << " steps, before the rest criterion was met: " << output << " is not at rest (at_rest = false); "
+                             "localstats warns on it, fitparams and compare refuse it without --allow-unfinished\n";
+            if (const auto b = run->bulk(); b.empty) {
+                char m[160];
+                std::snprintf(m, sizeof m, "the slab z in [%.4g, %.4g] m (--bulk-margin %g r_p0 from the floor and the bed top)",
+                              b.slab_low * run->units().length, b.slab_high * run->units().length, run->parameters().bulk_margin);
+                data_error(output, std::string("no bulk: ") + m + " holds no sphere centre, so phi_bulk and z_bulk are NaN "
+                                   "(the packing is written); deposit more spheres or lower --bulk-margin");
             }
         });
 }

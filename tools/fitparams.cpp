@@ -9,6 +9,7 @@
 #include "io/h5.hpp"
 #include "io/output_file.hpp"
 #include "io/provenance.hpp"
+#include "io/run_checks.hpp"
 
 using namespace sizetopo;
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs;
     std::string output, laws_path, runs_path, sem = "auto", z_min = "auto", nonadhesive = "1e-5";
     bool unweighted = false, absolute_sigma = false;
+    io::RunChecks checks;
     fit::GroupFitOptions opt;
     const cli::ToolInfo info{
         "fitparams",
@@ -43,6 +45,8 @@ int main(int argc, char** argv) {
             app.add_option("--confidence", opt.confidence, "level of the gap-law intervals (default 0.95)")->check(CLI::Range(0.5, 0.9999));
             app.add_option("--nonadhesive-ad", nonadhesive, "Ad at which non-adhesive runs (Ad = 0) enter the laws: a number (default 1e-5, the paper's) or omit");
             app.add_flag("--unweighted", unweighted, "fit the laws with equal weights");
+            app.add_flag("--allow-unfinished", checks.allow_unfinished, "use packings not at rest (at_rest = false; refused otherwise); the outputs say how many");
+            app.add_flag("--allow-duplicates", checks.allow_duplicates, "pool inputs measured on the same packing (same SHA-256; refused otherwise)");
             app.add_flag("--absolute-sigma", absolute_sigma, "treat the standard errors as absolute (no chi2/dof scaling of the law uncertainties)");
         },
         [&] {
@@ -71,10 +75,15 @@ int main(int argc, char** argv) {
             provenance.param("nonadhesive_ad", nonadhesive);
             provenance.param("weighted", unweighted ? "no" : "yes");
             std::vector<fit::RunSample> runs;
+            std::vector<io::RunRecord> records;
             for (const auto& path : inputs) {
                 const io::H5In in = io::H5In::open(path);
                 runs.push_back(fit::read_run_sample(in));
+                records.push_back(io::run_record(in));
             }
+            const int unfinished = io::check_runs("fitparams", records, checks);
+            provenance.param("allow_unfinished", checks.allow_unfinished ? "yes" : "no");
+            provenance.param("allow_duplicates", checks.allow_duplicates ? "yes" : "no");
             // Inputs enter the provenance in run order, not command-line order, so outputs do not depend on it.
             std::vector<std::size_t> order(runs.size());
             for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -87,6 +96,9 @@ int main(int argc, char** argv) {
             auto header = provenance.csv_metadata();
             header.emplace_back("p_c_definition", "p_c = p_c_bernoulli = (<Z> - z_min)/(<n_b> - z_min), the model's per-neighbour contact probability; p_c_pooled = sum Z / sum n_b");
             header.emplace_back("units", "omega in sr; ds_scale and ds_* in units of r_p0");
+            // The runs not at rest (io::check_runs): 0, or a pipeline check rather than results.
+            header.emplace_back("unfinished_runs", std::to_string(unfinished) + " of " + std::to_string(runs.size()) +
+                                                       (unfinished ? " packings not at rest (--allow-unfinished): a pipeline check, not results" : " packings not at rest"));
             // Everything is computed before anything is written: a failing law fit leaves no partial outputs.
             auto params = fit::params_csv(groups);
             params.meta(header);

@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
             signals::set_cooperative(true);
             run.should_stop = [] { return signals::interrupted(); };
             const RunResult result = run_monte_carlo(model, run);
-            if (result.interrupted) throw Error(ExitCode::interrupted, "granocentric-mc: interrupted; no output written");
+            if (result.interrupted) throw Error(ExitCode::interrupted, "interrupted; no output written");
             progress.finish();
 
             if (!output.empty()) write_mc_h5(output, p, run, result, prov);

@@ -8,6 +8,7 @@
 #include "io/output_file.hpp"
 #include "io/packing.hpp"
 #include "io/provenance.hpp"
+#include "io/run_checks.hpp"
 #include "stats/analysis.hpp"
 #include "stats/local_output.hpp"
 #include "stats/tess_input.hpp"
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
             }
 
             const io::Packing packing = io::read_packing(packing_path);
+            io::warn_if_not_at_rest("localstats", packing.source, packing.parameters, packing.provenance);
             const io::Tessellation tess = io::read_tessellation(tess_path);
             stats::CellInputInfo input_info;
             const stats::CellComplex cells = stats::read_cells(packing, tess, input_opt, input_info);
@@ -102,7 +104,10 @@ int main(int argc, char** argv) {
             provenance.input(tess.source, tess.sha256, tess.provenance);
 
             auto header = provenance.csv_metadata();
-            for (const char* key : {"ad", "sigma", "distribution", "seed", "r0", "contact", "margin_over_r0", "area_threshold"})
+            // at_rest: deposit's flag, carried forward (local.h5 has it in /parameters with the packing's).
+            if (const std::string rest = io::recorded_parameter(packing.parameters, packing.provenance, "at_rest"); !rest.empty())
+                parameters.set("at_rest", rest);
+            for (const char* key : {"ad", "sigma", "distribution", "seed", "r0", "contact", "margin_over_r0", "area_threshold", "at_rest"})
                 if (!parameters.as_text(key).empty()) header.emplace_back(key, parameters.as_text(key));
             for (const auto& kv : stats::summary_metadata(result)) header.push_back(kv);
 

@@ -6,6 +6,7 @@
 #include "io/output_file.hpp"
 #include "io/packing.hpp"
 #include "io/provenance.hpp"
+#include "io/run_checks.hpp"
 #include "io/tess_format.hpp"
 #include "tess/backend.hpp"
 #include "tess/tessellation.hpp"
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
             for (const std::string& target : {output, cells_csv, faces_csv})
                 if (!target.empty() && target != "-") io::check_writable(target);
             io::Packing packing = io::read_packing(input);
+            io::warn_if_not_at_rest("tessellate", packing.source, packing.parameters, packing.provenance);
             packing.complete();
             tess::Input in;
             in.positions = packing.position;

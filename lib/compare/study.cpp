@@ -13,6 +13,7 @@
 #include "io/output_file.hpp"
 #include "io/packing.hpp"
 #include "io/provenance.hpp"
+#include "io/run_checks.hpp"
 
 namespace sizetopo::compare {
 
@@ -149,11 +150,15 @@ void run_compare(const CompareOptions& opt) {
     if (!opt.report.empty()) io::check_writable(opt.report);
     io::Provenance prov;
     std::vector<DemCase> runs;
+    std::vector<io::RunRecord> records;
     for (auto& p : opt.dem) {
         const io::H5In in = io::H5In::open(p);
         runs.push_back(read_dem_run(in));
+        records.push_back(io::run_record(in));
         prov.input(in);
     }
+    const int unfinished = io::check_runs("compare", records, {opt.allow_unfinished, opt.allow_duplicates});
+    const std::string unfinished_note = std::to_string(unfinished) + " of " + std::to_string(records.size()) + " DEM runs not at rest";
     std::vector<ModelCase> models;
     for (auto& p : opt.model) {
         const io::H5In in = io::H5In::open(p);
@@ -191,6 +196,7 @@ void run_compare(const CompareOptions& opt) {
                          "profile_rms_z_nb", "profile_bins", "phi_global_dem", "phi_global_model", "z_mean_dem", "z_mean_model",
                          "nb_mean_dem", "nb_mean_model"});
     table.meta(prov.csv_metadata());
+    table.meta("unfinished_runs", unfinished_note + (unfinished ? " (--allow-unfinished): a pipeline check, not results" : ""));
     for (size_t i = 0; i < rows.size(); ++i) {
         const Agreement& a = rows[i];
         table.row({a.key.id(), a.key.distribution, fmt(a.key.sigma), fmt(a.key.ad), std::to_string(a.n_runs), std::to_string(a.n_particles),
@@ -352,6 +358,9 @@ void run_compare(const CompareOptions& opt) {
     if (!opt.report.empty()) {
         std::string md = "# sizetopo study report\n\n";
         md += "Made by `compare` (sizetopo " + prov.own().get("version") + ") on " + prov.own().get("utc_time") + ".\n\n";
+        if (unfinished)
+            md += "**A pipeline check, not results:** " + unfinished_note +
+                  " (their deposits stopped before the rest criterion; used with --allow-unfinished).\n\n";
         md += "## Cases\n\n| case | runs | bulk particles | model run |\n|---|---|---|---|\n";
         for (size_t i = 0; i < rows.size(); ++i)
             md += "| " + rows[i].key.legend() + " | " + std::to_string(rows[i].n_runs) + " | " + std::to_string(rows[i].n_particles) + " | " +

@@ -17,6 +17,8 @@ struct CompareOptions {
     std::string figures;              ///< directory for PNG/SVG (empty: no figures)
     std::string report;               ///< Markdown report (empty: none)
     double bin_width = 0.1;           ///< of the DEM size profiles, in r/r_p0
+    bool allow_unfinished = false;    ///< use DEM runs whose packing is not at rest (io::check_runs)
+    bool allow_duplicates = false;    ///< pool runs measured on the same packing
 };
 
 /// One row of the agreement table.

@@ -67,8 +67,10 @@ void Progress::finish(const std::string& detail) {
     finished_ = true;
     if (mode_ == ProgressMode::none) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-    if (mode_ == ProgressMode::bar) std::fprintf(stderr, "\r%s done in %s %s\033[K\n", label_.c_str(), format_seconds(elapsed).c_str(), detail.c_str());
-    else std::fprintf(stderr, "%s: done in %s %s\n", label_.c_str(), format_seconds(elapsed).c_str(), detail.c_str());
+    // "deposit: done in 3s; stopped by rest after 1000 steps" (no dangling separator without a detail).
+    const std::string tail = detail.empty() ? "" : "; " + detail;
+    if (mode_ == ProgressMode::bar) std::fprintf(stderr, "\r%s: done in %s%s\033[K\n", label_.c_str(), format_seconds(elapsed).c_str(), tail.c_str());
+    else std::fprintf(stderr, "%s: done in %s%s\n", label_.c_str(), format_seconds(elapsed).c_str(), tail.c_str());
 }
 
 }  // namespace sizetopo

@@ -452,9 +452,15 @@ std::string Deposition::summary() const {
     if (rest_time_ >= 0) s << ", at rest " << fmt(relaxation_time_si()) << " s after the last insertion";
     if (settling_start_ >= 0)
         s << " (settling damping " << fmt(params_.settling_damping) << " from t = " << fmt(settling_start_si()) << " s)";
-    s << "; bulk z in [" << fmt(b.slab_low * units_.length) << ", " << fmt(b.slab_high * units_.length) << "] m: phi = "
-      << fmt(b.phi) << ", Z = " << fmt(b.z_mean) << " (+" << fmt(b.neck_mean) << " JKR necks) over "
-      << b.bulk_particles << " particles; " << system_->pair_contacts() << " contacts, "
+    if (b.empty)
+        s << "; no bulk: the slab z in [" << fmt(b.slab_low * units_.length) << ", " << fmt(b.slab_high * units_.length)
+          << "] m (--bulk-margin above the floor and below the bed top " << fmt(b.bed_top * units_.length)
+          << " m) holds no particle centre, so phi and Z are undefined (NaN)";
+    else
+        s << "; bulk z in [" << fmt(b.slab_low * units_.length) << ", " << fmt(b.slab_high * units_.length) << "] m: phi = "
+          << fmt(b.phi) << ", Z = " << fmt(b.z_mean) << " (+" << fmt(b.neck_mean) << " JKR necks) over "
+          << b.bulk_particles << " particles";
+    s << "; " << system_->pair_contacts() << " contacts, "
       << system_->floor_contacts() << " on the floor; " << system_->list_builds()
       << " neighbour-list builds; wall time " << fmt(elapsed_wall_, 3) << " s ("
       << fmt(elapsed_wall_ > 0 ? double(step_) / elapsed_wall_ : 0, 3) << " steps/s).";

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace sizetopo::deposit {
@@ -46,7 +47,10 @@ BulkMeasure measure_bulk(const std::vector<Vec3>& position, const std::vector<do
     m.bed_top = bed_top(position, radius, lx, ly, &in_bed);
     m.slab_low = margin;
     m.slab_high = m.bed_top - margin;
-    if (m.slab_high <= m.slab_low) return m;
+    if (m.slab_high <= m.slab_low) {
+        m.phi = m.z_mean = m.neck_mean = std::numeric_limits<double>::quiet_NaN();
+        return m;
+    }
     double solid = 0;
     for (std::size_t i = 0; i < position.size(); ++i)
         solid += sphere_slab_volume(position[i].z(), radius[i], m.slab_low, m.slab_high);
@@ -67,8 +71,11 @@ BulkMeasure measure_bulk(const std::vector<Vec3>& position, const std::vector<do
         if (contacts[i] + necks[i] == 0) ++m.without_contact;
     }
     if (m.bulk_particles > 0) {
+        m.empty = false;
         m.z_mean = z_sum / double(m.bulk_particles);
         m.neck_mean = neck_sum / double(m.bulk_particles);
+    } else {
+        m.phi = m.z_mean = m.neck_mean = std::numeric_limits<double>::quiet_NaN();
     }
     return m;
 }

@@ -11,6 +11,9 @@ namespace sizetopo::deposit {
 struct BulkMeasure {
     double bed_top = 0;        ///< mean height of the top surface (highest z + r per column)
     double slab_low = 0, slab_high = 0;
+    /// The slab [margin, bed_top − margin] is empty or inverted (a bed thinner than two margins)
+    /// or holds no particle centre: φ, Z and the necks are then NaN, never 0.
+    bool empty = true;
     double phi = 0;            ///< solid fraction of the slab (exact sphere–slab cap volumes)
     double z_mean = 0;         ///< mean contacts with δ ≥ 0 of particles centred in the slab
     double neck_mean = 0;      ///< mean JKR necks (−δ_rupture < δ < 0) of those particles

@@ -8,6 +8,7 @@
 #include "io/h5.hpp"
 #include "io/parameters.hpp"
 #include "io/provenance.hpp"
+#include "io/run_checks.hpp"
 
 namespace sizetopo::fit {
 
@@ -46,8 +47,7 @@ RunSample read_run_sample(const io::H5In& in) {
     double seed_value = 0;
     if (!seed.empty() && io::parse_number(seed, seed_value) && seed_value >= 0) run.seed = std::uint64_t(seed_value);
     // The packing's SHA-256 (first input of the localstats record) identifies the run; else this file's.
-    run.identity = chain.empty() ? "" : chain.back().get("input.0.sha256");
-    if (run.identity.empty()) run.identity = in.sha256();
+    run.identity = io::run_record(in).packing_sha256;
 
     const auto included = in.read_ints("/particles/included", {-1});
     const long n = long(included.size());

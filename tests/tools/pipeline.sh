@@ -16,6 +16,8 @@ count() { grep -c "^$1\$" $log 2>/dev/null || true; }
 
 check "tiny study runs end to end" m
 check "every run has packing, tessellation and statistics" bash -c "ls $root/gaussian/sigma0.3/ad12/seed1/{packing.h5,tess.h5,local.h5,profiles.csv} $root/gaussian/sigma0.3/ad0.48/seed1/local.h5"
+check "the tiny study's report says it is a pipeline check (its deposits are not at rest)" \
+  bash -c "grep -q '^\*\*A pipeline check, not results:\*\* 3 of 3 DEM runs not at rest' $root/compare/report.md && grep -q '^# unfinished_runs=3 of 3' $root/fit/params.csv"
 check "fit, model and compare outputs exist" bash -c "ls $root/fit/params.csv $root/mc/gaussian_sigma0.3_ad12.h5 $root/compare/report.md $root/compare/agreement.csv"
 check "first run ran 3 deposits, 3 tessellations, 3 analyses, 1 fit, 3 model runs" \
   test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 1 3"

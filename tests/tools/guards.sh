@@ -1,0 +1,40 @@
+# Guards of issue 20: nothing wrong passes silently (unfinished packings, duplicate runs, ...).
+# Each check fails on the behaviour before the guard.
+source "$(dirname "$0")/common.bash"
+D=$BIN/deposit T=$BIN/tessellate LS=$BIN/localstats FP=$BIN/fitparams CMP=$BIN/compare
+
+# --- unfinished packings ---------------------------------------------------------------------------
+# Stopped by --max-steps with nothing in the bulk slab: a warning that it is not at rest, and an
+# error (exit 3) instead of "phi = 0 over 0 particles"; the packing is still written.
+expect_fail max_steps_empty_bulk 3 'no bulk: the slab' \
+  "$D" --n 10 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --max-steps 2000 --quiet -o tiny.h5
+check max_steps_warns_when_quiet grep -q 'tiny.h5 is not at rest (at_rest = false)' "$WORK/.err"
+check max_steps_packing_kept test -s tiny.h5
+"$D" --n 10 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --max-steps 2000 --progress log -o tiny.h5 2> tiny.err
+check summary_no_phi_zero bash -c "grep -q 'no bulk: the slab' tiny.err && ! grep -q 'phi = 0,' tiny.err"
+check progress_line_not_garbled bash -c "grep -q '^deposit: done in [0-9]*s; ' tiny.err && ! grep -q 'done in [0-9]*s steps' tiny.err"
+# A bed with a bulk, stopped by --max-steps (about a second).
+"$D" --n 60 --distribution gaussian --sigma 0.3 --ad 2.4 --footprint 8 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 \
+  --gravity 1000 --check-every 500 --max-steps 150000 --threads 1 --bulk-margin 1 -o bed.h5 2> bed.err
+check unfinished_deposit_exit0 test -s bed.h5
+check unfinished_deposit_warns grep -q 'bed.h5 is not at rest' bed.err
+"$T" bed.h5 -o bed_tess.h5 2> tess.err
+check tessellate_warns grep -q 'not at rest' tess.err
+"$LS" bed.h5 bed_tess.h5 -o bed_local.h5 --margin 1 --profiles bed_profiles.csv 2> local.err
+check localstats_warns grep -q 'bed.h5: the packing is not at rest' local.err
+check localstats_carries_flag grep -q '^# at_rest=false' bed_profiles.csv
+expect_fail fitparams_refuses_unfinished 3 'bed_local.h5: the packing is not at rest.*--allow-unfinished' "$FP" bed_local.h5 -o p.csv
+check fitparams_refused_no_output test ! -e p.csv
+check fitparams_allow_unfinished "$FP" bed_local.h5 -o p.csv --allow-unfinished
+check fitparams_marks_unfinished grep -q '^# unfinished_runs=1 of 1 .*pipeline check' p.csv
+expect_fail compare_refuses_unfinished 3 'bed_local.h5: the packing is not at rest' "$CMP" --dem bed_local.h5 --model none.h5 -o a.csv
+
+# --- duplicate runs -----------------------------------------------------------------------------------
+cp bed_local.h5 copy_local.h5
+expect_fail fitparams_refuses_same_file 3 'bed_local.h5: measured on the same packing .* as bed_local.h5' \
+  "$FP" bed_local.h5 bed_local.h5 -o p2.csv --allow-unfinished
+expect_fail fitparams_refuses_copy 3 'copy_local.h5: measured on the same packing .* as bed_local.h5' \
+  "$FP" bed_local.h5 copy_local.h5 -o p2.csv --allow-unfinished
+check fitparams_allow_duplicates "$FP" bed_local.h5 copy_local.h5 -o p2.csv --allow-unfinished --allow-duplicates
+expect_fail compare_refuses_copy 3 'copy_local.h5: measured on the same packing' \
+  "$CMP" --dem bed_local.h5 copy_local.h5 --model none.h5 -o a.csv --allow-unfinished
