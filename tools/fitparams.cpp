@@ -1,5 +1,6 @@
 // fitparams: the modified granocentric model's parameters (<Omega_tot>, p_c, the d_s law) from many runs' local.h5, and their laws in Ad.
 #include <algorithm>
+#include <iostream>
 #include <optional>
 #include <tuple>
 #include "cli/app.hpp"
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
             for (auto i : order) provenance.input(runs[i].source, runs[i].identity, {});
 
             const auto groups = fit::fit_groups(runs, opt);
+            for (const auto& g : groups) fit::check_group_bounds(g, "group " + g.key());
             auto header = provenance.csv_metadata();
             header.emplace_back("p_c_definition", "p_c = p_c_bernoulli = (<Z> - z_min)/(<n_b> - z_min), the model's per-neighbour contact probability; p_c_pooled = sum Z / sum n_b");
             header.emplace_back("units", "omega in sr; ds_scale and ds_* in units of r_p0");
@@ -115,13 +117,30 @@ int main(int argc, char** argv) {
                 runs_csv = fit::params_csv(per_run, {"source", "seed"}, extra);
                 runs_csv->meta(header);
             }
-            if (!laws_path.empty()) {
-                laws_csv = fit::laws_csv(fit::fit_laws(groups, law_opt));
-                laws_csv->meta(header);
-                laws_csv->meta("nonadhesive_ad", nonadhesive);
-            }
+            // The per-group tables never depend on the laws: they are written first, and a failing
+            // law fit then reports its error (exit 3) without taking them with it.
             params.commit(output);
             if (runs_csv) runs_csv->commit(runs_path);
-            if (laws_csv) laws_csv->commit(laws_path);
+            if (!laws_path.empty()) {
+                std::vector<fit::LawRow> laws;
+                try {
+                    laws = fit::fit_laws(groups, law_opt);
+                } catch (const Error& e) {
+                    throw Error(e.code(), std::string(e.what()) + " (" + output + " written; no " + laws_path + ")");
+                }
+                for (const auto& l : laws) {
+                    const std::string name = "law " + l.quantity + "(Ad) " + l.form->name() + " over " + l.subset;
+                    if (l.fit.dof == 0)
+                        std::cerr << "fitparams: warning: " << name << ": 3 points for 3 coefficients (dof 0): an exact "
+                                     "interpolation, no uncertainties (nan in " << laws_path << ")\n";
+                    if (!l.in_bounds)
+                        std::cerr << "fitparams: warning: " << name << " leaves its physical bounds within its data "
+                                     "(in_bounds = no in " << laws_path << ")\n";
+                }
+                laws_csv = fit::laws_csv(laws);
+                laws_csv->meta(header);
+                laws_csv->meta("nonadhesive_ad", nonadhesive);
+                laws_csv->commit(laws_path);
+            }
         });
 }

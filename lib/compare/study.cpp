@@ -318,15 +318,20 @@ void run_compare(const CompareOptions& opt) {
                             if (!qcol.empty() && l.text(r, qcol).find(p.law) == std::string::npos) continue;
                             const std::string form = l.text(r, "form");
                             const double a = l.number(r, "a"), b = l.number(r, "b"), c = l.number(r, "c");
+                            // Drawn over its data only (laws.csv ad_min..ad_max): never extrapolated.
+                            const double lg0 = l.has("ad_min") ? std::log10(l.number(r, "ad_min")) : -5.0;
+                            const double lg1 = l.has("ad_max") ? std::log10(l.number(r, "ad_max")) : 2.0;
                             std::vector<double> lx, ly;
-                            for (double lg = -5; lg <= 2.0001; lg += 0.05) {
+                            for (int k = 0; k <= 140; ++k) {
+                                const double lg = lg0 + (lg1 - lg0) * k / 140.0;
                                 const double ad = std::pow(10.0, lg);
                                 const double xx = form.find("log10") != std::string::npos ? lg : ad;
                                 lx.push_back(ad);
                                 ly.push_back((a + b * std::exp(c * xx)) * p.scale);
                             }
                             const std::string subset = l.has("subset") ? " (" + l.text(r, "subset") + ")" : "";
-                            f.series.push_back(Series::of(form + subset + " fit", SeriesStyle::lines, lx, ly));
+                            const std::string exact = l.has("dof") && l.number(r, "dof") == 0 ? ", dof 0: interpolation" : "";
+                            f.series.push_back(Series::of(form + subset + " fit" + exact, SeriesStyle::lines, lx, ly));
                         }
                     }
                 }

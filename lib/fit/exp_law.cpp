@@ -123,6 +123,12 @@ LawFit fit_exponential_law(const std::vector<double>& x, const std::vector<doubl
         fit.scaled_by_chi_square = true;
     }
     fit.uncertainties = fit.covariance.diagonal().cwiseSqrt();
+    if (fit.dof == 0) {
+        // Three coefficients through three points: the residuals vanish whatever the errors of the
+        // points, so (J^T W J)^-1 only propagates the assumed sigmas; no spread is measured.
+        fit.covariance.setConstant(std::numeric_limits<double>::quiet_NaN());
+        fit.uncertainties.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
     return fit;
 }
 

@@ -26,7 +26,7 @@ struct LawFit {
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
     std::vector<double> residuals;  ///< y_i - f(x_i), in input order
     double chi_square = 0;          ///< sum ((y_i - f(x_i)) / s_i)^2
-    int dof = 0;                    ///< points - 3
+    int dof = 0;                    ///< points - 3; 0: an exact interpolation, uncertainties NaN
     bool scaled_by_chi_square = false;  ///< covariance multiplied by chi^2/dof (relative weights)
     double rms_residual() const;
     double evaluate(double x) const;
@@ -42,7 +42,8 @@ struct LawFitOptions {
 /// Fits y = a + b exp(c x) to points (x_i, y_i) with standard errors s_i (> 0) by weighted
 /// Levenberg-Marquardt (Eigen unsupported, MINPACK lmder) started from the best grid point in c
 /// (a and b are then linear). Covariance = (J^T W J)^-1 at the minimum. Needs >= 3 points with
-/// >= 3 distinct x; throws a data error naming `what` otherwise.
+/// >= 3 distinct x; throws a data error naming `what` otherwise. With exactly 3 points (dof 0) the
+/// law passes through them: the covariance and uncertainties are NaN (nothing measures them).
 LawFit fit_exponential_law(const std::vector<double>& x, const std::vector<double>& y,
                            const std::vector<double>& sigma, const LawFitOptions& options,
                            const std::string& what);

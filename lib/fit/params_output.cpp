@@ -1,5 +1,6 @@
 // params.csv and laws.csv writers, and the law fits over groups.
 #include "fit/params_output.hpp"
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -42,6 +43,23 @@ io::CsvWriter params_csv(const std::vector<GroupParams>& groups, const std::vect
     return csv;
 }
 
+std::pair<double, double> physical_bounds(const std::string& quantity) {
+    // Omega_tot: the solid angle the neighbours subtend, at most the whole sphere 4 pi (paper Eq. 4);
+    // p_c: a probability.
+    if (quantity == "omega_tot") return {0.0, 4 * pi};
+    if (quantity == "p_c") return {0.0, 1.0};
+    internal_error("physical_bounds: unknown quantity " + quantity);
+}
+
+void check_group_bounds(const GroupParams& g, const std::string& where) {
+    const auto [olo, ohi] = physical_bounds("omega_tot");
+    if (!(g.omega_tot_mean > olo && g.omega_tot_mean <= ohi * (1 + 1e-12)))
+        data_error(where, "omega_tot_mean = " + num(g.omega_tot_mean) + " sr is outside (0, 4 pi]");
+    const auto [plo, phi] = physical_bounds("p_c");
+    for (const auto& [name, v] : {std::pair{"p_c", g.p_c}, std::pair{"p_c_pooled", g.p_c_pooled}})
+        if (!(v >= plo && v <= phi)) data_error(where, std::string(name) + " = " + num(v) + " is outside [0, 1]");
+}
+
 std::vector<LawRow> fit_laws(const std::vector<GroupParams>& groups, const LawOptions& options) {
     // Subsets: all groups, then each (sigma, distribution).
     std::map<std::string, std::vector<const GroupParams*>> subsets;
@@ -74,6 +92,14 @@ std::vector<LawRow> fit_laws(const std::vector<GroupParams>& groups, const LawOp
                 row.fit = fit_exponential_law(x, y, s, fit_options, "laws: " + quantity + "(Ad) over " + subset + " groups");
                 row.fit.form = form->name();
                 row.ad = ad;
+                // Bounds over the fitted range only (the law is not drawn or used outside it).
+                const auto [lo, hi] = physical_bounds(quantity);
+                const double x0 = *std::min_element(x.begin(), x.end()), x1 = *std::max_element(x.begin(), x.end());
+                for (int k = 0; k <= 200; ++k) {
+                    const double v = row.fit.evaluate(x0 + (x1 - x0) * k / 200.0);
+                    const bool ok = quantity == "omega_tot" ? v > lo && v <= hi : v >= lo && v <= hi;
+                    if (!ok) { row.in_bounds = false; break; }
+                }
                 out.push_back(std::move(row));
             }
     }
@@ -83,7 +109,7 @@ std::vector<LawRow> fit_laws(const std::vector<GroupParams>& groups, const LawOp
 
 io::CsvWriter laws_csv(const std::vector<LawRow>& laws) {
     io::CsvWriter csv({"quantity", "subset", "form", "formula", "a", "a_err", "b", "b_err", "c", "c_err", "n_points", "dof",
-                       "chi2", "chi2_red", "rms_residual", "uncertainty", "residuals"});
+                       "chi2", "chi2_red", "rms_residual", "uncertainty", "residuals", "ad_min", "ad_max", "in_bounds"});
     for (const auto& l : laws) {
         const auto& f = l.fit;
         std::string residuals;
@@ -93,7 +119,9 @@ io::CsvWriter laws_csv(const std::vector<LawRow>& laws) {
                  num(f.coefficients[1]), num(f.uncertainties[1]), num(f.coefficients[2]), num(f.uncertainties[2]),
                  std::to_string(f.residuals.size()), std::to_string(f.dof), num(f.chi_square),
                  f.dof > 0 ? num(f.chi_square / f.dof) : "nan", num(f.rms_residual()),
-                 f.scaled_by_chi_square ? "scaled_by_chi2_red" : "absolute", residuals});
+                 f.dof == 0 ? "none_dof0_interpolation" : f.scaled_by_chi_square ? "scaled_by_chi2_red" : "absolute", residuals,
+                 format_number(*std::min_element(l.ad.begin(), l.ad.end())), format_number(*std::max_element(l.ad.begin(), l.ad.end())),
+                 l.in_bounds ? "yes" : "no"});
     }
     return csv;
 }

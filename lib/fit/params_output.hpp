@@ -27,7 +27,17 @@ struct LawRow {
     const LawForm* form = nullptr;
     LawFit fit;
     std::vector<double> ad;  ///< the Ad values used, per point
+    /// The law stays within the quantity's physical bounds (0 < <Omega_tot> <= 4 pi sr,
+    /// 0 <= p_c <= 1) over [min ad, max ad] (physical_bounds()); it is never evaluated outside.
+    bool in_bounds = true;
 };
+
+/// Physical bounds of a fitted quantity ("omega_tot", "p_c"): lower (exclusive for omega_tot),
+/// upper (inclusive).
+std::pair<double, double> physical_bounds(const std::string& quantity);
+/// Data error naming `where` and the column when a group's <Omega_tot> or p_c lies outside its
+/// physical bounds (a broken input: no packing gives them).
+void check_group_bounds(const GroupParams& g, const std::string& where);
 
 /// Fits both quantities with every registered form on all groups, and on every (sigma, distribution)
 /// subset with at least 3 distinct Ad. Too few Ad values over all groups is a data error.

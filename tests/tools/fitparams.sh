@@ -41,7 +41,8 @@ check order_independent bash -c "'$FP' ${reversed[*]} -o params_rev.csv --laws l
 check nonadhesive_omit "$FP" "${runs[@]}" -o p2.csv --laws l2.csv --nonadhesive-ad omit
 expect_fail one_run_spread 3 'has 1 run' "$FP" run_ad12_seed1.h5 -o x.csv --sem runs
 expect_fail too_few_ad_for_laws 3 'at least 3 distinct Ad' "$FP" run_ad12_seed1.h5 run_ad2.4_seed1.h5 -o x.csv --laws y.csv
-check no_partial_output test ! -e x.csv
+# The per-group table does not depend on the laws (issue 20): written, and no laws file.
+check params_kept_laws_absent bash -c "test -s x.csv && test ! -e y.csv"
 expect_fail not_local_h5 3 'omega_tot|included|ad' "$FP" "$FIX/sc_tess.h5" -o x.csv
 expect_fail missing_input 4 'nope' "$FP" nope.h5 -o x.csv
 expect_fail bad_sem 2 'sem' "$FP" run_ad12_seed1.h5 -o x.csv --sem bootstrap

@@ -38,3 +38,9 @@ expect_fail fitparams_refuses_copy 3 'copy_local.h5: measured on the same packin
 check fitparams_allow_duplicates "$FP" bed_local.h5 copy_local.h5 -o p2.csv --allow-unfinished --allow-duplicates
 expect_fail compare_refuses_copy 3 'copy_local.h5: measured on the same packing' \
   "$CMP" --dem bed_local.h5 copy_local.h5 --model none.h5 -o a.csv --allow-unfinished
+
+# --- fits that cannot be trusted ----------------------------------------------------------------------
+# A failing --laws fit (one Ad value) no longer takes params.csv with it.
+expect_fail laws_failure_reported 3 'needs at least 3 distinct Ad.*p3.csv written; no l3.csv' \
+  "$FP" bed_local.h5 -o p3.csv --laws l3.csv --allow-unfinished
+check params_written_without_laws bash -c "test -s p3.csv && test ! -e l3.csv && diff <(grep -v '^#' p3.csv) <(grep -v '^#' p.csv)"
