@@ -1,6 +1,7 @@
 // deposit: ballistic deposition of adhesive polydisperse microspheres into an xy-periodic box
 // onto a floor, until at rest; also continues stored packings (--from) and checkpoints (--resume).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/app.hpp"
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
                 rolling_velocity = "marshall", lever_arm = "contact-point", sleeping = "on";
     std::int64_t steps = 0;
     deposit::TrajectoryOptions traj;
-    bool no_floor = false;
+    bool no_floor = false, keep_checkpoint = false;
     CLI::Option *ad_opt = nullptr, *r0_opt = nullptr, *u0_opt = nullptr, *steps_opt = nullptr, *every_opt = nullptr,
                 *interval_opt = nullptr, *settling_opt = nullptr;
     const cli::ToolInfo info{
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
             app.add_option("--checkpoint-every", control.checkpoint_every, "checkpoint every K steps")->group(c);
             app.add_option("--checkpoint-wall", control.checkpoint_wall, "checkpoint every T wall seconds")->group(c);
             app.add_option("--resume", resume, "continue a checkpoint (its parameters are used)")->group(c);
+            app.add_flag("--keep-checkpoint", keep_checkpoint, "keep the checkpoints (--checkpoint, --resume) once the packing is written (default: removed)")->group(c);
             app.add_option("--stop-after-step", control.stop_after_step, "testing: act as if interrupted after step K")->group(c);
             auto* t = "Trajectory";
             app.add_option("--trajectory", traj.path, "also write the run's time series (H5MD, + XDMF for ParaView) to FILE; continued by --resume")->group(t);
@@ -154,6 +156,8 @@ int main(int argc, char** argv) {
             }
             const auto trajectory = deposit::open_trajectory(*run, traj);
             control.trajectory = trajectory.get();
+            signals::set_exit_note(resume.empty() ? "deposit: stopped at once by a third signal; no checkpoint was complete, nothing kept"
+                                                  : "deposit: stopped at once by a third signal; kept: " + resume + ", resumed from");
             signals::set_cooperative(true);
             control.cooperative_signals = true;
             control.progress = common.progress_mode();
@@ -183,6 +187,12 @@ int main(int argc, char** argv) {
                 trajectory->commit(parameters, provenance);
             }
             io::write_packing(packing, output, provenance);
+            // The packing is complete: its checkpoints are obsolete (docs/deposit.md).
+            for (const auto& c : {control.checkpoint, resume}) {
+                std::error_code ec;
+                if (!keep_checkpoint && !c.empty() && std::filesystem::remove(c, ec) && !common.quiet)
+                    std::cerr << "deposit: removed the checkpoint " << c << " (the packing is complete; --keep-checkpoint keeps it)\n";
+            }
             if (!common.quiet) std::cerr << run->summary() << "\n";
             // Not at rest (any limit but --from's --steps): said even with --quiet (docs/deposit.md).
             if (!run->at_rest() && packing.parameters.as_text("mode") != "continue")

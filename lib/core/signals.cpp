@@ -23,11 +23,27 @@ void remove_temporaries() {
         if (slot_used[i].load()) ::unlink(temporaries[i]);
 }
 
+// The exit note, double-buffered so that set_exit_note() never changes the text the handler reads.
+constexpr int max_note = 1024;
+char notes[2][max_note];
+std::atomic<int> note_slot{-1};
+
+void say(const char* text) {
+    std::size_t n = 0;
+    while (n < std::size_t(max_note) && text[n]) ++n;
+    if (::write(2, text, n) < 0) return;
+}
+
 extern "C" void on_signal(int) {
     const int n = count.fetch_add(1) + 1;
     flag.store(true);
     if (cooperative.load() && n == 1) return;
+    if (cooperative.load() && n == 2) {
+        say("second signal: still stopping cleanly (finishing the checkpoint); a third signal stops at once\n");
+        return;
+    }
     remove_temporaries();
+    if (const int k = note_slot.load(); k >= 0) say(notes[k]);
     _exit(5);
 }
 }  // namespace
@@ -45,6 +61,15 @@ void install() {
 }
 
 void set_cooperative(bool on) { cooperative.store(on); }
+
+void set_exit_note(const std::string& note) {
+    std::lock_guard lock(registry_mutex);
+    const int k = note_slot.load() == 0 ? 1 : 0;
+    std::string text = note.substr(0, max_note - 2);
+    if (text.empty() || text.back() != '\n') text += '\n';
+    std::memcpy(notes[k], text.c_str(), text.size() + 1);
+    note_slot.store(k);
+}
 bool interrupted() { return flag.load(); }
 
 void register_temporary(const std::string& path) {

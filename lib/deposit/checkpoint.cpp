@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/signals.hpp"
 #include "deposit/deposition.hpp"
 #include "io/h5.hpp"
 #include "io/parameters.hpp"
@@ -85,6 +86,8 @@ void Deposition::write_checkpoint(const std::string& path, const TrajectoryRecor
         out.attr(T, "last_step", std::int64_t(trajectory->last_step));
     }
     out.commit(path);
+    signals::set_exit_note("deposit: stopped at once by a third signal; kept: the checkpoint " + path + " of step " +
+                           std::to_string(step_) + " (continue with --resume " + path + ")");
 }
 
 std::unique_ptr<Deposition> Deposition::resume(const std::string& path) {

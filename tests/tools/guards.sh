@@ -44,3 +44,25 @@ expect_fail compare_refuses_copy 3 'copy_local.h5: measured on the same packing'
 expect_fail laws_failure_reported 3 'needs at least 3 distinct Ad.*p3.csv written; no l3.csv' \
   "$FP" bed_local.h5 -o p3.csv --laws l3.csv --allow-unfinished
 check params_written_without_laws bash -c "test -s p3.csv && test ! -e l3.csv && diff <(grep -v '^#' p3.csv) <(grep -v '^#' p.csv)"
+
+# --- interrupts and checkpoints -----------------------------------------------------------------------
+# timeout signals the process and then its group: the request often arrives twice. Each try must
+# leave a checkpoint and say so (before, about half the tries lost it without a word).
+ok=1
+for k in 1 2 3; do
+  rm -f int.h5 int.h5.ckpt.h5
+  timeout --preserve-status -s INT 1 "$D" --n 300 --footprint 10 --ad 12 --r0 2e-6 --threads 1 -o int.h5 --quiet 2> int.err; rc=$?
+  if [ "$rc" -ne 5 ] || [ ! -s int.h5.ckpt.h5 ] || ! grep -q 'checkpoint int.h5.ckpt.h5 (continue with --resume' int.err; then
+    ok=0; echo "FAIL interrupt_keeps_checkpoint: try $k: rc=$rc, $(ls int.h5* 2>/dev/null | tr '\n' ' ') $(head -2 int.err | tr '\n' ' ')"; break
+  fi
+done
+[ $ok = 1 ] && echo "PASS interrupt_keeps_checkpoint"
+# After a successful --resume the checkpoint is removed, and deposit says so.
+BED=(--n 60 --distribution gaussian --sigma 0.3 --ad 2.4 --footprint 8 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2
+     --gravity 1000 --check-every 500 --max-steps 150000 --threads 1 --bulk-margin 1)
+"$D" "${BED[@]}" -o cut.h5 --stop-after-step 50000 2> /dev/null
+check stopped_run_has_checkpoint test -s cut.h5.ckpt.h5
+"$D" --resume cut.h5.ckpt.h5 -o cut.h5 2> resume.err
+check resume_removes_checkpoint bash -c "test -s cut.h5 && test ! -e cut.h5.ckpt.h5 && grep -q 'removed the checkpoint cut.h5.ckpt.h5' resume.err"
+"$D" "${BED[@]}" -o keep.h5 --stop-after-step 50000 2> /dev/null
+check keep_checkpoint bash -c "'$D' --resume keep.h5.ckpt.h5 -o keep.h5 --keep-checkpoint -q && test -s keep.h5.ckpt.h5"
