@@ -8,7 +8,7 @@ using namespace sizetopo;
 int main(int argc, char** argv) {
     cli::CommonOptions common;
     io::ConvertOptions opt;
-    std::string from, to, box, periodic, unit = "m";
+    std::string from, to, box, periodic, unit;
     const cli::ToolInfo info{
         "convert",
         "Converts sphere packings between sizetopo's packing.h5 (H5MD 1.1) and text formats: plain 'x y z r', "
@@ -26,13 +26,14 @@ int main(int argc, char** argv) {
             app.add_option("--to", to, "output format: h5, lammps-dump, extxyz, csv, xyzr")->check(CLI::IsMember({"h5", "xyzr", "csv", "lammps-dump", "extxyz"}));
             app.add_option("--box", box, "box edges LX,LY,LZ for text input without one (in --length-unit)");
             app.add_option("--periodic", periodic, "periodic axes, e.g. x,y (default x,y; 'none' for none)");
-            app.add_option("--length-unit", unit, "unit of lengths in text files: m, mm, um, nm (default m)");
+            app.add_option("--length-unit", unit, "unit of lengths in text files: m, mm, um, nm (default: the unit the file records, else m)");
         },
         [&] {
             if (!from.empty()) opt.from = io::parse_packing_format(from);
             if (!to.empty()) opt.to = io::parse_packing_format(to);
-            const double u = io::parse_length_unit(unit);
+            const double u = io::parse_length_unit(unit.empty() ? "m" : unit);
             opt.import.units_per_metre = u;
+            opt.import.unit_given = !unit.empty();
             opt.export_units_per_metre = u;
             if (!box.empty()) {
                 const auto b = cli::parse_list(box, "--box");

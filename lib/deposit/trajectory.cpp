@@ -1,5 +1,6 @@
 // Frames of a deposition and the trajectory's checkpoint record.
 #include "deposit/trajectory.hpp"
+#include "io/xdmf.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -77,8 +78,8 @@ void check_trajectory_options(const TrajectoryOptions& o, const std::string& out
     }
     if (o.path == "-") usage_error("--trajectory needs a file (it is written as the run goes), not stdout");
     if (o.path == output) usage_error("--trajectory and -o name the same file " + o.path);
-    const std::string sidecar = io::replace_extension(o.path, ".xmf");
-    if (output != "-" && sidecar == io::replace_extension(output, ".xmf"))
+    const std::string sidecar = io::xdmf_sidecar_path(o.path);
+    if (output != "-" && sidecar == io::xdmf_sidecar_path(output))
         usage_error("--trajectory " + o.path + " and -o " + output + " would share the XDMF sidecar " + sidecar);
     std::error_code ec;
     if (std::filesystem::exists(o.path, ec) && !std::filesystem::is_regular_file(o.path, ec))

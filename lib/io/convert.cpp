@@ -8,7 +8,11 @@ namespace sizetopo::io {
 
 void convert_packing(const ConvertOptions& opt) {
     const PackingFormat from = opt.from ? *opt.from : guess_packing_format(opt.input).value_or(PackingFormat::h5);
-    const PackingFormat to = opt.to ? *opt.to : guess_packing_format(opt.output).value_or(PackingFormat::h5);
+    // "-" (a pipe) is HDF5 unless --to says otherwise; a file name must tell its format.
+    const auto guessed = guess_packing_format(opt.output);
+    if (!opt.to && !guessed && opt.output != "-")
+        usage_error("-o " + opt.output + ": unknown extension (known: .h5 .hdf5 .h5md .xyzr .txt .csv .dump .lammpstrj .xyz .extxyz); give --to FORMAT");
+    const PackingFormat to = opt.to ? *opt.to : guessed.value_or(PackingFormat::h5);
     check_writable(opt.output);
     Provenance prov;
     Packing p;
@@ -20,12 +24,11 @@ void convert_packing(const ConvertOptions& opt) {
         const std::string text = read_input(opt.input);
         const std::string name = opt.input == "-" ? "stdin" : opt.input;
         p = import_text(text, from, name, opt.import);
-        prov.input(name, sha256_hex(text), {});
-        p.parameters.set("import_units_per_metre", opt.import.units_per_metre);
+        prov.input(name, sha256_hex(text), p.provenance);  // a text file written by convert carries its chain
     }
     prov.param("export_units_per_metre", opt.export_units_per_metre);
     if (to == PackingFormat::h5) write_packing(p, opt.output, prov);
-    else write_output(opt.output, export_text(p, to, opt.export_units_per_metre));
+    else write_output(opt.output, export_text(p, to, opt.export_units_per_metre, prov.csv_metadata()));
 }
 
 }  // namespace sizetopo::io

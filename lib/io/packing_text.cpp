@@ -1,9 +1,13 @@
 // Text import/export of packings.
 #include "io/packing_text.hpp"
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include "core/error.hpp"
+#include "core/invocation.hpp"
 #include "io/csv.hpp"
+#include "io/provenance.hpp"
 
 namespace sizetopo::io {
 
@@ -34,6 +38,14 @@ double parse_length_unit(const std::string& n) {
     usage_error("--length-unit: unknown unit '" + n + "' (expected m, mm, um or nm)");
 }
 
+std::string length_unit_name(double u) {
+    if (u == 1.0) return "m";
+    if (u == 1e3) return "mm";
+    if (u == 1e6) return "um";
+    if (u == 1e9) return "nm";
+    internal_error("length_unit_name: not a unit: " + format_double(u));
+}
+
 namespace {
 double to_number(const std::string& s, const std::string& where) {
     double v;
@@ -59,36 +71,88 @@ void header_box(const std::string& line, std::optional<std::array<double, 3>>& b
     }
 }
 
-void finish_import(Packing& p, const std::array<double, 3>& lo, const std::string& source, const TextImport& opt) {
+// The file's unit: the one it records, else --length-unit, else metres (TextImport::unit_given).
+double import_unit(const std::string& recorded, const std::string& source, const TextImport& opt, Packing& p) {
+    if (recorded.empty()) {
+        p.parameters.set("import_length_unit_source", opt.unit_given ? "option" : "default");
+        return opt.units_per_metre;
+    }
+    double u = 0;
+    try {
+        u = parse_length_unit(recorded);
+    } catch (const Error&) {
+        data_error(source, "length_unit=" + recorded + " is not a unit (expected m, mm, um or nm)");
+    }
+    if (opt.unit_given && u != opt.units_per_metre)
+        data_error(source, "the file records length_unit=" + recorded + " but --length-unit " + length_unit_name(opt.units_per_metre) +
+                               " was given");
+    p.parameters.set("import_length_unit_source", "file");
+    return u;
+}
+
+void finish_import(Packing& p, const std::array<double, 3>& lo, const std::string& source, const TextImport& opt,
+                   const std::string& recorded_unit = "") {
     if (p.size() == 0) data_error(source, "no particles found");
+    const double u = import_unit(recorded_unit, source, opt, p);
+    p.parameters.set("import_units_per_metre", u);
     for (int k = 0; k < 3; ++k) {
-        p.edges[k] /= opt.units_per_metre;
+        p.edges[k] /= u;
         for (auto& x : p.position) {
-            x[k] = (x[k] - lo[k]) / opt.units_per_metre;
+            x[k] = (x[k] - lo[k]) / u;
             if (p.periodic[k] && std::isfinite(x[k])) { x[k] = std::fmod(x[k], p.edges[k]); if (x[k] < 0) x[k] += p.edges[k]; }
         }
     }
-    for (auto& r : p.radius) r /= opt.units_per_metre;
+    for (auto& r : p.radius) r /= u;
     if (lo[0] != 0 || lo[1] != 0 || lo[2] != 0) {
-        p.parameters.set("import_offset_x", lo[0] / opt.units_per_metre);
-        p.parameters.set("import_offset_y", lo[1] / opt.units_per_metre);
-        p.parameters.set("import_offset_z", lo[2] / opt.units_per_metre);
+        p.parameters.set("import_offset_x", lo[0] / u);
+        p.parameters.set("import_offset_y", lo[1] / u);
+        p.parameters.set("import_offset_z", lo[2] / u);
     }
     p.validate(source);
     p.complete();
+    if (recorded_unit.empty() && !opt.unit_given) {
+        // Microspheres are micrometres across: metre-sized (or sub-nanometre) radii mean a unit was lost.
+        std::vector<double> r = p.radius;
+        std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+        const double median = r[r.size() / 2];
+        if (!(median >= 1e-9 && median <= 1e-3))
+            std::cerr << invocation_tool() << ": warning: " << source << ": median radius " << format_double(median)
+                      << " m, read in metres (the file records no unit and no --length-unit was given): give --length-unit\n";
+    }
+}
+
+// "# length_unit=um" and "# provenance.NN.key=value" comment lines of xyzr files.
+bool comment_metadata(const std::string& body, std::string& unit, std::vector<std::pair<std::string, std::string>>& meta) {
+    std::size_t a = body.find_first_not_of(" \t");
+    if (a == std::string::npos) return false;
+    const std::string t = body.substr(a);
+    const std::size_t eq = t.find('=');
+    if (t.rfind("length_unit=", 0) == 0) { unit = t.substr(12); while (!unit.empty() && (unit.back() == '\r' || unit.back() == ' ')) unit.pop_back(); return true; }
+    if (t.rfind("provenance.", 0) == 0 && eq != std::string::npos) {
+        std::string v = t.substr(eq + 1);
+        if (!v.empty() && v.back() == '\r') v.pop_back();
+        meta.emplace_back(t.substr(0, eq), v);
+        return true;
+    }
+    return false;
 }
 
 Packing import_xyzr(const std::string& text, const std::string& source, const TextImport& opt) {
     Packing p;
     std::optional<std::array<double, 3>> box = opt.box;
     std::istringstream in(text);
-    std::string line;
+    std::string line, unit;
+    std::vector<std::pair<std::string, std::string>> meta;
     size_t lineno = 0;
     while (std::getline(in, line)) {
         ++lineno;
         const size_t a = line.find_first_not_of(" \t\r");
         if (a == std::string::npos) continue;
-        if (line[a] == '#') { if (!opt.box) header_box(line.substr(a + 1), box, source); continue; }
+        if (line[a] == '#') {
+            if (comment_metadata(line.substr(a + 1), unit, meta)) continue;
+            if (!opt.box) header_box(line.substr(a + 1), box, source);
+            continue;
+        }
         std::istringstream s(line);
         std::string f[5];
         int n = 0;
@@ -101,7 +165,10 @@ Packing import_xyzr(const std::string& text, const std::string& source, const Te
     if (!box) data_error(source, "no box: give --box LX,LY,LZ or a '# Lx=.. Ly=.. Lz=..' header line");
     p.edges = *box;
     if (opt.periodic) p.periodic = *opt.periodic;
-    finish_import(p, {0, 0, 0}, source, opt);
+    finish_import(p, {0, 0, 0}, source, opt, unit);
+    CsvTable chain;
+    chain.metadata = meta;
+    p.provenance = read_provenance(chain);
     return p;
 }
 
@@ -120,7 +187,8 @@ Packing import_csv(const std::string& text, const std::string& source, const Tex
     if (!box) data_error(source, "no box: give --box LX,LY,LZ or '# Lx=..', '# Ly=..', '# Lz=..' lines");
     p.edges = *box;
     if (opt.periodic) p.periodic = *opt.periodic;
-    finish_import(p, {0, 0, 0}, source, opt);
+    finish_import(p, {0, 0, 0}, source, opt, t.meta("length_unit"));
+    p.provenance = read_provenance(t);
     return p;
 }
 
@@ -219,7 +287,12 @@ Packing import_extxyz(const std::string& text, const std::string& source, const 
         p.radius.push_back(to_number(f[3], w));
     }
     if (opt.periodic) p.periodic = *opt.periodic;
-    finish_import(p, {0, 0, 0}, source, opt);
+    std::string unit;
+    if (const size_t k = comment.find("length_unit="); k != std::string::npos) {
+        std::istringstream us(comment.substr(k + 12));
+        us >> unit;
+    }
+    finish_import(p, {0, 0, 0}, source, opt, unit);
     return p;
 }
 }  // namespace
@@ -235,17 +308,23 @@ Packing import_text(const std::string& text, PackingFormat format, const std::st
     internal_error("import_text called for HDF5");
 }
 
-std::string export_text(const Packing& p, PackingFormat format, double units_per_metre) {
+std::string export_text(const Packing& p, PackingFormat format, double units_per_metre,
+                        const std::vector<std::pair<std::string, std::string>>& metadata) {
     std::string s;
     auto f = [&](double v) { return format_double(v * units_per_metre); };
     const size_t n = p.size();
+    const std::string unit = length_unit_name(units_per_metre);
     switch (format) {
         case PackingFormat::xyzr:
+            for (const auto& [k, v] : metadata) s += "# " + k + "=" + v + "\n";
+            s += "# length_unit=" + unit + "\n";
             s += "# Lx=" + f(p.edges[0]) + " Ly=" + f(p.edges[1]) + " Lz=" + f(p.edges[2]) + "\n";
             for (size_t i = 0; i < n; ++i) s += f(p.position[i][0]) + " " + f(p.position[i][1]) + " " + f(p.position[i][2]) + " " + f(p.radius[i]) + "\n";
             return s;
         case PackingFormat::csv: {
             CsvWriter w({"id", "x", "y", "z", "radius"});
+            w.meta(metadata);
+            w.meta("length_unit", unit);
             w.meta("Lx", f(p.edges[0])); w.meta("Ly", f(p.edges[1])); w.meta("Lz", f(p.edges[2]));
             for (size_t i = 0; i < n; ++i) w.row({std::to_string(p.id[i]), f(p.position[i][0]), f(p.position[i][1]), f(p.position[i][2]), f(p.radius[i])});
             return w.str();
@@ -268,7 +347,7 @@ std::string export_text(const Packing& p, PackingFormat format, double units_per
             s += std::to_string(n) + "\n";
             s += "Lattice=\"" + f(p.edges[0]) + " 0 0 0 " + f(p.edges[1]) + " 0 0 0 " + f(p.edges[2]) +
                  "\" Properties=species:S:1:pos:R:3:radius:R:1:id:I:1 pbc=\"" + (p.periodic[0] ? "T" : "F") + " " +
-                 (p.periodic[1] ? "T" : "F") + " " + (p.periodic[2] ? "T" : "F") + "\"\n";
+                 (p.periodic[1] ? "T" : "F") + " " + (p.periodic[2] ? "T" : "F") + "\" length_unit=" + unit + "\n";
             for (size_t i = 0; i < n; ++i)
                 s += "S " + f(p.position[i][0]) + " " + f(p.position[i][1]) + " " + f(p.position[i][2]) + " " + f(p.radius[i]) + " " + std::to_string(p.id[i]) + "\n";
             return s;

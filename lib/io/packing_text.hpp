@@ -3,6 +3,8 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 #include "io/packing.hpp"
 
 namespace sizetopo::io {
@@ -17,6 +19,11 @@ std::optional<PackingFormat> guess_packing_format(const std::string& path);
 /// so micrometre values convert with one correctly rounded division).
 struct TextImport {
     double units_per_metre = 1.0;
+    /// --length-unit was given. A unit recorded in the file (xyzr "# length_unit=um", CSV
+    /// "# length_unit=um", extended XYZ length_unit=um) is used when it was not, and must agree
+    /// when it was; with neither, lengths are metres and implausible radii (a median outside
+    /// 1 nm .. 1 mm) are warned about.
+    bool unit_given = false;
     std::optional<std::array<double, 3>> box;        ///< from --box (in the file's unit)
     std::optional<std::array<bool, 3>> periodic;     ///< from --periodic
 };
@@ -25,9 +32,14 @@ struct TextImport {
 /// format has one (LAMMPS bounds, a "# Lx=.. Ly=.. Lz=.." header), else from `opt.box`; positions
 /// in periodic axes are wrapped into [0, L); a box offset (LAMMPS xlo) is subtracted.
 Packing import_text(const std::string& text, PackingFormat format, const std::string& source, const TextImport& opt);
-/// Exports to text; lengths are multiplied by `units_per_metre`.
-std::string export_text(const Packing& p, PackingFormat format, double units_per_metre);
+/// Exports to text; lengths are multiplied by `units_per_metre`. The unit is recorded (xyzr and
+/// CSV as a `# length_unit=` line, extended XYZ as a length_unit= key; a LAMMPS dump has no place
+/// for it) and so are the `metadata` lines (the provenance chain: xyzr and CSV only).
+std::string export_text(const Packing& p, PackingFormat format, double units_per_metre,
+                        const std::vector<std::pair<std::string, std::string>>& metadata = {});
 /// Units per metre for "m", "mm", "um" (or "µm", "micron"), "nm"; usage error otherwise.
 double parse_length_unit(const std::string& name);
+/// The name ("m", "mm", "um", "nm") of a units-per-metre value from parse_length_unit.
+std::string length_unit_name(double units_per_metre);
 
 }  // namespace sizetopo::io

@@ -236,7 +236,7 @@ void TrajectoryWriter::commit(const ParameterSet& parameters, const Provenance& 
     parameters.write(f, "/parameters");
     provenance.write(f);
     // The sidecar is streamed from the time axis, read in blocks (flat memory), before the close.
-    OutputStream sidecar(replace_extension(target_, ".xmf"));
+    OutputStream sidecar(xdmf_sidecar_path(target_));
     constexpr std::size_t block = 4096;
     std::vector<std::int64_t> counts;
     std::vector<double> times;

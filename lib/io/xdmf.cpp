@@ -2,9 +2,25 @@
 #include "io/xdmf.hpp"
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include "io/output_file.hpp"
 
 namespace sizetopo::io {
+
+std::string xdmf_sidecar_path(const std::string& h5_target) {
+    const std::filesystem::path target(h5_target);
+    const std::string ext = target.extension().string();
+    if (ext != ".h5" && ext != ".hdf5" && ext != ".h5md") return h5_target + ".xmf";
+    const std::string short_name = replace_extension(h5_target, ".xmf");
+    // An existing NAME.xmf that names none of this file's datasets belongs to another file
+    // (e.g. NAME.hdf5 beside NAME.h5): leave it alone.
+    std::ifstream in(short_name);
+    if (!in) return short_name;
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string own = ">" + target.filename().string() + ":";
+    return text.find(own) != std::string::npos || text.find("Format=\"HDF\">") == std::string::npos ? short_name : h5_target + ".xmf";
+}
 
 void write_xdmf_sidecar(const std::string& h5_target, size_t n, const std::string& positions_dataset,
                         const std::vector<XdmfAttribute>& attributes, const std::string& positions_file) {
@@ -25,7 +41,7 @@ void write_xdmf_sidecar(const std::string& h5_target, size_t n, const std::strin
              "\" Precision=\"8\" Format=\"HDF\">" + file + ":" + a.dataset + "</DataItem>\n   </Attribute>\n";
     }
     x += "  </Grid>\n </Domain>\n</Xdmf>\n";
-    write_output(replace_extension(h5_target, ".xmf"), x);
+    write_output(xdmf_sidecar_path(h5_target), x);
 }
 
 namespace {

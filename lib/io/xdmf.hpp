@@ -17,7 +17,12 @@ struct XdmfAttribute {
     bool integer = false;
 };
 
-/// Writes NAME.xmf beside `h5_target` (nothing for "-"): Polyvertex topology over `positions`
+/// The sidecar of an HDF5 file: NAME.xmf for NAME.h5 (or .hdf5, .h5md), FILE.xmf for any other
+/// name (so `-o fcc.data` never takes fcc.h5's fcc.xmf); when NAME.xmf exists and refers to
+/// another file, FILE.xmf too. A sidecar never replaces another file's.
+std::string xdmf_sidecar_path(const std::string& h5_target);
+
+/// Writes the sidecar (xdmf_sidecar_path) of `h5_target` (nothing for "-"): Polyvertex topology over `positions`
 /// (an [N][3] dataset, possibly in another file `positions_file`), plus `attributes`.
 void write_xdmf_sidecar(const std::string& h5_target, size_t n, const std::string& positions_dataset,
                         const std::vector<XdmfAttribute>& attributes, const std::string& positions_file = "");

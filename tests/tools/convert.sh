@@ -84,5 +84,6 @@ check "SIGTERM leaves no output and no temporary" bash -c '! ls sig.h5 sig.h5.tm
 check "--help shows examples and exit codes" bash -c "$BIN/convert --help | grep -q 'Exit codes' && $BIN/convert --help | grep -q 'Examples'"
 check "--version" bash -c "$BIN/convert --version | grep -q sizetopo"
 printf 'output = "cfg.h5"\nlength-unit = "um"\n' > opts.toml
-check "--config reads options from a TOML file" bash -c "$BIN/convert p.xyzr --config opts.toml && h5dump -a /parameters/import_units_per_metre cfg.h5 | grep -Eq '1e\+06|1000000'"
+grep -v '^# length_unit=' p.xyzr > plain.xyzr   # p.xyzr records its unit (m) since it was rewritten by convert
+check "--config reads options from a TOML file" bash -c "$BIN/convert plain.xyzr --config opts.toml && h5dump -a /parameters/import_units_per_metre cfg.h5 | grep -Eq '1e\+06|1000000'"
 check "-o /dev/null writes to the device, never replaces it" bash -c "$BIN/convert p.h5 -o /dev/null && test -c /dev/null"

@@ -66,3 +66,31 @@ check stopped_run_has_checkpoint test -s cut.h5.ckpt.h5
 check resume_removes_checkpoint bash -c "test -s cut.h5 && test ! -e cut.h5.ckpt.h5 && grep -q 'removed the checkpoint cut.h5.ckpt.h5' resume.err"
 "$D" "${BED[@]}" -o keep.h5 --stop-after-step 50000 2> /dev/null
 check keep_checkpoint bash -c "'$D' --resume keep.h5.ckpt.h5 -o keep.h5 --keep-checkpoint -q && test -s keep.h5.ckpt.h5"
+
+# --- units and provenance through text files ------------------------------------------------------
+CV=$BIN/convert
+"$CV" "$ROOT/data/sample/fcc_lattice.xyzr" -o fcc.h5 2> /dev/null
+radius0() { h5dump -d /particles/all/radius -c 1 "$1" | sed -n 's/^ *(0): \([^,]*\).*/\1/p' | head -1; }
+for ext in csv xyzr xyz; do
+  "$CV" fcc.h5 --length-unit um -o fcc_um.$ext
+  "$CV" fcc_um.$ext -o back_$ext.h5 2> back_$ext.err
+  check "unit_round_trip_$ext" test "$(radius0 back_$ext.h5)" = "1e-05"
+done
+check csv_records_unit grep -q '^# length_unit=um$' fcc_um.csv
+check csv_records_provenance bash -c "grep -q '^# provenance.00.tool=convert' fcc_um.csv && grep -q '^# provenance.01.command_line=.*-o fcc_um.csv' fcc_um.csv"
+check xyzr_records_provenance grep -q '^# provenance.01.tool=convert' fcc_um.xyzr
+check text_chain_carried_into_h5 bash -c "h5ls -r back_csv.h5 | grep -q '/parameters/provenance/02_convert'"
+expect_fail unit_conflict 3 'records length_unit=um but --length-unit nm' "$CV" fcc_um.csv --length-unit nm -o x.h5
+grep -v '^# length_unit' fcc_um.csv > nounit.csv
+"$CV" nounit.csv -o nounit.h5 2> nounit.err
+check implausible_size_warns grep -q 'nounit.csv: median radius 10 m, read in metres' nounit.err
+check plausible_size_silent bash -c "'$CV' '$ROOT/data/sample/fcc_lattice.xyzr' -o quiet.h5 2> q.err && test ! -s q.err"
+
+# --- unknown extensions and sidecars ----------------------------------------------------------------
+cp fcc.xmf fcc.xmf.orig
+expect_fail unknown_extension_refused 2 'fcc.data: unknown extension.*give --to' "$CV" fcc.h5 -o fcc.data
+check unknown_extension_writes_nothing bash -c "test ! -e fcc.data && cmp -s fcc.xmf fcc.xmf.orig"
+check unknown_extension_with_to "$CV" fcc.h5 -o fcc.data --to h5
+check sidecar_of_other_name bash -c "cmp -s fcc.xmf fcc.xmf.orig && grep -q '>fcc.data:' fcc.data.xmf"
+# fcc.hdf5 beside fcc.h5: fcc.xmf is fcc.h5's, so fcc.hdf5 gets fcc.hdf5.xmf.
+check sidecar_never_replaced bash -c "'$CV' fcc.h5 -o fcc.hdf5 && cmp -s fcc.xmf fcc.xmf.orig && grep -q '>fcc.hdf5:' fcc.hdf5.xmf"
