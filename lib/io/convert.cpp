@@ -1,5 +1,6 @@
 // Format conversion of packings.
 #include "io/convert.hpp"
+#include <filesystem>
 #include "core/error.hpp"
 #include "io/h5.hpp"
 #include "io/output_file.hpp"
@@ -8,9 +9,12 @@ namespace sizetopo::io {
 
 void convert_packing(const ConvertOptions& opt) {
     const PackingFormat from = opt.from ? *opt.from : guess_packing_format(opt.input).value_or(PackingFormat::h5);
-    // "-" (a pipe) is HDF5 unless --to says otherwise; a file name must tell its format.
+    // "-" (a pipe) and devices (/dev/null, a FIFO) are HDF5 unless --to says otherwise; a file
+    // name must tell its format.
     const auto guessed = guess_packing_format(opt.output);
-    if (!opt.to && !guessed && opt.output != "-")
+    std::error_code ec;
+    const bool device = std::filesystem::exists(opt.output, ec) && !std::filesystem::is_regular_file(opt.output, ec);
+    if (!opt.to && !guessed && opt.output != "-" && !device)
         usage_error("-o " + opt.output + ": unknown extension (known: .h5 .hdf5 .h5md .xyzr .txt .csv .dump .lammpstrj .xyz .extxyz); give --to FORMAT");
     const PackingFormat to = opt.to ? *opt.to : guessed.value_or(PackingFormat::h5);
     check_writable(opt.output);
