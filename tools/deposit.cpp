@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
             app.add_option("--checkpoint-wall", control.checkpoint_wall, "checkpoint every T wall seconds")->group(c);
             app.add_option("--resume", resume, "continue a checkpoint (its parameters are used)")->group(c);
             app.add_flag("--keep-checkpoint", keep_checkpoint, "keep the checkpoints (--checkpoint, --resume) once the packing is written (default: removed)")->group(c);
-            app.add_option("--stop-after-step", control.stop_after_step, "testing: act as if interrupted after step K")->group(c);
+            app.add_option("--stop-after-step", control.stop_after_step, "testing: act as if interrupted after step K")->group("");  // hidden
             auto* t = "Trajectory";
             app.add_option("--trajectory", traj.path, "also write the run's time series (H5MD, + XDMF for ParaView) to FILE; continued by --resume")->group(t);
             every_opt = app.add_option("--trajectory-every", traj.every, "steps between trajectory frames (default 10000)")->group(t);

@@ -1,5 +1,7 @@
 // tessellate: the exact navigation map (or the radical tessellation) of a sphere packing.
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include "cli/app.hpp"
 #include "core/error.hpp"
 #include "io/csv.hpp"
@@ -120,6 +122,23 @@ int main(int argc, char** argv) {
             in.box = Vec3(packing.edges[0], packing.edges[1], packing.edges[2]);
             in.periodic = packing.periodic;
             const tess::Result result = tess::tessellate(in, opt, packing.source);
+            {   // Overlaps beyond contact: DEM (JKR) overlaps are below 1 % of a radius (docs/tessellate.md).
+                constexpr double overlap_limit = 0.1;  // of the smaller radius
+                std::size_t pairs = 0, worst_i = 0, worst_j = 0;
+                double worst = 0;
+                for (std::size_t i = 0; i + 1 < result.neighbour_offsets.size(); ++i)
+                    for (auto k = result.neighbour_offsets[i]; k < result.neighbour_offsets[i + 1]; ++k) {
+                        const auto j = std::size_t(result.neighbours[k]);
+                        const double f = -result.gap[k] / std::min(packing.radius[i], packing.radius[j]);
+                        if (i >= j || !(f > overlap_limit)) continue;
+                        ++pairs;
+                        if (f > worst) { worst = f; worst_i = i; worst_j = j; }
+                    }
+                if (pairs > 0)
+                    std::cerr << "tessellate: warning: " << packing.source << ": " << pairs << " pair(s) of spheres overlap by more than "
+                              << overlap_limit * 100 << " % of the smaller radius (worst: spheres " << worst_i << " and " << worst_j
+                              << ", " << std::lround(worst * 100) << " %); is this a packing?\n";
+            }
             io::Provenance prov;
             prov.input(packing.source, packing.sha256, packing.provenance);
             prov.param("method", opt.method);

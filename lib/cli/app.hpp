@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 #include "core/progress.hpp"
 
 namespace sizetopo::cli {
@@ -36,6 +37,10 @@ struct ToolInfo {
 /// 0 ok, 1 internal, 2 usage, 3 bad input data, 4 I/O, 5 interrupted (sizetopo::ExitCode).
 int run_tool(int argc, char** argv, const ToolInfo& info, unsigned common, CommonOptions& options,
              const std::function<void(CLI::App&)>& declare, const std::function<void()>& run);
+
+/// The name in `names` nearest to `word` by edit distance, if it is a near miss (at most a third
+/// of its letters, or one, differ); "" otherwise. For "did you mean" suggestions.
+std::string closest_name(const std::string& word, const std::vector<std::string>& names);
 
 /// Parses "a,b,c" into doubles (usage error naming `option` otherwise).
 std::vector<double> parse_list(const std::string& text, const std::string& option);

@@ -95,7 +95,7 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
     }
     while (pos < text.size()) {
         ++line;
-        const size_t start = pos;
+        const size_t start = pos, first_line = line;
         auto rec = parse_record(text, pos, source, line);
         if (rec.size() == 1 && rec[0].empty()) continue;  // blank line
         if (trim(text.substr(start, 1)) == "#") continue;  // trailing comment
@@ -103,6 +103,7 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
             data_error(source, "line " + std::to_string(line) + ": " + std::to_string(rec.size()) + " fields, header has " +
                                    std::to_string(t.header.size()) + " (ragged row)");
         t.rows.push_back(std::move(rec));
+        t.lines.push_back(first_line);
     }
     return t;
 }
@@ -128,7 +129,7 @@ double CsvTable::number(size_t row, const std::string& column) const {
     const size_t c = index(column);
     double v;
     if (!parse_number(rows.at(row)[c], v))
-        data_error(source, "column '" + column + "', row " + std::to_string(row + 1) + ": '" + rows[row][c] + "' is not a number");
+        data_error(source, "line " + std::to_string(line_of(row)) + ", column '" + column + "': '" + rows[row][c] + "' is not a number");
     return v;
 }
 

@@ -13,11 +13,15 @@ struct CsvTable {
     std::vector<std::pair<std::string, std::string>> metadata;  ///< "# key=value" lines, in order
     std::vector<std::string> header;
     std::vector<std::vector<std::string>> rows;
+    std::vector<std::size_t> lines;  ///< per row: its (first) line in the file, 1-based; messages say "line N"
+
+    /// The file line of data row `row` (0-based), for messages; row + 1 when the table was not parsed.
+    std::size_t line_of(std::size_t row) const { return row < lines.size() ? lines[row] : row + 1; }
 
     bool has(const std::string& column) const;
     /// Index of `column`; bad-data error "FILE: missing column 'X'" otherwise.
     size_t index(const std::string& column) const;
-    /// The column parsed as numbers ("nan", "inf" accepted); errors name the row (1-based data rows).
+    /// The column parsed as numbers ("nan", "inf" accepted); errors name the file line.
     std::vector<double> numbers(const std::string& column) const;
     /// One cell as a number.
     double number(size_t row, const std::string& column) const;

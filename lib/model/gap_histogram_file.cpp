@@ -19,7 +19,7 @@ std::unique_ptr<GapLaw> make_histogram_gap(const std::string& path) {
         const auto lo = t.numbers(lo_column), hi = t.numbers(hi_column);
         for (std::size_t i = 0; i + 1 < lo.size(); ++i)
             if (std::fabs(hi[i] - lo[i + 1]) > 1e-9 * std::max(1.0, std::fabs(hi[i])))
-                data_error(t.source, "column " + lo_column + ", row " + std::to_string(i + 2) + ": bins must be contiguous (" +
+                data_error(t.source, "line " + std::to_string(t.line_of(i + 1)) + ", column " + lo_column + ": bins must be contiguous (" +
                                          lo_column + " of a row = " + hi_column + " of the previous)");
         edges = lo;
         edges.push_back(hi.back());

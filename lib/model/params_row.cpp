@@ -62,18 +62,18 @@ ParamsRow apply_params_row(const io::CsvTable& t, const std::string& key, const 
     if (p.sizes.kind != SizeKind::mono && p.sizes.sigma == 0) p.sizes.kind = SizeKind::mono;
     const double omega = t.number(r, "omega_tot_mean");
     if (!(omega > 0 && omega <= 4 * std::numbers::pi))
-        data_error(t.source, "column omega_tot_mean, row " + std::to_string(r + 1) + ": expected a solid angle in (0, 4 pi] sr, got " + t.text(r, "omega_tot_mean"));
+        data_error(t.source, "line " + std::to_string(t.line_of(r)) + ", column omega_tot_mean: expected a solid angle in (0, 4 pi] sr, got " + t.text(r, "omega_tot_mean"));
     p.omega_star = omega;
     out.p_c_column = !pc_column.empty() ? pc_column : t.has("p_c_model") ? "p_c_model" : "p_c";
     p.p_c = t.number(r, out.p_c_column);
     if (!(p.p_c >= 0 && p.p_c <= 1))
-        data_error(t.source, "column " + out.p_c_column + ", row " + std::to_string(r + 1) + ": a probability in [0, 1] expected, got " + t.text(r, out.p_c_column));
+        data_error(t.source, "line " + std::to_string(t.line_of(r)) + ", column " + out.p_c_column + ": a probability in [0, 1] expected, got " + t.text(r, out.p_c_column));
     const std::string model = lower(trim(t.text(r, "ds_model")));
     const double scale = t.number(r, "ds_scale");
     if (model != "rayleigh" && model != "uniform")
-        data_error(t.source, "column ds_model, row " + std::to_string(r + 1) + ": expected rayleigh or uniform, got '" + t.text(r, "ds_model") + "'");
+        data_error(t.source, "line " + std::to_string(t.line_of(r)) + ", column ds_model: expected rayleigh or uniform, got '" + t.text(r, "ds_model") + "'");
     if (!(scale > 0) || !std::isfinite(scale))
-        data_error(t.source, "column ds_scale, row " + std::to_string(r + 1) + ": expected a number > 0, got " + t.text(r, "ds_scale"));
+        data_error(t.source, "line " + std::to_string(t.line_of(r)) + ", column ds_scale: expected a number > 0, got " + t.text(r, "ds_scale"));
     p.gap = model + ":" + io::format_double(scale);
     out.ad_text = trim(t.text(r, "ad"));
     double ad;
@@ -81,7 +81,7 @@ ParamsRow apply_params_row(const io::CsvTable& t, const std::string& key, const 
     if (t.has("z_min")) {  // the z_min fitparams used for this row's p_c
         const double z = t.number(r, "z_min");
         if (!(z >= 0 && z == std::floor(z) && z <= 1000))
-            data_error(t.source, "column z_min, row " + std::to_string(r + 1) + ": expected a whole number >= 0, got " + t.text(r, "z_min"));
+            data_error(t.source, "line " + std::to_string(t.line_of(r)) + ", column z_min: expected a whole number >= 0, got " + t.text(r, "z_min"));
         out.z_min = int(z);
         out.z_min_from_column = true;
     } else {

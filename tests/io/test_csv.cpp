@@ -53,7 +53,7 @@ TEST(Csv, NanAndInfinityParse) {
 TEST(Csv, ErrorsNameFileColumnAndRow) {
     EXPECT_NE(error_of([] { parse_csv("a,b\n1,2\n3\n", "f.csv"); }).find("f.csv: line 3: 1 fields, header has 2 (ragged row)"), std::string::npos);
     EXPECT_NE(error_of([] { parse_csv("a,b\n1,2\n", "f.csv").numbers("c"); }).find("f.csv: missing column 'c'"), std::string::npos);
-    EXPECT_NE(error_of([] { parse_csv("a\n1\nx1\n", "f.csv").numbers("a"); }).find("column 'a', row 2: 'x1' is not a number"), std::string::npos);
+    EXPECT_NE(error_of([] { parse_csv("a\n1\nx1\n", "f.csv").numbers("a"); }).find("f.csv: line 3, column 'a': 'x1' is not a number"), std::string::npos);
     EXPECT_NE(error_of([] { parse_csv("a\n\"open\n", "f.csv"); }).find("unterminated"), std::string::npos);
     EXPECT_NE(error_of([] { parse_csv("", "f.csv"); }).find("no header"), std::string::npos);
     EXPECT_NE(error_of([] { parse_csv("a,a\n1,2\n", "f.csv"); }).find("appears twice"), std::string::npos);

@@ -67,7 +67,7 @@ expect_fail "empty packing" 3 "empty.xyzr: no particles" $BIN/convert empty.xyzr
 expect_fail "text without a box" 3 "nobox.xyzr: no box" $BIN/convert nobox.xyzr -o out.h5
 expect_fail "malformed xyzr line" 3 "bad_header.xyzr: line 1" $BIN/convert bad_header.xyzr -o out.h5
 expect_fail "CSV missing column" 3 "nocol.csv: missing column 'r'" $BIN/convert nocol.csv -o out.h5
-expect_fail "CSV non-numeric field" 3 "nonnum.csv: column 'r', row 1: 'abc' is not a number" $BIN/convert nonnum.csv -o out.h5
+expect_fail "CSV non-numeric field" 3 "nonnum.csv: line 2, column 'r': 'abc' is not a number" $BIN/convert nonnum.csv -o out.h5
 expect_fail "CSV ragged row" 3 "ragged.csv: line 3: 3 fields, header has 4" $BIN/convert ragged.csv -o out.h5
 expect_fail "unwritable output directory" 4 "no/such/dir/out.h5: output directory 'no/such/dir' does not exist" $BIN/convert p.h5 -o no/such/dir/out.h5
 mkdir -p ro && chmod 555 ro

@@ -94,3 +94,23 @@ check unknown_extension_with_to "$CV" fcc.h5 -o fcc.data --to h5
 check sidecar_of_other_name bash -c "cmp -s fcc.xmf fcc.xmf.orig && grep -q '>fcc.data:' fcc.data.xmf"
 # fcc.hdf5 beside fcc.h5: fcc.xmf is fcc.h5's, so fcc.hdf5 gets fcc.hdf5.xmf.
 check sidecar_never_replaced bash -c "'$CV' fcc.h5 -o fcc.hdf5 && cmp -s fcc.xmf fcc.xmf.orig && grep -q '>fcc.hdf5:' fcc.hdf5.xmf"
+
+# --- config files -----------------------------------------------------------------------------------
+printf '# a deposit run\nn = 10\nfootprnt = 8\n' > typo.toml
+expect_fail config_unknown_key 2 "deposit: --config typo.toml: unknown key 'footprnt' \(did you mean 'footprint'\?\)" "$D" --config typo.toml -o c.h5
+printf 'n = 10\nfootprint = 8\nr0 = 2e-6\nfeed-fraction = 0.4\ninsertion-gap = 2\ngravity = 1000\nmax-steps = 10\n' > good.toml
+check config_known_keys bash -c "'$D' --config good.toml -o c.h5 -q 2> /dev/null; h5dump -a /parameters/footprint_over_r0 c.h5 2>/dev/null | grep -q '(0): 8' || h5dump -A c.h5 | grep -A3 footprint | grep -q ' 8'"
+
+# --- command-line messages ----------------------------------------------------------------------------
+expect_fail option_suggestion 2 'unknown option --top-clp \(did you mean --top-clip\?\)' "$T" fcc.h5 -o t.h5 --top-clp 1e-4
+check testing_option_hidden bash -c "! '$D' --help | grep -q stop-after-step"
+check testing_option_works bash -c "'$D' --n 10 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --stop-after-step 100 -o s.h5 -q 2> /dev/null; test \$? -eq 5"
+printf '# Lx=1e-4 Ly=1e-4 Lz=1e-4\n2e-5 5e-5 5e-5 1e-5\n3.25e-5 5e-5 5e-5 1e-5\n7e-5 7e-5 5e-5 1e-5\n' > overlap.xyzr
+"$CV" overlap.xyzr -o overlap.h5
+"$T" overlap.h5 -o overlap_tess.h5 --top-clip 1e-4 2> overlap.err
+check tessellate_warns_on_overlap grep -q 'overlap by more than 10 % of the smaller radius (worst: spheres 0 and 1, 75 %)' overlap.err
+check tessellate_silent_on_contacts bash -c "'$T' fcc.h5 -o fcc_tess.h5 --top-clip 8.485281374238571e-05 2> f.err && ! grep -q overlap f.err"
+printf 'x,y,z,r\n1e-5,1e-5,1e-5,1e-6\n2e-5,2e-5,2e-5,zz\n' > bad.csv
+expect_fail csv_errors_name_lines 3 "bad.csv: line 3, column 'r': 'zz' is not a number" "$CV" bad.csv --box 1e-4,1e-4,1e-4 -o bad.h5
+timeout -s INT 1 "$BIN/granocentric-mc" --preset ad12 --distribution lognormal --sigma 0.4 --cells 1000000000 --threads 1 -q -o mc.h5 2> mc.err
+check mc_interrupt_message_not_garbled bash -c "grep -qx 'granocentric-mc: interrupted; no output written' mc.err && test ! -e mc.h5"
