@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
         "  localstats packing.h5 tess.h5 -o local.h5 --profiles profiles.csv\n"
         "  localstats packing.h5 tess.h5 -o local.h5 --profiles - --bins 8 --bin-mode count --contact dem\n"
         "  localstats packing.h5 tess.h5 -o local.h5 --particles-csv particles.csv --columns id,r_over_r0,phi_local\n"
-        "  tessellate packing.h5 -o - | localstats packing.h5 - -o local.h5 --distributions pdfs/"};
+        "  tessellate packing.h5 -o - | localstats packing.h5 - -o local.h5 --distributions pdfs/\n"
+        "  deposit ... -o - | tee packing.h5 | tessellate - -o - | localstats packing.h5 - -o local.h5"};
     return cli::run_tool(argc, argv, info, 0, common,
         [&](CLI::App& app) {
             app.add_option("packing", packing_path, "packing.h5, or - for stdin")->required();
@@ -59,7 +60,9 @@ int main(int argc, char** argv) {
             app.add_flag("--no-provenance-check", no_provenance_check, "accept a tess.h5 whose provenance does not name the packing");
         },
         [&] {
-            if (packing_path == "-" && tess_path == "-") usage_error("packing and tess cannot both be read from stdin");
+            if (packing_path == "-" && tess_path == "-")
+                usage_error("packing and tess cannot both be read from stdin: save the packing with tee, e.g. "
+                            "deposit ... -o - | tee packing.h5 | tessellate - -o - | localstats packing.h5 - -o local.h5");
             int to_stdout = (output == "-") + (profiles == "-") + (particles == "-");
             if (to_stdout > 1) usage_error("only one of -o, --profiles, --particles-csv can be - (stdout)");
             for (const auto& t : {output, profiles, particles}) if (!t.empty()) io::check_writable(t);
@@ -72,9 +75,13 @@ int main(int argc, char** argv) {
                 for (std::string c; std::getline(ss, c, ',');) if (!c.empty()) filter.names.push_back(c);
             }
 
+            // The input from stdin is read first: in `... | tee packing.h5 | tessellate - -o - |
+            // localstats packing.h5 - ...` the file is complete once the stream has ended.
+            std::optional<io::Tessellation> tess_first;
+            if (tess_path == "-") tess_first = io::read_tessellation(tess_path);
             const io::Packing packing = io::read_packing(packing_path);
             io::warn_if_not_at_rest("localstats", packing.source, packing.parameters, packing.provenance);
-            const io::Tessellation tess = io::read_tessellation(tess_path);
+            const io::Tessellation tess = tess_first ? std::move(*tess_first) : io::read_tessellation(tess_path);
             stats::CellInputInfo input_info;
             const stats::CellComplex cells = stats::read_cells(packing, tess, input_opt, input_info);
             const stats::LocalStats result = stats::compute_local_stats(cells, opt, tess.source);

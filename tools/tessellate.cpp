@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
         "--method radical computes the radical (Laguerre) tessellation instead, for comparison only.",
         "  tessellate packing.h5 -o tess.h5\n"
         "  tessellate packing.h5 -o tess.h5 --top-clip 2e-4 --cells-csv cells.csv --faces-csv faces.csv\n"
-        "  deposit ... -o - | tessellate - -o - | localstats - ...\n"
+        "  deposit ... -o - | tee packing.h5 | tessellate - -o - | localstats packing.h5 - -o local.h5\n"
         "  tessellate packing.h5 -o radical.h5 --method radical"};
     return cli::run_tool(argc, argv, info, cli::threads, common,
         [&](CLI::App& app) {
