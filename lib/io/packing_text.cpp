@@ -2,6 +2,7 @@
 #include "io/packing_text.hpp"
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <sstream>
 #include "core/error.hpp"
@@ -52,6 +53,14 @@ double to_number(const std::string& s, const std::string& where) {
     if (!parse_number(s, v)) data_error(where, "'" + s + "' is not a number");
     return v;
 }
+
+// A whole number >= 0 that fits an int64 (ids, counts): nan, inf, 1.5 or 1e30 are bad data, not a cast
+// (found by make fuzz: 'nan' as the extended-XYZ particle count).
+std::int64_t to_whole(double v, const std::string& text, const std::string& where) {
+    if (!(v >= 0 && v < 9.2e18 && v == std::floor(v))) data_error(where, "'" + text + "' is not a whole number >= 0");
+    return std::int64_t(v);
+}
+std::int64_t to_whole(const std::string& s, const std::string& where) { return to_whole(to_number(s, where), s, where); }
 
 // Reads "Lx=.. Ly=.. Lz=.." (and "periodic=x,y") from comment lines.
 void header_box(const std::string& line, std::optional<std::array<double, 3>>& box, const std::string& where) {
@@ -179,7 +188,9 @@ Packing import_csv(const std::string& text, const std::string& source, const Tex
     const auto r = t.numbers(t.has("radius") ? "radius" : "r");
     for (size_t i = 0; i < x.size(); ++i) p.position.emplace_back(x[i], y[i], z[i]);
     p.radius = r;
-    if (t.has("id")) for (double v : t.numbers("id")) p.id.push_back(std::int64_t(v));
+    if (t.has("id"))
+        for (std::size_t r = 0; r < t.rows.size(); ++r)
+            p.id.push_back(to_whole(t.text(r, "id"), source + ": line " + std::to_string(t.line_of(r)) + ", column 'id'"));
     std::optional<std::array<double, 3>> box = opt.box;
     if (!box && !t.meta("Lx").empty()) {
         box = std::array<double, 3>{to_number(t.meta("Lx"), source + ": Lx"), to_number(t.meta("Ly"), source + ": Ly"), to_number(t.meta("Lz"), source + ": Lz")};
@@ -245,7 +256,7 @@ Packing import_lammps(const std::string& text, const std::string& source, const 
                 const std::string w = source + ": line " + std::to_string(lineno);
                 p.position.emplace_back(to_number(f[cx], w), to_number(f[cy], w), to_number(f[cz], w));
                 p.radius.push_back(to_number(f[cr], w));
-                if (cid >= 0) p.id.push_back(std::int64_t(to_number(f[cid], w)));
+                if (cid >= 0) p.id.push_back(to_whole(f[cid], w));
                 if (cvx >= 0 && cvy >= 0 && cvz >= 0) p.velocity.emplace_back(to_number(f[cvx], w), to_number(f[cvy], w), to_number(f[cvz], w));
                 if (cox >= 0 && coy >= 0 && coz >= 0) p.angular_velocity.emplace_back(to_number(f[cox], w), to_number(f[coy], w), to_number(f[coz], w));
             }
@@ -262,7 +273,7 @@ Packing import_extxyz(const std::string& text, const std::string& source, const 
     std::istringstream in(text);
     std::string line;
     if (!std::getline(in, line)) data_error(source, "empty file");
-    const long n = long(to_number(line, source + ": line 1 (particle count)"));
+    const long n = long(to_whole(line, source + ": line 1 (particle count)"));
     std::string comment;
     std::getline(in, comment);
     Packing p;

@@ -80,8 +80,9 @@ void write_tessellation(const Tessellation& t, const std::string& target, const 
                             {"radius", "/cells/radius", 1, false}});
 }
 
-Tessellation read_tessellation(const std::string& path) {
-    const H5In in = H5In::open(path);
+Tessellation read_tessellation(const std::string& path) { return read_tessellation(H5In::open(path)); }
+
+Tessellation read_tessellation(const H5In& in) {
     Tessellation t;
     t.source = in.name();
     t.sha256 = in.sha256();

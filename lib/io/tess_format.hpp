@@ -51,5 +51,7 @@ struct Tessellation {
 void write_tessellation(const Tessellation& t, const std::string& target, const Provenance& provenance);
 /// Reads and validates tess.h5 ("-": stdin).
 Tessellation read_tessellation(const std::string& path);
+/// Reads and validates an already-open tess.h5 (e.g. an in-memory image).
+Tessellation read_tessellation(const class H5In& in);
 
 }  // namespace sizetopo::io
