@@ -2,6 +2,7 @@
 // checks (at_rest, packing identity) on arbitrary bytes.
 #include <cstdint>
 #include <string>
+#include <hdf5.h>
 #include "compare/inputs.hpp"
 #include "core/error.hpp"
 #include "fit/run_input.hpp"
@@ -20,5 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try { (void)sizetopo::fit::read_run_sample(*in); } catch (const sizetopo::Error&) {}
     try { (void)sizetopo::compare::read_dem_run(*in); } catch (const sizetopo::Error&) {}
     try { (void)sizetopo::io::run_record(*in); } catch (const sizetopo::Error&) {}
+    H5garbage_collect();  // HDF5's free lists would otherwise grow over millions of inputs
     return 0;
 }

@@ -3,6 +3,7 @@
 // exception, a sanitizer report, a hang) is a finding.
 #include <cstdint>
 #include <string>
+#include <hdf5.h>
 #include "core/error.hpp"
 #include "io/h5.hpp"
 #include "io/packing.hpp"
@@ -15,5 +16,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         (void)p.size();
     } catch (const sizetopo::Error&) {
     }
+    H5garbage_collect();  // HDF5's free lists would otherwise grow over millions of inputs
     return 0;
 }

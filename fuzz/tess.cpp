@@ -1,6 +1,7 @@
 // libFuzzer harness (make fuzz): the tess.h5 reader (with its CSR validation) on arbitrary bytes.
 #include <cstdint>
 #include <string>
+#include <hdf5.h>
 #include "core/error.hpp"
 #include "io/h5.hpp"
 #include "io/tess_format.hpp"
@@ -13,5 +14,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         (void)t.volume.size();
     } catch (const sizetopo::Error&) {
     }
+    H5garbage_collect();  // HDF5's free lists would otherwise grow over millions of inputs
     return 0;
 }

@@ -187,6 +187,11 @@ void run_compare(const CompareOptions& opt) {
             continue;
         }
         rows.push_back(agree(c, *m, opt.bin_width));
+        // A packing fraction is in (0, 1): anything else is a broken input, not a disagreement.
+        for (const auto& [what, phi] : {std::pair{"phi_global_dem", rows.back().phi_global_dem}, std::pair{"phi_global_model", rows.back().phi_global_model}})
+            if (std::isfinite(phi) && !(phi > 0 && phi < 1))
+                data_error(std::string(what) == "phi_global_dem" ? c.sources.front() : m->source,
+                           "case " + c.key.legend() + ": " + what + " = " + fmt(phi) + " is outside (0, 1)");
     }
     if (std::none_of(matched.begin(), matched.end(), [](auto* m) { return m != nullptr; }))
         data_error(opt.model.front(), "no model run matches any DEM case");

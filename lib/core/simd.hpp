@@ -72,7 +72,11 @@ SIZETOPO_PACK(8)
 #define SIZETOPO_KERNEL [[gnu::always_inline]] inline
 #if defined(__x86_64__)
 #define SIZETOPO_TARGET_AVX2 __attribute__((target("avx2")))
+#if defined(__clang__)  // make tsan: clang has no prefer-vector-width in target strings
+#define SIZETOPO_TARGET_AVX512 __attribute__((target("avx2,avx512f,avx512dq,avx512vl,avx512bw")))
+#else
 #define SIZETOPO_TARGET_AVX512 __attribute__((target("avx2,avx512f,avx512dq,avx512vl,avx512bw,prefer-vector-width=512")))
+#endif
 #else
 #define SIZETOPO_TARGET_AVX2
 #define SIZETOPO_TARGET_AVX512

@@ -18,8 +18,8 @@ namespace sizetopo::dem::gather_x86 {
 #if defined(__x86_64__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
-#define SIZETOPO_GATHER_AVX512 SIZETOPO_TARGET_AVX512 [[gnu::always_inline]] inline
-#define SIZETOPO_GATHER_AVX2 SIZETOPO_TARGET_AVX2 [[gnu::always_inline]] inline
+#define SIZETOPO_GATHER_AVX512 [[gnu::always_inline]] SIZETOPO_TARGET_AVX512 inline  // [[...]] first: clang requires it
+#define SIZETOPO_GATHER_AVX2 [[gnu::always_inline]] SIZETOPO_TARGET_AVX2 inline
 
 /// (x, y, z, 0) of Vec3 number `lo` in the low half, of number `hi` in the high half.
 SIZETOPO_GATHER_AVX512 __m512d two_rows(const double* base, std::uint32_t lo, std::uint32_t hi) {

@@ -5,7 +5,7 @@
 source "$(dirname "$0")/common.bash"
 D=$BIN/deposit
 SMALL=(--n 20 --footprint 8 --ad 12 --r0 2e-6 --feed-fraction 0.2 --insertion-gap 2 --gravity 1000 --dt 5e-9
-       --check-every 500 --max-steps 6000 --threads 1 -q)
+       --check-every 500 --max-steps 6000 --threads 1 --bulk-margin 0.5 -q)  # a 3 r_p0 bed: a thin slab, or no bulk (exit 3)
 
 check run_writes_packing "$D" "${SMALL[@]}" -o run.h5
 check packing_has_contacts_and_parameters bash -c "h5ls -r run.h5 | grep -q '/connectivity/contacts' && h5ls -r run.h5 | grep -q '/observables/kinetic_energy' && h5dump -a /parameters/ad run.h5 | grep -q '12' && h5dump -a /parameters/u0 run.h5 | grep -q 'DATA'"
@@ -19,7 +19,7 @@ if [ "$rc" -eq 5 ] && [ -s cut.ckpt.h5 ] && [ ! -e cut.h5 ]; then echo "PASS int
 check resume_runs "$D" --resume cut.ckpt.h5 -o resumed.h5 -q
 check resume_bitwise_identical bash -c "h5diff run.h5 resumed.h5 /particles/all/position && h5diff run.h5 resumed.h5 /particles/all/velocity && h5diff run.h5 resumed.h5 /connectivity/normal_force"
 
-check from_continues_packing "$D" --from run.h5 --steps 2000 --r0 2e-6 --ad 12 --gravity 1000 --dt 5e-9 --threads 1 -q -o cont.h5
+check from_continues_packing "$D" --from run.h5 --steps 2000 --r0 2e-6 --ad 12 --gravity 1000 --dt 5e-9 --threads 1 --bulk-margin 0.5 -q -o cont.h5
 check from_keeps_particles bash -c "h5dump -a /parameters/mode cont.h5 | grep -q continue && h5dump -a /parameters/steps cont.h5 | grep -q 2000"
 
 expect_fail n_zero 2 "n must be > 0" "$D" --n 0 -o bad.h5
@@ -53,7 +53,7 @@ expect_fail trajectory_shares_sidecar 2 "XDMF sidecar" "$D" --n 10 -o bad.h5 --t
 expect_fail trajectory_every_without_file 2 "need --trajectory" "$D" --n 10 -o bad.h5 --trajectory-every 10
 expect_fail trajectory_every_zero 2 "must be > 0" "$D" --n 10 -o bad.h5 --trajectory bad.traj.h5 --trajectory-every 0
 if ls bad.* >/dev/null 2>&1; then echo "FAIL no_partial_trajectory: $(ls bad.*)"; else echo "PASS no_partial_trajectory"; fi
-check from_steps_zero_measures "$D" --from run.h5 --steps 0 --r0 2e-6 --ad 12 --threads 1 -q -o measured.h5
+check from_steps_zero_measures "$D" --from run.h5 --steps 0 --r0 2e-6 --ad 12 --threads 1 --bulk-margin 0.5 -q -o measured.h5
 check from_steps_zero_keeps_positions h5diff run.h5 measured.h5 /particles/all/position
 
 # --help lists every option once (the common options were once listed twice).
