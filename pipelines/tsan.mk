@@ -5,7 +5,7 @@
 # threads and counts the reports. Not part of `make test`.
 TSAN_BUILD ?= build-tsan
 TSAN_CXX ?= clang++
-TSAN_CXXFLAGS := -std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=thread -fopenmp=libomp -MMD -MP
+TSAN_CXXFLAGS := -std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=thread -fopenmp=libomp -Wno-psabi -Wno-ignored-attributes -MMD -MP
 TSAN_TOOLS := deposit tessellate granocentric-mc
 TSAN_LIB_OBJ := $(patsubst %.cpp,$(TSAN_BUILD)/obj/%.o,$(LIB_SRC)) $(TSAN_BUILD)/obj/version.o
 .SECONDARY: $(TSAN_LIB_OBJ) $(patsubst %,$(TSAN_BUILD)/obj/tools/%.o,$(TSAN_TOOLS))

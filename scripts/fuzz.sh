@@ -37,7 +37,7 @@ for name in "$@"; do
   # Leak reports are off for the HDF5 readers: every one seen came from inside libhdf5 on a corrupt
   # image (its error paths; the stack ends in libhdf5's malloc), not from sizetopo's handles.
   leaks=1; [ "$name" = csv ] || leaks=0
-  "$FUZZ_BUILD/fuzz_$name" "$corpus" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -detect_leaks=$leaks \
+  ASAN_OPTIONS=detect_leaks=$leaks "$FUZZ_BUILD/fuzz_$name" "$corpus" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -detect_leaks=$leaks \
     -artifact_prefix="$findings/" -print_final_stats=1 > "$log" 2>&1
   rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

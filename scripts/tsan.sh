@@ -10,8 +10,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 archer=$(ls /usr/lib/llvm-*/lib/libarcher.so 2>/dev/null | tail -1)
 [ -n "$archer" ] || { echo "tsan: libarcher.so not found (apt-get install libomp-14-dev)"; exit 1; }
-export OMP_TOOL_LIBRARIES=$archer OMP_NUM_THREADS=2 TSAN_OPTIONS="halt_on_error=0 second_deadlock_stack=1"
-export ARCHER_OPTIONS="verbose=0"
+# ignore_noninstrumented_modules: libomp itself is not instrumented; its internal locking is what
+# Archer describes to TSan (without it, TSan reports libomp's own start-up as a race).
+export OMP_TOOL_LIBRARIES=$archer OMP_NUM_THREADS=2 TSAN_OPTIONS="halt_on_error=0 second_deadlock_stack=1 ignore_noninstrumented_modules=1"
+export ARCHER_OPTIONS="verbose=1"
 status=0
 run() {  # run TOOL ARGS...: counts "WARNING: ThreadSanitizer" in its stderr
   local tool=$1; shift
