@@ -30,7 +30,7 @@ for tool in "$@"; do
     tessellate) "$root/build/bin/deposit" --n 150 --footprint 8 --ad 2.4 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 \
                --gravity 1000 --max-steps 40000 --bulk-margin 1 --threads 1 -q -o "$work/bed.h5" 2> /dev/null
                run tessellate bed.h5 -o tess.h5 --threads 2 ;;
-    granocentric-mc) run granocentric-mc --preset ad12 --distribution lognormal --sigma 0.4 --cells 200000 --threads 2 -q -o mc.h5 ;;
+    granocentric-mc) run granocentric-mc --preset ad12 --distribution lognormal --sigma 0.4 --cells 600000 --threads 2 -q -o mc.h5 ;;  # 147 blocks: 3 rounds of 64
   esac
 done
 exit $status
