@@ -75,8 +75,10 @@ if [ -f "$dir/stored/compare/report.md" ]; then
   summary_of "$dir/stored/compare/report.md"
 fi
 if [ -f "$dir/study/compare/report.md" ]; then
-  echo "## The whole chain, live (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
-  echo "A tiny study (N = 60 per run: too small for any of the paper's numbers; it shows the chain runs). Full report:"
+  echo "## A pipeline check, not results: the whole chain, live (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
+  echo "A tiny study (N = 60 per run: too small for any of the paper's numbers; it shows the chain runs). Its deposits stop at"
+  echo "--max-steps before the rest criterion (at_rest = false), fitparams and compare take them only with --allow-unfinished,"
+  echo "and its three-point laws have no degrees of freedom: none of its numbers is a result. Full report:"
   echo "[study/compare/report.md](study/compare/report.md)."
 fi
 echo

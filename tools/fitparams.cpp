@@ -1,5 +1,6 @@
 // fitparams: the modified granocentric model's parameters (<Omega_tot>, p_c, the d_s law) from many runs' local.h5, and their laws in Ad.
 #include <algorithm>
+#include <iostream>
 #include <optional>
 #include "cli/app.hpp"
 #include "core/error.hpp"
@@ -8,6 +9,7 @@
 #include "io/h5.hpp"
 #include "io/output_file.hpp"
 #include "io/provenance.hpp"
+#include "io/run_checks.hpp"
 
 using namespace sizetopo;
 
@@ -16,6 +18,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> inputs;
     std::string output, laws_path, runs_path, sem = "auto", z_min = "auto", nonadhesive = "1e-5";
     bool unweighted = false, absolute_sigma = false;
+    io::RunChecks checks;
     fit::GroupFitOptions opt;
     const cli::ToolInfo info{
         "fitparams",
@@ -42,6 +45,8 @@ int main(int argc, char** argv) {
             app.add_option("--confidence", opt.confidence, "level of the gap-law intervals (default 0.95)")->check(CLI::Range(0.5, 0.9999));
             app.add_option("--nonadhesive-ad", nonadhesive, "Ad at which non-adhesive runs (Ad = 0) enter the laws: a number (default 1e-5, the paper's) or omit");
             app.add_flag("--unweighted", unweighted, "fit the laws with equal weights");
+            app.add_flag("--allow-unfinished", checks.allow_unfinished, "use packings not at rest (at_rest = false; refused otherwise); the outputs say how many");
+            app.add_flag("--allow-duplicates", checks.allow_duplicates, "pool inputs measured on the same packing (same SHA-256; refused otherwise)");
             app.add_flag("--absolute-sigma", absolute_sigma, "treat the standard errors as absolute (no chi2/dof scaling of the law uncertainties)");
         },
         [&] {
@@ -69,17 +74,26 @@ int main(int argc, char** argv) {
             provenance.param("nonadhesive_ad", nonadhesive);
             provenance.param("weighted", unweighted ? "no" : "yes");
             std::vector<fit::RunSample> runs;
+            std::vector<io::RunRecord> records;
             for (const auto& path : inputs) {
                 const io::H5In in = io::H5In::open(path);
                 runs.push_back(fit::read_run_sample(in));
+                records.push_back(io::run_record(in));
             }
+            const int unfinished = io::check_runs("fitparams", records, checks);
+            provenance.param("allow_unfinished", checks.allow_unfinished ? "yes" : "no");
+            provenance.param("allow_duplicates", checks.allow_duplicates ? "yes" : "no");
             const auto order = fit::run_order(runs);  // not command-line order: outputs do not depend on it
             for (auto i : order) provenance.input(runs[i].source, runs[i].identity, {});
 
             const auto groups = fit::fit_groups(runs, opt);
+            for (const auto& g : groups) fit::check_group_bounds(g, "group " + g.key());
             auto header = provenance.csv_metadata();
             header.emplace_back("p_c_definition", "p_c = p_c_bernoulli = (<Z> - z_min)/(<n_b> - z_min), the model's per-neighbour contact probability; p_c_pooled = sum Z / sum n_b");
             header.emplace_back("units", "omega in sr; ds_scale and ds_* in units of r_p0");
+            // The runs not at rest (io::check_runs): 0, or a pipeline check rather than results.
+            header.emplace_back("unfinished_runs", std::to_string(unfinished) + " of " + std::to_string(runs.size()) +
+                                                       (unfinished ? " packings not at rest (--allow-unfinished): a pipeline check, not results" : " packings not at rest"));
             // Everything is computed before anything is written: a failing law fit leaves no partial outputs.
             auto params = fit::params_csv(groups);
             params.meta(header);
@@ -91,13 +105,30 @@ int main(int argc, char** argv) {
                 runs_csv = fit::params_csv(per_run, {"source", "seed"}, extra);
                 runs_csv->meta(header);
             }
-            if (!laws_path.empty()) {
-                laws_csv = fit::laws_csv(fit::fit_laws(groups, law_opt));
-                laws_csv->meta(header);
-                laws_csv->meta("nonadhesive_ad", nonadhesive);
-            }
+            // The per-group tables never depend on the laws: they are written first, and a failing
+            // law fit then reports its error (exit 3) without taking them with it.
             params.commit(output);
             if (runs_csv) runs_csv->commit(runs_path);
-            if (laws_csv) laws_csv->commit(laws_path);
+            if (!laws_path.empty()) {
+                std::vector<fit::LawRow> laws;
+                try {
+                    laws = fit::fit_laws(groups, law_opt);
+                } catch (const Error& e) {
+                    throw Error(e.code(), std::string(e.what()) + " (" + output + " written; no " + laws_path + ")");
+                }
+                for (const auto& l : laws) {
+                    const std::string name = "law " + l.quantity + "(Ad) " + l.form->name() + " over " + l.subset;
+                    if (l.fit.dof == 0)
+                        std::cerr << "fitparams: warning: " << name << ": 3 points for 3 coefficients (dof 0): an exact "
+                                     "interpolation, no uncertainties (nan in " << laws_path << ")\n";
+                    if (!l.in_bounds)
+                        std::cerr << "fitparams: warning: " << name << " leaves its physical bounds within its data "
+                                     "(in_bounds = no in " << laws_path << ")\n";
+                }
+                laws_csv = fit::laws_csv(laws);
+                laws_csv->meta(header);
+                laws_csv->meta("nonadhesive_ad", nonadhesive);
+                laws_csv->commit(laws_path);
+            }
         });
 }

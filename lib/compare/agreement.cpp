@@ -135,6 +135,7 @@ io::CsvWriter agreement_table(const Study& s) {
                          "profile_rms_z_nb", "profile_bins", "phi_global_dem", "phi_global_model", "z_mean_dem", "z_mean_model",
                          "nb_mean_dem", "nb_mean_model"});
     table.meta(s.provenance.csv_metadata());
+    table.meta("unfinished_runs", unfinished_note(s) + (s.unfinished ? " (--allow-unfinished): a pipeline check, not results" : ""));
     for (size_t i = 0; i < s.rows.size(); ++i) {
         const Agreement& a = s.rows[i];
         table.row({a.key.id(), a.key.distribution, fmt(a.key.sigma), fmt(a.key.ad), std::to_string(a.n_runs), std::to_string(a.n_particles),

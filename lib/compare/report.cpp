@@ -183,6 +183,9 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
     const fs::path run_dir = report_dir.filename() == "compare" ? report_dir.parent_path() : report_dir;
 
     std::string md = "# sizetopo study report\n\n";
+    if (s.unfinished)
+        md += "**A pipeline check, not results:** " + unfinished_note(s) +
+              " (their deposits stopped before the rest criterion; used with --allow-unfinished).\n\n";
     md += summary(s, claims);
     md += claims_table(claims);
 

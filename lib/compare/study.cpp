@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "io/h5.hpp"
 #include "io/output_file.hpp"
+#include "io/run_checks.hpp"
 
 namespace sizetopo::compare {
 
@@ -16,12 +17,16 @@ Study load_study(const CompareOptions& opt) {
     Study s;
     s.options = opt;
     std::vector<DemCase> runs;
+    std::vector<io::RunRecord> records;
     for (auto& p : opt.dem) {
         const io::H5In in = io::H5In::open(p);
         runs.push_back(read_dem_run(in));
         s.runs.push_back(run_stats(in, runs.back()));
+        records.push_back(io::run_record(in));
         s.provenance.input(in);
     }
+    // Unfinished packings and the same packing twice are refused unless allowed (io/run_checks).
+    s.unfinished = io::check_runs("compare", records, {opt.allow_unfinished, opt.allow_duplicates});
     for (auto& p : opt.model) {
         const io::H5In in = io::H5In::open(p);
         s.models.push_back(read_model(in));
@@ -38,6 +43,10 @@ Study load_study(const CompareOptions& opt) {
     s.provenance.param("bin_width", opt.bin_width);
     s.cases = pool_by_case(std::move(runs));
     return s;
+}
+
+std::string unfinished_note(const Study& s) {
+    return std::to_string(s.unfinished) + " of " + std::to_string(s.runs.size()) + " DEM runs not at rest";
 }
 
 void run_compare(const CompareOptions& opt) {

@@ -26,6 +26,8 @@ struct CompareOptions {
     std::string report;               ///< Markdown report (empty: none)
     std::string claims;               ///< the paper's claims as CSV (empty: none)
     double bin_width = 0.1;           ///< of the DEM size profiles, in r/r_p0
+    bool allow_unfinished = false;    ///< use DEM runs whose packing is not at rest (io::check_runs)
+    bool allow_duplicates = false;    ///< pool runs measured on the same packing
 };
 
 /// One row of the agreement table.
@@ -87,7 +89,10 @@ struct Study {
     std::vector<Agreement> rows;            ///< per case
     std::optional<io::CsvTable> params, laws;
     io::Provenance provenance;
+    int unfinished = 0;                     ///< DEM runs whose packing is not at rest (--allow-unfinished)
 };
+/// "K of N DEM runs not at rest".
+std::string unfinished_note(const Study& study);
 
 /// Reads the inputs, pools the runs into cases and matches the model runs (errors as documented).
 Study load_study(const CompareOptions& options);

@@ -463,7 +463,7 @@ StopReason Deposition::run(const RunControl& control) {
     }
     elapsed_wall_ += wall_seconds();
     if (control.trajectory) control.trajectory->record(*this);  // the last frame is the packing
-    progress.finish(std::string(to_string(stop_)) + " after " + std::to_string(step_) + " steps");
+    progress.finish("stopped by " + std::string(to_string(stop_)) + " after " + std::to_string(step_) + " steps");
     return stop_;
 }
 
@@ -568,9 +568,15 @@ std::string Deposition::summary() const {
     if (rest_time_ >= 0) s << ", at rest " << fmt(relaxation_time_si()) << " s after the last insertion";
     if (settling_start_ >= 0)
         s << " (settling damping " << fmt(params_.settling_damping) << " from t = " << fmt(settling_start_si()) << " s)";
-    s << "; bulk z in [" << fmt(b.slab_low * units_.length) << ", " << fmt(b.slab_high * units_.length) << "] m: phi = "
-      << fmt(b.phi) << ", Z = " << fmt(b.z_mean) << " (+" << fmt(b.neck_mean) << " JKR necks) over "
-      << b.bulk_particles << " particles; " << system_->pair_contacts() << " contacts, "
+    if (b.empty)
+        s << "; no bulk: the slab z in [" << fmt(b.slab_low * units_.length) << ", " << fmt(b.slab_high * units_.length)
+          << "] m (--bulk-margin above the floor and below the bed top " << fmt(b.bed_top * units_.length)
+          << " m) holds no particle centre, so phi and Z are undefined (NaN)";
+    else
+        s << "; bulk z in [" << fmt(b.slab_low * units_.length) << ", " << fmt(b.slab_high * units_.length) << "] m: phi = "
+          << fmt(b.phi) << ", Z = " << fmt(b.z_mean) << " (+" << fmt(b.neck_mean) << " JKR necks) over "
+          << b.bulk_particles << " particles";
+    s << "; " << system_->pair_contacts() << " contacts, "
       << system_->floor_contacts() << " on the floor; " << system_->list_builds()
       << " neighbour-list builds; " << fmt(double(particle_steps()), 3) << " particle-steps integrated of "
       << fmt(double(released_particle_steps_), 3) << " (" << skipped_steps_ << " steps skipped with nothing awake); wall time "

@@ -205,7 +205,10 @@ LocalRecord local_record(const io::Packing& packing, const io::Tessellation& tes
     r.provenance.input(packing.source, packing.sha256, packing.provenance);
     r.provenance.input(tess.source, tess.sha256, tess.provenance);
     r.csv_header = r.provenance.csv_metadata();
-    for (const char* key : {"ad", "sigma", "distribution", "seed", "r0", "contact", "margin_over_r0", "area_threshold"})
+    // at_rest: deposit's flag, carried forward (local.h5 has it in /parameters with the packing's).
+    if (const std::string rest = io::recorded_parameter(packing.parameters, packing.provenance, "at_rest"); !rest.empty())
+        r.parameters.set("at_rest", rest);
+    for (const char* key : {"ad", "sigma", "distribution", "seed", "r0", "contact", "margin_over_r0", "area_threshold", "at_rest"})
         if (!r.parameters.as_text(key).empty()) r.csv_header.emplace_back(key, r.parameters.as_text(key));
     for (const auto& kv : summary_metadata(result)) r.csv_header.push_back(kv);
     return r;

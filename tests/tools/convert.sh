@@ -67,7 +67,7 @@ expect_fail "empty packing" 3 "empty.xyzr: no particles" $BIN/convert empty.xyzr
 expect_fail "text without a box" 3 "nobox.xyzr: no box" $BIN/convert nobox.xyzr -o out.h5
 expect_fail "malformed xyzr line" 3 "bad_header.xyzr: line 1" $BIN/convert bad_header.xyzr -o out.h5
 expect_fail "CSV missing column" 3 "nocol.csv: missing column 'r'" $BIN/convert nocol.csv -o out.h5
-expect_fail "CSV non-numeric field" 3 "nonnum.csv: column 'r', row 1: 'abc' is not a number" $BIN/convert nonnum.csv -o out.h5
+expect_fail "CSV non-numeric field" 3 "nonnum.csv: line 2, column 'r': 'abc' is not a number" $BIN/convert nonnum.csv -o out.h5
 expect_fail "CSV ragged row" 3 "ragged.csv: line 3: 3 fields, header has 4" $BIN/convert ragged.csv -o out.h5
 expect_fail "unwritable output directory" 4 "no/such/dir/out.h5: output directory 'no/such/dir' does not exist" $BIN/convert p.h5 -o no/such/dir/out.h5
 mkdir -p ro && chmod 555 ro
@@ -84,5 +84,6 @@ check "SIGTERM leaves no output and no temporary" bash -c '! ls sig.h5 sig.h5.tm
 check "--help shows examples and exit codes" bash -c "$BIN/convert --help | grep -q 'Exit codes' && $BIN/convert --help | grep -q 'Examples'"
 check "--version" bash -c "$BIN/convert --version | grep -q sizetopo"
 printf 'output = "cfg.h5"\nlength-unit = "um"\n' > opts.toml
-check "--config reads options from a TOML file" bash -c "$BIN/convert p.xyzr --config opts.toml && h5dump -a /parameters/import_units_per_metre cfg.h5 | grep -Eq '1e\+06|1000000'"
+grep -v '^# length_unit=' p.xyzr > plain.xyzr   # p.xyzr records its unit (m) since it was rewritten by convert
+check "--config reads options from a TOML file" bash -c "$BIN/convert plain.xyzr --config opts.toml && h5dump -a /parameters/import_units_per_metre cfg.h5 | grep -Eq '1e\+06|1000000'"
 check "-o /dev/null writes to the device, never replaces it" bash -c "$BIN/convert p.h5 -o /dev/null && test -c /dev/null"
