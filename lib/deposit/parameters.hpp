@@ -76,18 +76,19 @@ struct Parameters {
     /// they come within the Verlet reach of something (flight.hpp), and time in which nothing is
     /// awake is skipped to the next event. Off: every sphere is integrated at every step.
     bool sleeping = true;
-    /// During the fill a sphere is quiet below sleep_speed U0 (v and Ω r): above the bed's
-    /// rigid recoil from each arrival (≈ U0 m/M_bed) while the bed is small, and an amplitude of
-    /// at most v/ω ≈ 1e-3 r_p0 for the bed's ringing; once the last sphere has reached the bed
-    /// everything wakes and spheres sleep below rest_speed, so the rest criterion is unchanged.
-    double sleep_speed = 1e-2;
+    /// During the fill a sphere is quiet below sleep_speed U0 (v and Ω r); once the last sphere
+    /// has reached the bed everything wakes and spheres sleep below rest_speed. The default is
+    /// the rest speed: a faster threshold (1e-2, above the bed's recoil from each arrival) lets
+    /// the bed sleep early in the fill but freezes the ringing that compacts it (measured at
+    /// Ad = 12: φ 0.292 against 0.346; docs/notes/2026-12-21-paying-for-what-moves.md).
+    double sleep_speed = 1e-4;
     /// With sleeping: λ of the local damping from the first insertion on, on spheres of the bed
     /// none of whose contacts formed or broke within rest_checks × check_every steps
     /// (System::set_quiet_damping), so that the bed in place stops ringing and can sleep while
     /// the fill goes on (0: none).
-    double fill_damping = 0.7;
+    double fill_damping = 0.0;  ///< 0.7 with sleep_speed 1e-2: fast, but a looser bed (above)
     int sleep_hops = 3;
-    double wake_speed = 5e-2;              ///< in U0
+    double wake_speed = 1e-2;              ///< in U0
     double wake_force = 1e-2;              ///< fraction of a sleeper's force capacity
     double max_time = std::numeric_limits<double>::infinity();       ///< simulated seconds
     double max_wall = std::numeric_limits<double>::infinity();       ///< wall-clock seconds

@@ -133,6 +133,9 @@ TEST(Deposit, TheFillSleepsAndFallsInClosedFormSkippingIdleTime) {
     auto p = small_adhesive(20, 8);
     p.feed_fraction = 0.002;
     p.max_steps = 3000000;
+    p.sleep_speed = 1e-2;  // the fast settings (docs/deposit.md): the machinery, not the default
+    p.wake_speed = 5e-2;
+    p.fill_damping = 0.7;
     Deposition d(p);
     ASSERT_EQ(d.run(RunControl{}), StopReason::rest);
     EXPECT_GT(d.skipped_steps(), d.step() / 4) << "idle time skipped";
@@ -193,6 +196,9 @@ TEST(Deposit, InterruptedDuringTheFillThenResumedEndsBitwiseIdentical) {
     auto p = small_adhesive(20, 8);
     p.feed_fraction = 0.01;
     p.max_steps = 3000000;
+    p.sleep_speed = 1e-2;  // part of the bed asleep during the fill
+    p.wake_speed = 5e-2;
+    p.fill_damping = 0.7;
     Deposition whole(p);
     ASSERT_EQ(whole.run(RunControl{}), StopReason::rest);
     const std::string path = testing::TempDir() + "deposit_fill_resume_test.ckpt.h5";
