@@ -18,8 +18,13 @@ else
   OPTFLAGS := -O3 -g0 -DNDEBUG
 endif
 
-HDF5_CFLAGS := $(shell pkg-config --cflags hdf5-serial 2>/dev/null)
-HDF5_LIBS   := $(shell pkg-config --libs hdf5-serial 2>/dev/null)
+# All cores by default (top-level make only; sub-makes share its jobs); an explicit -jN wins.
+ifeq ($(MAKELEVEL)$(filter -j% --jobserver%,$(MAKEFLAGS)),0)
+  MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
+endif
+
+# HDF5_CFLAGS and HDF5_LIBS come from pkg-config, read in $(DEPS_MK) after the packages are in
+# (section "dependencies" below), never at parse time before the install.
 CPPFLAGS += -Ilib -isystem /usr/include/eigen3 $(patsubst -I%,-isystem %,$(HDF5_CFLAGS)) -DCGAL_DISABLE_ROUNDING_MATH_CHECK
 # -Wno-restrict: GCC 12 false positive on std::string concatenation at -O3 (GCC PR 105651).
 CXXFLAGS += -std=c++20 $(OPTFLAGS) -Wall -Wextra -Wpedantic -Wno-restrict -fopenmp -MMD -MP
@@ -46,16 +51,15 @@ TEST_DIRS := $(sort $(patsubst tests/%/,%,$(dir $(wildcard tests/*/*.cpp))))
 TESTS     := $(patsubst %,$(BUILD)/tests/test_%,$(TEST_DIRS))
 BENCH_SRC := $(wildcard bench/*.cpp)
 BENCHES   := $(patsubst bench/%.cpp,$(BUILD)/bench/%,$(BENCH_SRC))
-DEPS_STAMP = $(BUILD)/.deps-$(1)
 # Objects reached only through pattern rules would count as intermediate and be deleted after each build.
 .SECONDARY: $(LIB_OBJ) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(TOOL_SRC) $(wildcard tests/*/*.cpp) $(BENCH_SRC))
 BIN := $(BUILD)/bin
 
 .PHONY: all tools tests benches test bench sample paper paper-small deps install clean help
 all: tools
-tools: $(call DEPS_STAMP,build) $(TOOLS)
-tests: $(call DEPS_STAMP,test) $(TESTS)
-benches: $(call DEPS_STAMP,bench) $(BENCHES)
+tools: $(TOOLS)
+tests: $(TESTS)
+benches: $(BENCHES)
 
 help:
 	@echo "make            build the tools into $(BUILD)/bin"
@@ -64,15 +68,32 @@ help:
 	@echo "make bench      run the benchmarks"
 	@echo "make bench-deposit-lammps   a whole deposition beside LAMMPS, 3 seeds (about an hour)"
 	@echo "make deps       install the Debian packages (as root)"
-	@echo "make install PREFIX=/usr/local"
+	@echo "make install PREFIX=/usr/local   the tools and their man pages (make man: build/man/*.1)"
 	@echo "DEBUG=1         -O0 -g with address and undefined-behaviour sanitizers (in build-debug/)"
 
-# --- dependencies: checked once per build dir, installed when root -----------------------------
+# --- dependencies: one step before anything else, then the flags ---------------------------------
+# $(DEPS_MK) is an included makefile, so GNU Make makes it first, alone, before any other target,
+# and then re-reads the Makefile with it: one scripts/deps.sh call checks (as root: installs) the
+# package groups the goals need, in one apt-get, and only then asks pkg-config for the HDF5 flags.
+# As a normal user a missing package stops here with the exact apt-get line. The file is named
+# after the groups, so `make test` after `make sample` checks the test group once more.
+DEPS_GROUPS := build \
+  $(if $(filter test tests %test %tests build/tests/% $(BUILD)/tests/%,$(MAKECMDGOALS)),test) \
+  $(if $(filter bench bench-% benches $(BUILD)/bench/%,$(MAKECMDGOALS)),bench) \
+  $(if $(filter sample sample-% paper paper-% %-study,$(MAKECMDGOALS)),sample)
+DEPS_MK := $(BUILD)/.deps-$(subst $(eval) ,-,$(strip $(DEPS_GROUPS))).mk
+NO_DEPS_GOALS := clean help deps
+ifneq ($(or $(filter-out $(NO_DEPS_GOALS),$(MAKECMDGOALS)),$(if $(MAKECMDGOALS),,all)),)
+  include $(DEPS_MK)
+endif
+$(BUILD)/.deps-%.mk: scripts/deps.sh
+	@mkdir -p $(@D)
+	@scripts/deps.sh check $(DEPS_GROUPS)
+	@{ echo '# written by the Makefile after scripts/deps.sh check $(DEPS_GROUPS)'; \
+	  echo "HDF5_CFLAGS := $$(pkg-config --cflags hdf5-serial)"; \
+	  echo "HDF5_LIBS := $$(pkg-config --libs hdf5-serial)"; } > $@.tmp && mv $@.tmp $@
 deps:
 	@scripts/deps.sh install build test bench sample
-$(BUILD)/.deps-%: scripts/deps.sh
-	@mkdir -p $(@D)
-	@scripts/deps.sh check $* && touch $@
 
 # --- version: a generated source rewritten only when `git describe` changes ---------------------
 VERSION := $(shell git describe --always --dirty --tags 2>/dev/null || echo unknown)
@@ -83,7 +104,7 @@ $(BUILD)/version.cpp: FORCE
 FORCE:
 
 # --- compile and link ------------------------------------------------------------------------------
-$(BUILD)/obj/%.o: %.cpp | $(call DEPS_STAMP,build)
+$(BUILD)/obj/%.o: %.cpp
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
 $(BUILD)/obj/version.o: $(BUILD)/version.cpp
@@ -97,10 +118,10 @@ $(BUILD)/bin/%: $(BUILD)/obj/tools/%.o $(LIBRARY)
 	$(CXX) $(LDFLAGS) $< $(LIBRARY) $(LDLIBS) -o $@
 
 .SECONDEXPANSION:
-$(BUILD)/tests/test_%: $$(addprefix $(BUILD)/obj/,$$(subst .cpp,.o,$$(wildcard tests/$$*/*.cpp))) $(LIBRARY) | $(call DEPS_STAMP,test)
+$(BUILD)/tests/test_%: $$(addprefix $(BUILD)/obj/,$$(subst .cpp,.o,$$(wildcard tests/$$*/*.cpp))) $(LIBRARY)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) $(filter %.o,$^) $(LIBRARY) $(LDLIBS) $(TEST_LDLIBS_$*) -lgmock -lgtest_main -lgtest -pthread -o $@
-$(BUILD)/bench/%: $(BUILD)/obj/bench/%.o $(LIBRARY) | $(call DEPS_STAMP,bench)
+$(BUILD)/bench/%: $(BUILD)/obj/bench/%.o $(LIBRARY)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) $< $(LIBRARY) $(LDLIBS) -lbenchmark -pthread -o $@
 
@@ -154,9 +175,19 @@ bench: bench-tess
 bench-tess: $(BUILD)/bench/tessellate
 	$(BUILD)/bench/tessellate
 
-install: tools
-	install -d $(DESTDIR)$(PREFIX)/bin
+# Man pages from each tool's --help and --version (help2man); NAME is the first sentence of --help.
+MANPAGES := $(patsubst tools/%.cpp,$(BUILD)/man/%.1,$(TOOL_SRC))
+.PHONY: man
+man: $(MANPAGES)
+$(BUILD)/man/%.1: $(BUILD)/bin/%
+	@mkdir -p $(@D)
+	help2man --no-info --section 1 --source 'sizetopo' --version-string '$(VERSION)' \
+	  --name "$$($< --help | awk 'NF {print; exit}' | sed 's/\. .*//; s/\.$$//')" --output $@.tmp $< && mv $@.tmp $@
+
+install: tools man
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
 	install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 $(MANPAGES) $(DESTDIR)$(PREFIX)/share/man/man1/
 
 clean:
 	rm -rf build build-debug

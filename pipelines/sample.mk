@@ -5,7 +5,7 @@ SAMPLE_STAGES := sample-convert
 
 
 .PHONY: sample $(SAMPLE_STAGES)
-sample: tools $(call DEPS_STAMP,sample)
+sample: tools
 	@mkdir -p $(SAMPLE_OUT)
 	@$(MAKE) --no-print-directory $(SAMPLE_STAGES)
 	@scripts/sample_report.sh $(SAMPLE_OUT) > $(SAMPLE_OUT)/report.md.tmp && mv $(SAMPLE_OUT)/report.md.tmp $(SAMPLE_OUT)/report.md
@@ -29,7 +29,7 @@ $(SAMPLE_OUT)/mc_%.h5 $(SAMPLE_OUT)/mc_%_profiles.csv $(SAMPLE_OUT)/mc_%.summary
 	@mkdir -p $(@D)
 	$(BIN)/granocentric-mc --preset $* --distribution lognormal --sigma 0.4 --cells $(SAMPLE_MC_CELLS) --seed 1 --quiet \
 	  -o $(SAMPLE_OUT)/mc_$*.h5 --profiles $(SAMPLE_OUT)/mc_$*_profiles.csv --summary $(SAMPLE_OUT)/mc_$*.summary.csv
-$(SAMPLE_OUT)/mc_profiles.png: $(SAMPLE_OUT)/mc_ad12_profiles.csv $(SAMPLE_OUT)/mc_non-adhesive_profiles.csv pipelines/plot_mc_profiles.gp $(call DEPS_STAMP,sample)
+$(SAMPLE_OUT)/mc_profiles.png: $(SAMPLE_OUT)/mc_ad12_profiles.csv $(SAMPLE_OUT)/mc_non-adhesive_profiles.csv pipelines/plot_mc_profiles.gp
 	gnuplot -e "ad12='$(word 1,$^)'; nonadh='$(word 2,$^)'; out='$@.tmp'" pipelines/plot_mc_profiles.gp && mv $@.tmp $@
 
 # --- tessellate: exact navigation map of the lattice (clipped at the box top) and its summary -------

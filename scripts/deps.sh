@@ -3,7 +3,7 @@
 # Usage: scripts/deps.sh check|install [GROUP...]   groups: build test bench sample slurm
 set -u
 declare -A GROUP
-GROUP[build]="g++ make pkg-config libeigen3-dev libhdf5-dev hdf5-tools libcgal-dev libgmp-dev libmpfr-dev libcli11-dev libssl-dev"
+GROUP[build]="g++ make pkg-config help2man libeigen3-dev libhdf5-dev hdf5-tools libcgal-dev libgmp-dev libmpfr-dev libcli11-dev libssl-dev"
 GROUP[test]="libgtest-dev libgmock-dev libxml2-utils voro++ voro++-dev voronota lammps"
 GROUP[bench]="libbenchmark-dev time"
 GROUP[sample]="gnuplot-nox"

@@ -1,5 +1,6 @@
 // HDF5 helpers: in-memory output files, file-image inputs, checked reads.
 #include "io/h5.hpp"
+#include "core/vec.hpp"
 #include <openssl/evp.h>
 #include <atomic>
 #include <cmath>

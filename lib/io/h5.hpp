@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 #include <vector>
-#include "core/vec.hpp"
+#include "core/vec_fwd.hpp"
 
 namespace sizetopo::io {
 
