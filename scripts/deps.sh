@@ -4,9 +4,9 @@
 set -u
 declare -A GROUP
 GROUP[build]="g++ make pkg-config help2man libeigen3-dev libhdf5-dev hdf5-tools libcgal-dev libgmp-dev libmpfr-dev libcli11-dev libssl-dev"
-GROUP[test]="libgtest-dev libgmock-dev libxml2-utils voro++ voro++-dev voronota lammps"
+GROUP[test]="libgtest-dev libgmock-dev libxml2-utils voro++ voro++-dev voronota lammps povray gnuplot-nox"
 GROUP[bench]="libbenchmark-dev time"
-GROUP[sample]="gnuplot-nox"
+GROUP[sample]="gnuplot-nox povray"
 GROUP[slurm]="slurmctld slurmd slurm-client munge"
 
 mode=${1:-check}; shift || true

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <thread>
 #include "compare/figure.hpp"
 #include "core/error.hpp"
 #include "io/csv.hpp"
@@ -13,6 +14,7 @@
 #include "io/output_file.hpp"
 #include "io/packing.hpp"
 #include "io/provenance.hpp"
+#include "render/packing_render.hpp"
 
 namespace sizetopo::compare {
 
@@ -327,24 +329,14 @@ void run_compare(const CompareOptions& opt) {
                 if (render(f, dir + p.name)) figures.push_back(dir + p.name);
             }
         }
-        if (!opt.packing.empty()) {   // Fig. 1a: the packing coloured by r / r_p0.
+        if (!opt.packing.empty()) {   // Fig. 1a: the packing ray-traced, coloured by r / r_p0 (lib/render).
             const io::Packing pk = io::read_packing(opt.packing);
-            const double r0 = pk.parameters.number("r0").value_or(mean_of(pk.radius));
-            Series s = Series::of("packing", SeriesStyle::points3d, {}, {});
-            for (size_t i = 0; i < pk.size(); ++i) {
-                s.x.push_back(pk.position[i][0] / r0);
-                s.y.push_back(pk.position[i][1] / r0);
-                s.z.push_back(pk.position[i][2] / r0);
-                s.colour.push_back(pk.radius[i] / r0);
-                s.size.push_back(0.6 * pk.radius[i] / r0);
-            }
-            Figure f;
-            f.xlabel = "x / r_{p0}";
-            f.ylabel = "y / r_{p0}";
-            f.zlabel = "z / r_{p0}";
-            f.colour_label = "r_p / r_{p0}";
-            f.series = {s};
-            if (render(f, dir + "fig1a_packing")) figures.push_back(dir + "fig1a_packing");
+            io::Provenance fig_prov = prov;
+            fig_prov.input(pk.source, pk.sha256, pk.provenance);
+            render::RenderOptions ro;
+            ro.threads = int(std::max(1u, std::thread::hardware_concurrency()));
+            render::render_packing(pk, ro, dir + "fig1a_packing.png", fig_prov.chain());
+            figures.push_back(dir + "fig1a_packing");
         }
     }
     table.commit(opt.output);
