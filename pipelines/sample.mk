@@ -69,3 +69,36 @@ SAMPLE_STAGES += sample-study
 sample-study:
 	@$(MAKE) --no-print-directory -s tiny-study TINY_ROOT=$(SAMPLE_OUT)/study
 	@echo "study report: $(SAMPLE_OUT)/study/compare/report.md"
+
+# --- render: Fig. 1a of a stored deposit, ray-traced (docs/render.md) --------------------------------
+SAMPLE_STAGES += sample-render
+sample-render: $(SAMPLE_OUT)/packing_render.png
+$(SAMPLE_OUT)/packing_render.png: $(SAMPLE_STORED_DIR)/gaussian_sigma0.3_ad12_seed1.h5 $(BIN)/render
+	$(BIN)/render $< -o $@ --quiet
+
+# --- a measured powder: a laser-diffraction style size table (volume %) through the whole chain:
+# deposit -> tessellate -> localstats -> fitparams -> granocentric-mc -> compare, with
+# --distribution table:FILE (docs/size-distributions.md). Fast settings as the tiny study's: the
+# chain's mechanics on a real-looking distribution in seconds, not the physics.
+SAMPLE_STAGES += sample-powder
+SAMPLE_POWDER_TABLE := data/sample/powder_volume.csv
+SAMPLE_POWDER := $(SAMPLE_OUT)/powder
+SAMPLE_POWDER_DEPOSIT_OPTS ?= --n 300 --ad 12 --footprint 12 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --check-every 500 --max-steps 150000 --threads 1 --seed 1
+sample-powder: $(SAMPLE_POWDER)/compare/report.md
+$(SAMPLE_POWDER)/packing.h5: $(SAMPLE_POWDER_TABLE) $(BIN)/deposit
+	@mkdir -p $(@D)
+	$(BIN)/deposit --distribution table:$< $(SAMPLE_POWDER_DEPOSIT_OPTS) --quiet -o $@
+$(SAMPLE_POWDER)/tess.h5: $(SAMPLE_POWDER)/packing.h5 $(BIN)/tessellate
+	$(BIN)/tessellate $< -o $@
+$(SAMPLE_POWDER)/local.h5: $(SAMPLE_POWDER)/packing.h5 $(SAMPLE_POWDER)/tess.h5 $(BIN)/localstats
+	$(BIN)/localstats $(word 1,$^) $(word 2,$^) --margin 1 -o $@
+$(SAMPLE_POWDER)/params.csv: $(SAMPLE_POWDER)/local.h5 $(BIN)/fitparams
+	$(BIN)/fitparams $< -o $@
+$(SAMPLE_POWDER)/mc.h5: $(SAMPLE_POWDER)/params.csv $(SAMPLE_POWDER_TABLE) $(BIN)/granocentric-mc
+	$(BIN)/granocentric-mc --params $< --row 0 --distribution table:$(SAMPLE_POWDER_TABLE) --cells 200000 --seed 1 --quiet \
+	  -o $@ --summary $(SAMPLE_POWDER)/mc.summary.csv
+$(SAMPLE_POWDER)/compare/report.md: $(SAMPLE_POWDER)/local.h5 $(SAMPLE_POWDER)/mc.h5 $(SAMPLE_POWDER)/params.csv $(BIN)/compare
+	@mkdir -p $(@D)
+	$(BIN)/compare --dem $(SAMPLE_POWDER)/local.h5 --model $(SAMPLE_POWDER)/mc.h5 --params $(SAMPLE_POWDER)/params.csv \
+	  --packing $(SAMPLE_POWDER)/packing.h5 --figures $(@D) --report $@ -o $(@D)/agreement.csv
+	@echo "powder report: $@"

@@ -28,6 +28,10 @@ if [ -f "$dir/stored/compare/report.md" ]; then
   echo; echo "## The stored deposits (tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
   echo "See [stored/compare/report.md](stored/compare/report.md): four packings of 2000 spheres made by \`deposit\` (data/sample/deposits; Gaussian σ = 0.1 and 0.3, Ad = 12 and 2.4), their fitted model parameters, the agreement table and the paper's figures."
 fi
+if [ -f "$dir/powder/compare/report.md" ]; then
+  echo; echo "## A measured powder (deposit --distribution table:FILE → … → compare)"; echo
+  echo "See [powder/compare/report.md](powder/compare/report.md): the made-up laser-diffraction table data/sample/powder_volume.csv (volume %, converted to number weights; docs/size-distributions.md) through the whole chain."
+fi
 if [ -f "$dir/study/compare/report.md" ]; then
   echo; echo "## The whole chain, live (deposit → tessellate → localstats → fitparams → granocentric-mc → compare)"; echo
   echo "See [study/compare/report.md](study/compare/report.md): agreement table, fitted parameters and the paper's figures for the tiny live study."

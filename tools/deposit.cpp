@@ -9,6 +9,7 @@
 #include "io/output_file.hpp"
 #include "io/packing.hpp"
 #include "io/provenance.hpp"
+#include "io/size_table.hpp"
 
 using namespace sizetopo;
 
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
             app.add_option("-o,--output", output, "output packing.h5, or - for stdout")->required();
             auto* g = "Particles and feed";
             app.add_option("--n", p.n, "number of spheres (default 5000)")->group(g);
-            app.add_option("--distribution", distribution, "mono, gaussian or lognormal (default mono)")->group(g);
+            app.add_option("--distribution", distribution, "mono (default), gaussian, lognormal, uniform, bimodal[:RATIO,FRACTION] or table:FILE (a measured size table; docs/size-distributions.md)")->group(g);
             app.add_option("--sigma", p.sizes.sigma, "relative standard deviation of the radii (default 0)")->group(g);
             app.add_option("--r-min", p.sizes.r_min, "truncation: smallest r/r0 (default 0)")->group(g);
             app.add_option("--r-max", p.sizes.r_max, "truncation: largest r/r0 (default inf)")->group(g);
@@ -115,7 +116,7 @@ int main(int argc, char** argv) {
         [&] {
             p.seed = common.seed;
             p.floor = !no_floor;
-            p.sizes.kind = parse_size_kind(distribution);
+            io::set_size_distribution(p.sizes, distribution, p.sizes.sigma != 0);
             p.contact.rupture = dem::parse_rupture(rupture);
             p.contact.sliding_limit = dem::parse_sliding_limit(sliding_limit);
             p.contact.rolling_velocity = dem::parse_rolling_velocity(rolling_velocity);
@@ -132,6 +133,7 @@ int main(int argc, char** argv) {
             if (control.checkpoint.empty() && output != "-") control.checkpoint = output + ".ckpt.h5";
             if (!control.checkpoint.empty()) io::check_writable(control.checkpoint);
             io::Provenance provenance;
+            if (p.sizes.kind == SizeKind::table) provenance.input(p.sizes.table_source, p.sizes.table_sha256, {});
             std::unique_ptr<deposit::Deposition> run;
             if (!resume.empty()) {
                 run = deposit::Deposition::resume(resume);
@@ -148,7 +150,7 @@ int main(int argc, char** argv) {
                 run = std::make_unique<deposit::Deposition>(packing, p, steps);
                 provenance.input(packing.source, packing.sha256, packing.provenance);
             } else {
-                p.resolve_adhesion(ad_opt->count() > 0, r0_opt->count() > 0, u0_opt->count() > 0);
+                p.resolve_adhesion(ad_opt->count() > 0, p.take_table_r0(r0_opt->count() > 0), u0_opt->count() > 0);
                 run = std::make_unique<deposit::Deposition>(p);
             }
             const auto trajectory = deposit::open_trajectory(*run, traj);

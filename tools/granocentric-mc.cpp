@@ -10,6 +10,7 @@
 #include "core/signals.hpp"
 #include "io/csv.hpp"
 #include "io/output_file.hpp"
+#include "io/size_table.hpp"
 #include "model/mc_output.hpp"
 #include "model/params_row.hpp"
 #include "model/presets.hpp"
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
     return cli::run_tool(argc, argv, info, cli::seed | cli::threads | cli::progress, common,
         [&](CLI::App& app) {
             app.add_option("--preset", preset, "ad12 (Omega*=2.2pi, p_c=0.3, z_min=2, rayleigh:1.28) or non-adhesive (3.2pi, 0.41, z_min=0, uniform:1)");
-            app.add_option("--distribution", distribution, "size distribution: mono (default), gaussian, lognormal (moment-matched)");
+            app.add_option("--distribution", distribution, "size distribution: mono (default), gaussian, lognormal (moment-matched), uniform, bimodal[:RATIO,FRACTION], table:FILE (docs/size-distributions.md)");
             o_sigma = app.add_option("--sigma", sigma, "relative standard deviation sigma_r/r_p0 (default 0)");
             o_rmin = app.add_option("--r-min", r_min, "truncate radii to r > R_MIN (rejection; default 0)");
             o_rmax = app.add_option("--r-max", r_max, "truncate radii to r < R_MAX (default inf)");
@@ -94,8 +95,9 @@ int main(int argc, char** argv) {
                 prov.param("p_c_column", row.p_c_column);
                 prov.param("z_min_source", std::string(row.z_min_from_column ? "column z_min" : "ad"));
             }
-            if (!distribution.empty()) p.sizes.kind = parse_size_kind(distribution);
             if (o_sigma->count()) p.sizes.sigma = sigma;
+            if (!distribution.empty()) io::set_size_distribution(p.sizes, distribution, o_sigma->count() > 0);
+            if (p.sizes.kind == SizeKind::table) prov.input(p.sizes.table_source, p.sizes.table_sha256, {});
             if (o_rmin->count()) p.sizes.r_min = r_min;
             if (o_rmax->count()) p.sizes.r_max = r_max;
             if (!omega_star.empty()) p.omega_star = parse_omega_star(omega_star);

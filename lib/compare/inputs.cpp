@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 #include "core/error.hpp"
+#include "core/size_distribution.hpp"
 #include "io/csv.hpp"
 #include "io/h5.hpp"
 #include "io/parameters.hpp"
@@ -17,7 +18,7 @@ std::string CaseKey::id() const {
 }
 
 std::string CaseKey::legend() const {
-    const std::string prefix = distribution == "gaussian" ? "N" : distribution == "lognormal" ? "LN" : "mono";
+    const std::string prefix = legend_prefix(distribution);
     return prefix + " σ=" + io::format_double(sigma) + (ad > 0 ? " Ad=" + io::format_double(ad) : std::string(" non-adh."));
 }
 

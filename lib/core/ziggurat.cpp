@@ -148,6 +148,10 @@ void FastSizeSampler::fill(LaneRng& lanes, Rng& fallback, double* out, std::size
         std::fill(out, out + n, 1.0);
         return;
     }
+    if (other_) {
+        for (std::size_t i = 0; i < n; ++i) out[i] = (*other_)(fallback);
+        return;
+    }
     alignas(64) std::uint64_t bits[slice];
     alignas(64) unsigned char bad[slice];
     for (std::size_t start = 0; start < n; start += slice) {
@@ -167,8 +171,9 @@ void FastSizeSampler::fill(LaneRng& lanes, Rng& fallback, double* out, std::size
 
 FastSizeSampler::FastSizeSampler(const SizeDistribution& d) : kind_(d.kind), r_min_(d.r_min), r_max_(d.r_max) {
     d.validate();
-    if (d.kind == SizeKind::mono || d.sigma == 0.0) { kind_ = SizeKind::mono; return; }
-    d.underlying_normal(mu_, s_);  // as SizeSampler (lognormal moment-matched, granocentric.md §3 (i))
+    if (d.single_size()) { kind_ = SizeKind::mono; return; }
+    if (d.kind != SizeKind::gaussian && d.kind != SizeKind::lognormal) { other_.emplace(d); return; }
+    d.underlying_normal(mu_, s_);  // as SizeSampler (lognormal moment-matched, docs/size-distributions.md)
 }
 
 }  // namespace sizetopo

@@ -8,6 +8,7 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include "core/lane_rng.hpp"
 #include "core/rng.hpp"
 #include "core/size_distribution.hpp"
@@ -59,12 +60,14 @@ inline double sample_exponential_zig(Rng& rng) {
 inline double sample_rayleigh_zig(Rng& rng, double scale) { return scale * std::sqrt(2.0 * sample_exponential_zig(rng)); }
 
 /// The law of core's SizeSampler (same SizeDistribution: moment-matched lognormal, Gaussian,
-/// truncation by rejection), drawn with the ziggurat normal and vmath::exp.
+/// truncation by rejection), drawn with the ziggurat normal and vmath::exp; the other kinds
+/// (uniform, bimodal, table) by core's SizeSampler itself.
 class FastSizeSampler {
 public:
     explicit FastSizeSampler(const SizeDistribution& d);
     double operator()(Rng& rng) const {
         if (kind_ == SizeKind::mono) return 1.0;
+        if (other_) return (*other_)(rng);
         for (;;) {
             const double r = radius(sample_normal_zig(rng));
             if (r > r_min_ && r < r_max_) return r;
@@ -81,6 +84,7 @@ public:
 private:
     SizeKind kind_;
     double mu_ = 1, s_ = 0, r_min_ = 0, r_max_ = INFINITY;
+    mutable std::optional<SizeSampler> other_;  // uniform, bimodal, table: core's sampler, one draw at a time
 };
 
 }  // namespace sizetopo

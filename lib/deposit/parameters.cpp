@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "io/parameters.hpp"
 #include "io/provenance.hpp"
+#include "io/size_table.hpp"
 
 namespace sizetopo::deposit {
 
@@ -34,6 +35,15 @@ void Parameters::resolve_adhesion(bool ad_given, bool r0_given, bool u0_given) {
     } else {
         u0 = std::sqrt(gamma / (rho * r0 * ad));  // U0 = √(γ/(ρ r_p0 Ad)); r_p0 given or defaulted
     }
+}
+
+bool Parameters::take_table_r0(bool r0_given) {
+    if (sizes.kind != SizeKind::table) return r0_given;
+    if (r0_given && std::abs(r0 - sizes.table_r0) > 1e-6 * sizes.table_r0)
+        usage_error("--r0 " + num(r0) + " m differs from the size table's number-mean radius " + num(sizes.table_r0) +
+                    " m (" + sizes.table_source + "); leave --r0 out");
+    r0 = sizes.table_r0;
+    return true;
 }
 
 void Parameters::validate() const {
@@ -80,6 +90,7 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("sigma", sizes.sigma);
     out.set("r_min_over_r0", sizes.r_min);
     out.set("r_max_over_r0", sizes.r_max);
+    io::record_size_extras(sizes, out);
     out.set("r0", r0);
     out.set("u0", u0);
     out.set("ad", ad);
@@ -154,6 +165,7 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.sizes.sigma = number("sigma", p.sizes.sigma);
     p.sizes.r_min = number("r_min_over_r0", p.sizes.r_min);
     p.sizes.r_max = number("r_max_over_r0", p.sizes.r_max);
+    io::read_size_extras(in, p.sizes, where);
     p.r0 = number("r0", p.r0);
     p.u0 = number("u0", p.u0);
     p.ad = number("ad", p.ad);

@@ -78,6 +78,9 @@ struct Parameters {
     /// Ad, r0, u0: fills the one not given from the other two (Ad = γ/(ρ U0² r_p0), seed
     /// Methodology); all three given must agree to 1e-6. Throws usage errors.
     void resolve_adhesion(bool ad_given, bool r0_given, bool u0_given);
+    /// A table distribution fixes r_p0 as its number-mean radius: sets r0 to it, or checks a
+    /// given --r0 against it (usage error when they differ). Returns r0_given || the table did.
+    bool take_table_r0(bool r0_given);
     /// The floor's contact options: the pairs' with the normal sub-model floor_normal.
     dem::ContactOptions floor_contact() const {
         dem::ContactOptions o = contact;

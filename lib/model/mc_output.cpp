@@ -4,6 +4,7 @@
 #include <numbers>
 #include "io/h5.hpp"
 #include "io/parameters.hpp"
+#include "io/size_table.hpp"
 
 namespace sizetopo::model {
 
@@ -17,6 +18,7 @@ io::ParameterSet parameter_set(const ModelParams& p, const RunSettings& s) {
     ps.set("sigma", p.sizes.sigma);
     ps.set("r_min", p.sizes.r_min);
     ps.set("r_max", p.sizes.r_max);
+    io::record_size_extras(p.sizes, ps);
     ps.set("omega_star_sr", p.omega_star);
     ps.set("omega_star_over_pi", p.omega_star / pi);
     ps.set("p_c", p.p_c);

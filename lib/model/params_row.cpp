@@ -59,7 +59,7 @@ ParamsRow apply_params_row(const io::CsvTable& t, const std::string& key, const 
     const std::size_t r = out.row;
     p.sizes.kind = parse_size_kind(trim(t.text(r, "distribution")));
     p.sizes.sigma = t.number(r, "sigma");
-    if (p.sizes.kind != SizeKind::mono && p.sizes.sigma == 0) p.sizes.kind = SizeKind::mono;
+    if (p.sizes.single_size()) p.sizes.kind = SizeKind::mono;
     const double omega = t.number(r, "omega_tot_mean");
     if (!(omega > 0 && omega <= 4 * std::numbers::pi))
         data_error(t.source, "column omega_tot_mean, row " + std::to_string(r + 1) + ": expected a solid angle in (0, 4 pi] sr, got " + t.text(r, "omega_tot_mean"));

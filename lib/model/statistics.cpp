@@ -87,7 +87,7 @@ void ProfileBinning::validate() const {
 
 ProfileBinning default_binning(const SizeDistribution& d, int bins) {
     ProfileBinning b;
-    if (d.kind == SizeKind::mono || d.sigma == 0.0) {
+    if (d.single_size()) {
         if (bins > 0) b.bins = bins;
         return b;
     }
