@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
     cli::CommonOptions common;
     io::ConvertOptions opt;
     std::string from, to, box, periodic, unit = "m";
+    std::vector<std::string> params;
     const cli::ToolInfo info{
         "convert",
         "Converts sphere packings between sizetopo's packing.h5 (H5MD 1.1) and text formats: plain 'x y z r', "
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
         "  convert run.dump -o packing.h5 --length-unit um\n"
         "  convert spheres.xyzr --box 200e-6,200e-6,1e-3 -o packing.h5\n"
         "  convert packing.h5 -o packing.xyz            # extended XYZ for OVITO\n"
+        "  convert final.dump -o packing.h5 --param ad=0.6 --param sigma=0.4 --param distribution=gaussian --param seed=1\n"
         "  cat packing.h5 | convert - --to lammps-dump -o -"};
     return cli::run_tool(argc, argv, info, 0, common,
         [&](CLI::App& app) {
@@ -27,6 +29,8 @@ int main(int argc, char** argv) {
             app.add_option("--box", box, "box edges LX,LY,LZ for text input without one (in --length-unit)");
             app.add_option("--periodic", periodic, "periodic axes, e.g. x,y (default x,y; 'none' for none)");
             app.add_option("--length-unit", unit, "unit of lengths in text files: m, mm, um, nm (default m)");
+            app.add_option("--param", params, "KEY=VALUE into /parameters and the provenance, for packings made elsewhere "
+                                              "(e.g. --param ad=0.6 --param sigma=0.4 --param distribution=gaussian); repeatable")->take_all()->allow_extra_args(false);
         },
         [&] {
             if (!from.empty()) opt.from = io::parse_packing_format(from);
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
                     }
                 opt.import.periodic = p;
             }
+            for (const auto& kv : params) opt.params.push_back(io::parse_param(kv));
             io::convert_packing(opt);
         });
 }
