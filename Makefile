@@ -175,14 +175,23 @@ bench: bench-tess
 bench-tess: $(BUILD)/bench/tessellate
 	$(BUILD)/bench/tessellate
 
-# Man pages from each tool's --help and --version (help2man); NAME is the first sentence of --help.
+# Man pages from each tool's --help and --version (help2man), with the one-line NAME below.
 MANPAGES := $(patsubst tools/%.cpp,$(BUILD)/man/%.1,$(TOOL_SRC))
+MAN_NAME_collide := binary and sphere-wall collisions with the DEM contact model
+MAN_NAME_compare := compare DEM cases with granocentric-model runs: distances, figures, report
+MAN_NAME_convert := convert sphere packings between packing.h5 and text formats
+MAN_NAME_deposit := DEM deposition of adhesive polydisperse spheres onto a floor
+MAN_NAME_fitparams := fit the parameters of the granocentric model from localstats outputs
+MAN_NAME_granocentric-mc := Monte Carlo of the modified granocentric model
+MAN_NAME_localstats := local packing statistics of a packing and its tessellation
+MAN_NAME_render := ray-trace a packing into a picture (POV-Ray)
+MAN_NAME_tessellate := exact navigation map (set Voronoi) or radical tessellation of a packing
 .PHONY: man
 man: $(MANPAGES)
 $(BUILD)/man/%.1: $(BUILD)/bin/%
 	@mkdir -p $(@D)
 	help2man --no-info --section 1 --source 'sizetopo' --version-string '$(VERSION)' \
-	  --name "$$($< --help | awk 'NF {print; exit}' | sed 's/\. .*//; s/\.$$//')" --output $@.tmp $< && mv $@.tmp $@
+	  --name '$(or $(MAN_NAME_$*),sizetopo tool $*)' --output $@.tmp $< && mv $@.tmp $@
 
 install: tools man
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
