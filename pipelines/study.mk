@@ -88,7 +88,7 @@ PAPER_SEEDS ?= 1 2 3
 PAPER_N ?= 5000
 PAPER_MC_CELLS ?= 10000000
 # r_p0 = 10 um for every case (U0 from Ad); radii truncated at r > 0.25 r_p0 so the smallest pair
-# does not set a vanishing step; the feed 4x denser than the dilute default (dem-model.md §4.7);
+# does not set a vanishing step; the feed 4x denser than the dilute default (docs/deposit.md, "The feed rate changes a loose packing");
 # a 5 ns step (T_R/13 of the smallest pair, within the stability bound). Expected cost in
 # docs/pipelines.md.
 PAPER_DEPOSIT_OPTS ?= --r-min 0.25 --feed-fraction 0.02 --dt 5e-9

@@ -30,9 +30,9 @@ INPUT=$ROOT/bench/lammps/deposit_whole.in
 # The protocol, shared by both codes (SI).
 R0=1e-5 U0=1 E=1e8 NU=0.33 GAMMA=0.015 RHO=2500 MU=0.3 THETA=0.01 SIGMA=0.4 RMIN=0.2 RMAX=1.8
 DT=1e-8 GAP=20 LID=60 FOOTPRINT=20 SKIN=0.3
-ALPHA=0.2 ALPHA_E=0.6696   # η_N = α√(m* k_N); LAMMPS tsuji takes the e_L whose polynomial is α (dem-model.md §1.5)
+ALPHA=0.2 ALPHA_E=0.6696   # η_N = α√(m* k_N); LAMMPS tsuji takes the e_L whose polynomial is α (docs/dem-model.md, "Damping slot"; LAMMPS pair granular, damping tsuji)
 BETA_ROLL=${BETA_ROLL:-0.5}   # rolling dashpot, β/2 of critical: γ_roll = β√(I* k_roll)/R (deposit per pair, LAMMPS per pair of size bins)
-KROLL=$(awk -v g=$GAMMA 'BEGIN { printf "%.17g", 12 * atan2(0, -1) * g }')  # rolling sds k_roll = 12πγ = 4F_C/R (dem-model.md §5.1)
+KROLL=$(awk -v g=$GAMMA 'BEGIN { printf "%.17g", 12 * atan2(0, -1) * g }')  # rolling sds k_roll = 12πγ = 4F_C/R (docs/dem-model.md, "Cross-check against LAMMPS")
 MUROLL=$(awk -v t=$THETA 'BEGIN { printf "%.17g", 2 * t }')                  # μ_roll = 2θ_crit
 TYPES=${TYPES:-16}  # LAMMPS atom types = radius bins on [r_min, r_max]
 

@@ -12,7 +12,7 @@
 
 namespace sizetopo::dem {
 
-/// Relative kinematics of a contact (reference dem-model.md §2.1).
+/// Relative kinematics of a contact (docs/dem-model.md, "Kinematics"; Marshall 2009).
 template <class T>
 SIZETOPO_LANE KinematicsLanes<T> contact_kinematics(const ModelCoefficients& c, const CoefficientLanes<T>& pc, const V3<T>& n,
                                                     T overlap, const V3<T>& v_rel, const V3<T>& w_i, const V3<T>& w_j) {

@@ -46,7 +46,7 @@ template <class T> struct SlidingState {
     T limit;       ///< F_s,crit
     T energy;
 };
-/// Relative kinematics of a contact (reference dem-model.md §2.1).
+/// Relative kinematics of a contact (docs/dem-model.md, "Kinematics"; Marshall 2009).
 template <class T> struct KinematicsLanes {
     V3<T> slip_velocity;     ///< v_s, tangential part of the contact-point velocity of i rel. to j
     V3<T> rolling_velocity;  ///< v_L

@@ -1,4 +1,4 @@
-// Closed-form JKR contact radius (reference dem-model.md §1.4).
+// Closed-form JKR contact radius (docs/dem-model.md, "Normal slot": the root of z^4 - 4z - 3D = 0).
 #include "dem/jkr.hpp"
 
 #include <algorithm>

@@ -6,7 +6,7 @@
 
 namespace sizetopo::dem::jkr {
 
-// Normalised variables (references/dem-model.md §1.2): x = a/a0, D = δ/δ_C, force in units of
+// Normalised variables (Johnson, Kendall & Roberts 1971; docs/dem-model.md, "Normal slot"): x = a/a0, D = δ/δ_C, force in units of
 // F_C = 3πγR, energy in units of F_C δ_C.
 
 /// 6^{1/3}, the constant of the normalised overlap law.

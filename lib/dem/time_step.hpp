@@ -1,4 +1,4 @@
-// The default DEM time step and the criterion that chose it (reference dem-model.md §2.6).
+// The default DEM time step and the criterion that chose it (docs/dem-model.md, "Integration and time step").
 #pragma once
 #include <string>
 

@@ -8,8 +8,7 @@
 namespace sizetopo::dem {
 
 /// A unit system given by its length, mass and force units in SI; time follows as √(M L/F).
-/// Inside the DEM every quantity is divided by its unit, so the hot loop sees numbers near 1
-/// (DESIGN.md §3, "Units").
+/// Inside the DEM every quantity is divided by its unit, so the hot loop sees numbers near 1.
 struct ScaledUnits {
     double length = 1.0;  ///< m
     double mass = 1.0;    ///< kg

@@ -1,5 +1,5 @@
 // Bulk measurements of a packing: bed top, packing fraction φ and coordination Z in a slab
-// away from the floor and the free surface (dem-model.md §4.6).
+// away from the floor and the free surface (docs/deposit.md, "Output": the bulk slab).
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -20,7 +20,7 @@ inline dem::ContactOptions deposition_contact_options() {
     return o;
 }
 
-/// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and dem-model.md §3.2/§4 proposals
+/// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and the choices of docs/deposit.md for what the seed does not give
 /// (E, ν, α, insertion gap, feed, rest thresholds).
 struct Parameters {
     std::int64_t n = 5000;                 ///< spheres to insert
@@ -95,7 +95,7 @@ struct Parameters {
     static Parameters from_record(const io::ParameterSet& in, const std::string& where);
 };
 
-/// Adhesion number Ad = γ/(ρ U0² r_p0) (seed, Methodology; dem-model.md §3.1).
+/// Adhesion number Ad = γ/(ρ U0² r_p0) (seed, Methodology).
 inline double adhesion_number(double gamma, double rho, double u0, double r0) { return gamma / (rho * u0 * u0 * r0); }
 
 }  // namespace sizetopo::deposit

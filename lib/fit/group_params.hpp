@@ -30,7 +30,7 @@ SpreadKind parse_spread_kind(const std::string& s);
 /// Options of the group fit.
 struct GroupFitOptions {
     int z_min = -1;            ///< forced contacts of the model; -1: 2 if Ad > 0.48 (ALP, paper step ii), else 0
-                               ///< (references/granocentric.md §5 item 4; the rule granocentric-mc applies)
+                               ///< (docs/model.md, open choice 4; the rule granocentric-mc applies)
     SpreadKind spread = SpreadKind::automatic;  ///< automatic: across runs when >= 2 runs, else across particles
     double confidence = 0.95;  ///< of the gap-law intervals
     std::string ds_law;        ///< empty: choose by smallest KS distance; else force this law

@@ -84,7 +84,7 @@ SIZETOPO_KERNEL void close_body(const FastParams& p, Cell& c, const double* r_p,
                                 double omega_tot) {
     const int n = c.n_b;
     c.omega_tot = omega_tot;                                                // (vi)
-    c.valid = n >= 2;  // one cone of 4 pi (or none) always passes the asymptote (granocentric.md §2)
+    c.valid = n >= 2;  // one cone of 4 pi (or none) always passes the asymptote (docs/model.md, "Validity")
     double v_c = INFINITY;
     if (c.valid) {
         // Omega_i + Delta Omega_i = mul * Omega_i + add; proportional (the paper's step (vi)):

@@ -1,6 +1,6 @@
 // Laws of the surface-to-surface gap d_s of non-contacting neighbours (paper step (iii)):
 // Rayleigh, uniform, or an empirical histogram measured by `localstats`. Gaps are absolute, in
-// units of r_p0 (granocentric.md §5, items 1 and 3).
+// units of r_p0 (docs/model.md, open choices 1 and 3).
 #pragma once
 #include <memory>
 #include <string>

@@ -23,7 +23,7 @@ private:
 };
 }  // namespace
 
-/// "rayleigh:SCALE": SCALE is the scale (= mode) as in numpy's rayleigh(scale) (granocentric.md §5, item 2).
+/// "rayleigh:SCALE": SCALE is the scale (= mode) as in numpy's rayleigh(scale) (docs/model.md, open choice 2).
 std::unique_ptr<GapLaw> make_rayleigh_gap(const std::string& arg) {
     return std::make_unique<RayleighGap>(parse_gap_parameter("rayleigh", arg));
 }

@@ -13,7 +13,7 @@ namespace sizetopo::model {
 /// Solid angle of the cone tangent to a neighbour of radius r_p whose surface lies d_s from the
 /// surface of the central sphere of radius r_c (paper Eq. 4): Omega = 2 pi (1 - cos asin x),
 /// x = r_p / D, D = r_c + r_p + d_s. Written as 2 pi x^2 / (1 + sqrt(1 - x^2)), which is the same
-/// quantity without the cancellation of 1 - sqrt(1 - x^2) for small x (granocentric.md §3 (iv));
+/// quantity without the cancellation of 1 - sqrt(1 - x^2) for small x (docs/model.md, One cell (iv));
 /// multiplied through by D^2 it is 2 pi r_p^2 / (D (D + sqrt(D^2 - r_p^2))), one division.
 [[gnu::always_inline]] inline double solid_angle(double r_c, double r_p, double d_s) {
     const double D = r_c + r_p + d_s;
@@ -25,7 +25,7 @@ namespace sizetopo::model {
 inline double cone_half_angle(double omega) { return std::acos(1.0 - omega / (2.0 * std::numbers::pi)); }
 
 /// Distance from the central centre to the navigation-map interface along a ray at angle theta
-/// from the line of centres (granocentric.md §2, the corrected Eq. 6):
+/// from the line of centres (docs/model.md, One cell (vii), the corrected Eq. 6):
 ///   rho(theta) = (2 r_c + d_s)(2 r_p + d_s) / (2 [D cos theta - (r_c - r_p)]).
 /// Returns +inf where the ray never meets the sheet (D cos theta <= r_c - r_p).
 inline double sheet_distance(double r_c, double r_p, double d_s, double theta) {
@@ -36,7 +36,7 @@ inline double sheet_distance(double r_c, double r_p, double d_s, double theta) {
 }
 
 /// True when a cone of solid angle `omega` around the neighbour's direction stays inside the
-/// sheet's asymptotic cone, i.e. r_p - r_c + D cos theta_c > 0 (granocentric.md §2, validity).
+/// sheet's asymptotic cone, i.e. r_p - r_c + D cos theta_c > 0 (docs/model.md, "Validity").
 /// Past it the capped volume is infinite and the raw Eq. 7 would return a finite wrong number.
 inline bool cone_meets_sheet(double r_c, double r_p, double d_s, double omega) {
     const double D = r_c + r_p + d_s;

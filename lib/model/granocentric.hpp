@@ -1,6 +1,6 @@
 // The modified granocentric model of Liu, Chen, Wu & Li (arXiv:1805.12391, Results, steps
 // (i)-(vii), Eqs. 4-7): one local cell from the size distribution, Omega*_tot, p_c, z_min and the
-// gap law. The open choices carry the recommended defaults of granocentric.md §5.
+// gap law. The open choices carry the defaults of docs/model.md, "Every open choice and its default".
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -14,7 +14,7 @@
 
 namespace sizetopo::model {
 
-/// Step (v), "half the time, the next potential neighbour is also included" (granocentric.md §5, item 8).
+/// Step (v), "half the time, the next potential neighbour is also included" (docs/model.md, open choice 8).
 enum class IncludeNext { random, never, always };
 /// Step (vi), how 4 pi - Omega_tot is given to the cones (§5, item 10).
 enum class Redistribution { proportional, equal, none };

@@ -12,7 +12,7 @@ struct ParamsRow {
     double ad = NAN;                ///< the row's adhesion number (NaN when not numeric, e.g. non-adhesive)
     std::string ad_text;
     std::string p_c_column;         ///< the column p_c was read from
-    int z_min = 2;                  ///< the row's z_min column, else by Ad: 2 if Ad > 0.48, else 0 (granocentric.md §5 item 4)
+    int z_min = 2;                  ///< the row's z_min column, else by Ad: 2 if Ad > 0.48, else 0 (docs/model.md, open choice 4)
     bool z_min_from_column = false; ///< z_min came from the z_min column
 };
 

@@ -1,7 +1,7 @@
 // The presets: ad12 (paper, "Omega*_tot = 2.2 pi, p_c = 0.3 and a Rayleigh distribution of d_s
 // with the scale parameter equal to 1.28 are used for Ad = 12") and non-adhesive (<Omega_tot>
 // ~ 3.2 pi and p_c ~ 0.41 for jammed packings, after Clusel 2009 / Newhall 2011; d_s uniform on
-// [0, r_p0]; z_min = 0, granocentric.md §5 item 4).
+// [0, r_p0]; z_min = 0, docs/model.md, open choice 4).
 #include "model/presets.hpp"
 #include <numbers>
 #include "core/error.hpp"

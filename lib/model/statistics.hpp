@@ -97,12 +97,12 @@ struct ProfileBinning {
     /// Usage error unless lo < hi, both finite, lo >= 0 and 1 <= bins <= 100000.
     void validate() const;
 };
-/// Default bins: width 0.1 (granocentric.md §3) covering the 0.1% and 99.9% quantiles of the
+/// Default bins: width 0.1 (as the paper's size profiles) covering the 0.1% and 99.9% quantiles of the
 /// distribution, rounded outwards to multiples of 0.1; for `bins` > 0, that many equal bins on
 /// the same range. Monodisperse: one bin [0.95, 1.05).
 ProfileBinning default_binning(const SizeDistribution& d, int bins = 0);
 
-/// Which cells enter which statistics (granocentric.md §5, item 11). A cell is "flagged" when a
+/// Which cells enter which statistics (docs/model.md, open choice 11). A cell is "flagged" when a
 /// cone passes the sheet's asymptote (Cell::valid false, V_c infinite); it is always counted.
 enum class FlaggedPolicy {
     exclude_volume,  ///< default: flagged cells enter n_b, Z, Omega_tot, but not V_c and phi
@@ -144,7 +144,7 @@ public:
     void merge(const McStatistics& o);
     /// Forgets every cell (keeps binning and policy).
     void clear();
-    /// phi_global = sum V_p / sum V_c (granocentric.md §5, item 13).
+    /// phi_global = sum V_p / sum V_c (docs/model.md, open choice 13).
     double phi_global() const { return sum_cell_volume > 0 ? sum_particle_volume / sum_cell_volume : 0.0; }
     double flagged_fraction() const { return cells ? double(flagged) / double(cells) : 0.0; }
 };

@@ -5,7 +5,7 @@
 namespace sizetopo::stats {
 
 /// Omega(r_c, r_p, d_s) = 2 pi (1 - sqrt(D^2 - r_p^2)/D), D = r_c + r_p + d_s (paper Eq. 4; the
-/// tangent cone of the neighbour, references/granocentric.md §2), in the cancellation-free form
+/// tangent cone of the neighbour, paper Eq. 4; docs/model.md, One cell (iv)), in the cancellation-free form
 /// 2 pi x^2 / (1 + sqrt(1 - x^2)), x = r_p / D. Overlaps deep enough that the central centre lies
 /// inside the neighbour (D <= r_p) give the hemisphere limit 2 pi.
 inline double solid_angle_eq4(double r_c, double r_p, double d_s) {

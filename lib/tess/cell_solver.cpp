@@ -1,5 +1,5 @@
 // The cell engine: CGAL Regular_triangulation_3 proposes face pairs, spherical_arcs does the rest
-// (references/tessellation.md §4.1 steps 3-5).
+// (docs/tessellation-method.md, sections 2 and 3).
 #include "tess/cell_solver.hpp"
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>

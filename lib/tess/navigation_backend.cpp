@@ -5,7 +5,7 @@
 namespace sizetopo::tess {
 namespace {
 
-// references/tessellation.md §1: along c_i + t w the face towards j (D = c_j - c_i,
+// docs/tessellation-method.md, section 1: along c_i + t w the face towards j (D = c_j - c_i,
 // delta = r_j - r_i) is at t_j = (|D|^2 - delta^2) / (2 (w·D + delta)), so
 // 1/t_j = a·w + b with a = D / A, b = delta / A, A = (|D|^2 - delta^2) / 2. Valid while A > 0,
 // i.e. while neither sphere contains the other (slight overlaps are allowed).

@@ -7,7 +7,7 @@ namespace sizetopo::tess {
 
 /// A boundary candidate of one cell, seen from the centre c_i of its sphere. Along the ray
 /// c_i + t w (|w| = 1) the candidate's face is met at t = 1 / h(w), with h(w) = a·w + b affine in w
-/// (references/tessellation.md §1, "Linearisation"). h(w) <= 0 means the face is never met.
+/// (docs/tessellation-method.md, section 1). h(w) <= 0 means the face is never met.
 /// The cell boundary is R(w) = 1 / max_k h_k(w); argmax_k h_k is the power diagram of the
 /// weighted points (a_k, |a_k|^2 + 2 b_k) restricted to the unit sphere.
 struct Site {

@@ -1,5 +1,5 @@
 // Arc clipping on the sphere of directions and the Stokes boundary integrals of one cell
-// (references/tessellation.md §1 "Volume", "Face area" and §4.1 steps 4-5).
+// (docs/tessellation-method.md, sections 2 and 3).
 #include "tess/spherical_arcs.hpp"
 #include <algorithm>
 #include <array>

@@ -27,7 +27,7 @@ struct CellAccumulator {
 
 /// Outcome of one pair: either handled (arcs integrated, possibly none), or the pair's circle
 /// is shared with a third site collinear with them in (a, b) space and one of the pair is the
-/// middle one, whose face is degenerate (references/tessellation.md §4.1 step 4). Then the pair
+/// middle one, whose face is degenerate (docs/tessellation-method.md, section 2). Then the pair
 /// (redirect_u, redirect_v) of the outer sites carries the arc and must be processed instead.
 struct PairOutcome {
     bool redirected = false;
@@ -50,7 +50,7 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
 
 /// The face-area density of one site, h^-3 sqrt(h^2 + |a|^2 - (a·w)^2), integrated from the
 /// site's pole: mean(h) is the mean over [u, 1] of g(u) = sqrt(2 alpha b u + alpha^2 + b^2) /
-/// (alpha u + b)^3 for h = alpha u + b (references/tessellation.md §1 "Face area"). The constants
+/// (alpha u + b)^3 for h = alpha u + b (docs/tessellation-method.md, section 3). The constants
 /// of the closed form are computed once per site and arc.
 struct AreaDensity {
     AreaDensity(double alpha, double b);

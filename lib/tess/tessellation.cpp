@@ -1,5 +1,5 @@
 // The tessellation driver: candidate sites per cell from a periodic cell list, growth of the
-// search until proven sufficient, OpenMP over cells (references/tessellation.md §4.1-4.2).
+// search until proven sufficient, OpenMP over cells (docs/tessellation-method.md, section 4).
 #include "tess/tessellation.hpp"
 #include <omp.h>
 #include <algorithm>
@@ -262,7 +262,7 @@ private:
                 add_wall(w, SiteKind::side_wall, Vec3::Unit(ax) / (box_[ax] - p[ax]), 0.0);
             }
         if (!periodic_[2]) {
-            // references/tessellation.md §1: clip plane z = 0: a = (0,0,-1/z_i), b = 0; floor as
+            // docs/tessellation-method.md, section 1: clip plane z = 0: a = (0,0,-1/z_i), b = 0; floor as
             // an object: a = (0,0,-1)/(z_i + r_i), b = 1/(z_i + r_i); plane z = H: a = (0,0,1/(H - z_i)).
             if (opt_.floor == Floor::clip) add_wall(w, SiteKind::floor, Vec3(0, 0, -1.0 / p.z()), 0.0);
             else add_wall(w, SiteKind::floor, Vec3(0, 0, -1.0 / (p.z() + r)), 1.0 / (p.z() + r));

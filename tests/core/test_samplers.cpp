@@ -88,7 +88,7 @@ TEST_P(SizeDistributionTest, MeanOneSdSigmaAndKS) {
     double m, var;
     moments(x, m, var);
     // Moment-matched before truncation; the (0, inf) window moves the Gaussian mean by at most
-    // +0.0075 at sigma 0.4 (granocentric.md §5 item 6), so allow that plus 5 standard errors.
+    // +0.0075 at sigma 0.4 (docs/size-distributions.md, the truncated Gaussian), so allow that plus 5 standard errors.
     const double trunc = kind == SizeKind::gaussian ? 0.008 : 0.0;
     EXPECT_NEAR(m, 1.0, trunc + 5 * sigma / std::sqrt(double(n)) + 1e-12);
     EXPECT_NEAR(std::sqrt(var), sigma, 0.02 * sigma + 1e-12 + (kind == SizeKind::gaussian ? 0.01 * sigma : 0.0));

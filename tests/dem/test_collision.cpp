@@ -1,5 +1,5 @@
 // Head-on collisions: restitution vs speed and damping, sticking velocity, Δt convergence,
-// energy balance (reference dem-model.md §6 b, c).
+// energy balance (docs/dem-model.md, "Validation", b and c).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// JKR closed form and key points (reference dem-model.md §1.2–1.4, §6 a).
+// JKR closed form and key points (docs/dem-model.md, "Normal slot" and "Validation" a).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -46,7 +46,7 @@ double capped_volume_by_quadrature(double r_c, double r_p, double d_s, double th
 }  // namespace
 
 TEST(Geometry, SolidAngleSpotValues) {
-    // granocentric.md §2, units of r_p0.
+    // docs/model.md, One cell (iv) and (vii), units of r_p0.
     EXPECT_NEAR(solid_angle(1, 1, 0), 0.841787214477, 1e-11);
     EXPECT_NEAR(solid_angle(1, 1, 1), 0.359341389635, 1e-11);
     EXPECT_NEAR(solid_angle(0.5, 2, 0), 0.8 * pi, 1e-11);
@@ -69,7 +69,7 @@ TEST(Geometry, SolidAngleMatchesSurfaceQuadrature) {
 }
 
 TEST(Geometry, CappedVolumeSpotValues) {
-    // Eq. 7; granocentric.md §2 spot values (theta_c in radians).
+    // Eq. 7; spot values computed independently of this code (theta_c in radians).
     auto v = [](double r_c, double r_p, double d_s, double theta) {
         return capped_cone_volume(r_c, r_p, d_s, 2 * pi * (1 - std::cos(theta)));
     };
@@ -122,7 +122,7 @@ TEST(Geometry, CappedVolumeMatchesInterfaceQuadrature) {
 }
 
 TEST(Geometry, ConePastTheAsymptoteIsInfinite) {
-    // A single neighbour's cone of 4 pi never closes (granocentric.md §2, validity).
+    // A single neighbour's cone of 4 pi never closes (docs/model.md, "Validity").
     EXPECT_FALSE(cone_meets_sheet(1, 1, 0, 4 * pi));
     EXPECT_TRUE(std::isinf(capped_cone_volume(1, 1, 0, 4 * pi)));
     // Just inside and just outside the limit r_p - r_c + D cos theta_c = 0 (r_c=2, r_p=0.5, d_s=0):

@@ -38,7 +38,7 @@ double z_score(const Moments& a, const Moments& b) {
 }  // namespace
 
 TEST(Model, MonodisperseAllContactLimitIsClosedForm) {
-    // granocentric.md §2: mono, p_c = 1, z_min = 0, Omega* = 3.2 pi. Every Omega_i is
+    // docs/model.md, Validation: mono, p_c = 1, z_min = 0, Omega* = 3.2 pi. Every Omega_i is
     // 2 pi (1 - sqrt 3 / 2); 11 of them stay below Omega*, so n_b is 11 or 12 and
     // phi(n) = 4 c^2 / (n (1 - c^2)), c = 1 - 2/n.
     ModelParams p = preset("non-adhesive");
@@ -61,7 +61,7 @@ TEST(Model, MonodisperseAllContactLimitIsClosedForm) {
 }
 
 TEST(Model, MeanTotalSolidAngleIsOmegaStar) {
-    // Bernoulli(1/2) inclusion makes <Omega_tot> = Omega* (granocentric.md §5 item 8; the
+    // Bernoulli(1/2) inclusion makes <Omega_tot> = Omega* (docs/model.md, open choice 8; the
     // reference verified it to 0.001 pi). Allowed: 4 standard errors plus 0.003 pi for the
     // finite-Omega* renewal bias.
     for (const auto& [name, kind, sigma] : {std::tuple{"ad12", SizeKind::lognormal, 0.4},
@@ -243,7 +243,7 @@ TEST(Model, BadParametersAreRejected) {
 }
 
 TEST(Model, AgreesWithTheIndependentReferenceImplementation) {
-    // Means printed in granocentric.md §5 (items 4 and 11) from an independent implementation
+    // Means from an independent implementation of the model (open choices 4 and 11 of docs/model.md)
     // with 3e5 cells. Allowed: half a unit of the printed last digit plus 4 combined standard
     // errors (theirs taken equal to ours).
     struct Expect { const char* preset; int z_min; double nb, nb_digit, z, z_digit, phi, phi_digit; };

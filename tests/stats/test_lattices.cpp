@@ -12,7 +12,7 @@ using namespace sizetopo::stats;
 
 namespace {
 const double pi = 3.14159265358979323846;
-const double omega_touching_equal = 0.841787214477;  // Omega(1,1,0), references/granocentric.md §2
+const double omega_touching_equal = 0.841787214477;  // Omega(1,1,0), paper Eq. 4: 2 pi (1 - sqrt(3)/2)
 
 LocalStatsOptions no_margin() {
     LocalStatsOptions o;

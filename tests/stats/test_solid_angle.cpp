@@ -27,7 +27,7 @@ double ray_cast_solid_angle(const Vec3& centre, double r_p, int n) {
 }  // namespace
 
 TEST(SolidAngle, ReferenceSpotValues) {
-    // references/granocentric.md §2 (units of r_p0).
+    // paper Eq. 4 (units of r_p0).
     EXPECT_NEAR(solid_angle_eq4(1, 1, 0), 0.841787214477, 1e-12);
     EXPECT_NEAR(solid_angle_eq4(1, 1, 1), 0.359341389635, 1e-12);
     EXPECT_NEAR(solid_angle_eq4(0.5, 2, 0), 0.8 * pi, 1e-12);

@@ -94,7 +94,7 @@ Reference ray_reference(const Input& in, std::size_t i, double top, bool floor_o
 void expect_matches_reference(const Input& in, const Result& r, std::size_t i, double top, bool floor_object) {
     const Reference ref = ray_reference(in, i, top, floor_object, 400, 800);
     // Direction quadrature of a function with kinks along the cell edges converges as ~N^-1.25
-    // (references/tessellation.md §2): 3.2e5 directions give ~1e-6; allow 2e-5. Face areas converge
+    // (measured with this test's reference): 3.2e5 directions give ~1e-6; allow 2e-5. Face areas converge
     // more slowly (grazing faces weigh 1/|n·w|): 5e-3 on faces above 5 % of the cell's surface.
     EXPECT_NEAR(r.volume[i] / ref.volume, 1.0, 2e-5) << "cell " << i;
     double total = 0.0;
