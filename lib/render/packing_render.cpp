@@ -16,6 +16,8 @@
 #include "io/output_file.hpp"
 #include "io/packing.hpp"
 #include "io/provenance.hpp"
+#include "io/h5.hpp"
+#include "io/trajectory.hpp"
 
 namespace sizetopo::render {
 
@@ -118,7 +120,7 @@ Scene plan_scene(const io::Packing& p, const RenderOptions& o) {
         lo = std::min(lo, p.radius[i] / s.r0);
         hi = std::max(hi, p.radius[i] / s.r0);
     }
-    s.height = top;
+    s.height = o.bed_height > 0 ? o.bed_height : top;
     if (o.colour_range) {
         s.colour_range = *o.colour_range;
     } else {  // the radii's range, outward to multiples of 0.05; a monodisperse bed gets 1 +- 0.1
@@ -300,6 +302,40 @@ double render_file(const std::string& input, const RenderOptions& o, const std::
     if (o.colour_range) prov.param("colour_range", io::format_double(o.colour_range->first) + "," + io::format_double(o.colour_range->second));
     if (o.view == View::slab && o.slab_half_width > 0) prov.param("slab_half_width", o.slab_half_width);
     return render_packing(p, o, output, prov.chain());
+}
+
+}  // namespace sizetopo::render
+
+namespace sizetopo::render {
+
+int render_frames(const std::string& input, RenderOptions o, const std::string& dir, int every) {
+    if (every < 1) usage_error("--every: expected a whole number >= 1");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) io_error(dir, "cannot create directory: " + ec.message());
+    const io::H5In in = io::H5In::open(input);
+    const io::TrajectoryIndex index = io::read_trajectory_index(in);
+    if (index.frames() == 0) data_error(input, "no frames");
+    // One framing for all: the last (fullest) frame's r_p0, box height and colour range.
+    const io::Packing last = io::read_trajectory_frame(in, -1);
+    const Scene whole = plan_scene(last, o);
+    o.r0 = whole.r0;
+    o.bed_height = whole.height;
+    o.colour_range = whole.colour_range;
+    if (o.width == 0 && o.height == 0) { o.width = whole.width; o.height = whole.height_px; }
+    io::Provenance prov;
+    prov.input(in);
+    prov.param("frames_every", double(every));
+    int written = 0;
+    for (std::size_t k = 0; k < index.frames(); k += std::size_t(every)) {
+        const io::Packing p = io::read_trajectory_frame(in, std::int64_t(k));
+        if (p.size() == 0) continue;
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%05d.png", written);  // consecutive, for ffmpeg
+        render_packing(p, o, dir + name, prov.chain());
+        ++written;
+    }
+    return written;
 }
 
 }  // namespace sizetopo::render

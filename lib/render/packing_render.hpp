@@ -35,6 +35,7 @@ struct RenderOptions {
     std::string title;         ///< above the picture (default: none)
     bool antialias = true;
     std::string scene;         ///< also write the POV-Ray scene here (to tweak and render by hand)
+    double bed_height = 0;     ///< box height in r_p0 (0: the top of the highest sphere); frames share one
 };
 
 /// Colour of the palette at t in [0, 1] (clamped): dark blue -> cyan -> green -> yellow -> red.
@@ -69,4 +70,8 @@ namespace sizetopo::render {
 /// The `render` tool: reads the packing `input` ("-": stdin), records the options and the input in
 /// the provenance, renders into `output`. Returns the seconds spent in POV-Ray.
 double render_file(const std::string& input, const RenderOptions& o, const std::string& output);
+/// The frames of a trajectory.h5 (deposit --trajectory) into DIR/frame_NNNNN.png, every `every`-th
+/// frame, with one camera, box and colour range for all (those of the fullest frame), so the
+/// pictures make a movie (e.g. ffmpeg -i DIR/frame_%05d.png movie.mp4). Returns the frames written.
+int render_frames(const std::string& input, RenderOptions o, const std::string& dir, int every);
 }  // namespace sizetopo::render

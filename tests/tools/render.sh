@@ -38,6 +38,13 @@ sha=$(sha256sum p.h5 | cut -d' ' -f1)
 check "provenance tEXt chunks: this tool, the input's SHA-256, the convert before it" bash -c "tr '\\000' '=' < side.png | grep -aq 'provenance\.1\.tool=render' && tr '\\000' '=' < side.png | grep -aq 'provenance\.0\.tool=convert' && grep -aq '$sha' side.png"
 check "colour range recorded" bash -c "$BIN/render p.h5 -o c.png --colour-range 0.4,1.6 --width 200 --height 200 --quiet && grep -aq 'colour_range' c.png && grep -aq '0.4,1.6' c.png"
 check "pipe: render reads stdin" bash -c "cat p.h5 | $BIN/render - -o pipe.png --width 120 --height 100 --quiet && test -s pipe.png"
+# --frames: a short deposition's trajectory, one picture per frame, one framing for all.
+$BIN/deposit --n 30 --footprint 8 --r0 2e-6 --ad 12 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 \
+  --check-every 500 --max-steps 40000 --threads 1 --quiet -o t.h5 --trajectory traj.h5 --trajectory-every 5000 2>/dev/null
+nf=$(h5ls traj.h5/particles/all/position/step | grep -o '{[0-9]*' | tr -d '{')
+check "--frames: one PNG per frame, numbered from 0" bash -c "$BIN/render traj.h5 --frames -o fr --width 120 --height 100 --quiet && test \$(ls fr | wc -l) = $nf && test -s fr/frame_00000.png && test -s fr/frame_\$(printf %05d \$(($nf - 1))).png"
+check "--frames: every frame the same size" bash -c "test \$(for f in fr/*.png; do od -An -tu1 -j16 -N8 \$f; done | sort -u | wc -l) = 1"
+check "--frames --every 2: half the frames" bash -c "$BIN/render traj.h5 --frames -o fr2 --every 2 --width 120 --height 100 --quiet && test \$(ls fr2 | wc -l) = $(( (nf + 1) / 2 ))"
 expect_fail "missing input: exit 4 naming it" 4 "nope.h5" $BIN/render nope.h5 -o x.png
 expect_fail "bad view: exit 2" 2 "view" $BIN/render p.h5 -o x.png --view top
 expect_fail "bad colour range: exit 2" 2 "colour-range" $BIN/render p.h5 -o x.png --colour-range 2,1
