@@ -227,11 +227,20 @@ double render_packing(const io::Packing& p, const RenderOptions& o, const std::s
     char pattern[] = "/tmp/sizetopo-render.XXXXXX";
     if (!::mkdtemp(pattern)) io_error(output, "cannot create a temporary directory in /tmp");
     const std::string dir = pattern;
-    signals::register_temporary(dir);
+    // The signal handler unlinks files only: register each file the two programs write.
     struct Cleanup {
         std::string dir;
-        ~Cleanup() { std::error_code ec; std::filesystem::remove_all(dir, ec); signals::unregister_temporary(dir); }
-    } cleanup{dir};
+        std::vector<std::string> files;
+        ~Cleanup() {
+            std::error_code ec;
+            std::filesystem::remove_all(dir, ec);
+            for (const auto& f : files) signals::unregister_temporary(f);
+        }
+    } cleanup{dir, {}};
+    for (const char* f : {"/scene.pov", "/raw.png", "/povray.log", "/compose.gp", "/gnuplot.log", "/final.png"}) {
+        cleanup.files.push_back(dir + f);
+        signals::register_temporary(dir + f);
+    }
     const std::string scene_text = pov_scene(p, s, o);
     {
         std::ofstream scene(dir + "/scene.pov");
