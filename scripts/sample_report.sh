@@ -89,6 +89,14 @@ for f in "$dir"/*; do
   case "$f" in *report.md*) continue ;; esac
   printf -- '%s' "\`$(basename "$f")\` "
 done
+if [ -f "$dir/powder/compare/report.md" ]; then
+  echo; echo "## A measured powder (deposit --distribution table:FILE → … → compare)"; echo
+  echo "See [powder/compare/report.md](powder/compare/report.md): the made-up laser-diffraction table data/sample/powder_volume.csv (volume %, converted to number weights; docs/size-distributions.md) through the whole chain. Fast settings: a pipeline check, not results."
+fi
+if [ -f "$dir/packing_render.png" ]; then
+  echo; echo "## A stored deposit, rendered (render; docs/render.md)"; echo
+  echo "![a stored deposit](packing_render.png)"
+fi
 echo
 echo
 echo "Made by \`make sample\` on $(date -u +%Y-%m-%dT%H:%M:%SZ) with sizetopo $(git describe --always --dirty 2>/dev/null || echo unknown)."

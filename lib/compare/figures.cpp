@@ -1,6 +1,7 @@
 // The paper's figures (figures.hpp), all in the style of style.hpp.
 #include "compare/figures.hpp"
 #include <algorithm>
+#include <thread>
 #include <cctype>
 #include <cmath>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "fit/distribution_fit.hpp"
 #include "fit/exp_law.hpp"
 #include "io/packing.hpp"
+#include "render/packing_render.hpp"
 
 namespace sizetopo::compare {
 
@@ -401,25 +403,15 @@ std::vector<DrawnFigure> draw_figures(const Study& s, const std::string& directo
     draw(vs_ad_figure(s, AdPanel::p_c), "fig5d_p_c_vs_ad");
     draw(ds_pdf_figure(s), "fig6_ds_pdf");
     draw(phi_pdf_figure(s), "fig7_phi_local_pdf");
-    if (!s.options.packing.empty()) {   // Fig. 1a: the packing coloured by r / r_p0.
+    if (!s.options.packing.empty()) {   // Fig. 1a: the packing ray-traced, coloured by r / r_p0 (lib/render).
         const io::Packing pk = io::read_packing(s.options.packing);
-        const double r0 = pk.parameters.number("r0").value_or(mean_of(pk.radius));
-        Series p = Series::of("packing", SeriesStyle::points3d, {}, {});
-        for (size_t i = 0; i < pk.size(); ++i) {
-            p.x.push_back(pk.position[i][0] / r0);
-            p.y.push_back(pk.position[i][1] / r0);
-            p.z.push_back(pk.position[i][2] / r0);
-            p.colour.push_back(pk.radius[i] / r0);
-            p.size.push_back(0.6 * pk.radius[i] / r0);
-        }
-        Figure f;
-        f.xlabel = "x / r_{p0}";
-        f.ylabel = "y / r_{p0}";
-        f.zlabel = "z / r_{p0}";
-        f.colour_label = "r_p / r_{p0}";
-        f.series = {p};
-        f.caption = "The packing " + s.options.packing + " (" + std::to_string(pk.size()) + " spheres), coloured by r_p / r_p0.";
-        draw(f, "fig1a_packing");
+        io::Provenance provenance = s.provenance;
+        provenance.input(pk.source, pk.sha256, pk.provenance);
+        render::RenderOptions ro;
+        ro.threads = int(std::max(1u, std::thread::hardware_concurrency()));
+        render::render_packing(pk, ro, dir + "fig1a_packing.png", provenance.chain());
+        made.push_back({dir + "fig1a_packing", "The packing " + s.options.packing + " (" + std::to_string(pk.size()) +
+                                                   " spheres at their true radii, ray-traced by POV-Ray: cut-away view), coloured by r_p / r_p0."});
     }
     return made;
 }

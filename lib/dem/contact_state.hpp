@@ -53,7 +53,7 @@ template <class T> struct SlidingState {
     T energy;
     Mask<T> at_limit;  ///< the force is at its cap (at_limit_fraction)
 };
-/// Relative kinematics of a contact (reference dem-model.md §2.1).
+/// Relative kinematics of a contact (docs/dem-model.md, "Kinematics"; Marshall 2009).
 template <class T> struct KinematicsLanes {
     V3<T> slip_velocity;     ///< v_s, tangential part of the contact-point velocity of i rel. to j
     V3<T> rolling_velocity;  ///< v_L

@@ -86,7 +86,7 @@ void Deposition::setup(const Parameters& p) {
     }
     volume /= double(radii_.size());
     mean_mass_ = mass / double(radii_.size());
-    // Feed: a volume flux φ_feed A U0 (dem-model.md §4.3) over the mean particle volume, or a
+    // Feed: a volume flux φ_feed A U0 (docs/deposit.md, Protocol) over the mean particle volume, or a
     // count per second.
     const double rate = p.feed_rate > 0 ? p.feed_rate * units_.time() : p.feed_fraction * box.lx * box.ly * u0 / volume;
     insertion_interval_ = 1.0 / rate;
@@ -209,7 +209,7 @@ void Deposition::sample_and_check_rest() {
     }
     if (continue_mode_ || rest_time_ >= 0) return;
     put_quiet_bed_to_sleep();
-    // Rest (dem-model.md §4.5): everything inserted and landed (each sphere touches something),
+    // Rest (docs/deposit.md, Protocol): everything inserted and landed (each sphere touches something),
     // KE < ε_K N ½ m̄ U0² and max|v| < ε_v U0, for rest_checks consecutive checks.
     const double u0 = params_.u0 / units_.velocity();
     const bool quiet = kinetic < params_.rest_kinetic * double(params_.n) * 0.5 * mean_mass_ * u0 * u0 &&

@@ -25,7 +25,7 @@ const char* to_string(SettlingGate);
 /// "fill" or "network"; anything else is a usage error naming `where`.
 SettlingGate parse_settling_gate(const std::string& word, const std::string& where);
 
-/// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and dem-model.md §3.2/§4 proposals
+/// Defaults: seed Table 1 (N, ρ, γ, μ_f, θ_crit, footprint) and the choices of docs/deposit.md for what the seed does not give
 /// (E, ν, α, insertion gap, feed, rest thresholds).
 struct Parameters {
     std::int64_t n = 5000;                 ///< spheres to insert
@@ -104,6 +104,9 @@ struct Parameters {
     /// damping is off unless given, so a continuation runs the contact physics as it is.
     void resolve_continuation(const std::vector<double>& radii, bool r0_given, bool ad_given, bool u0_given,
                               bool settling_given);
+    /// A table distribution fixes r_p0 as its number-mean radius: sets r0 to it, or checks a
+    /// given --r0 against it (usage error when they differ). Returns r0_given || the table did.
+    bool take_table_r0(bool r0_given);
     /// The floor's contact options: the pairs' with the normal sub-model floor_normal.
     dem::ContactOptions floor_contact() const {
         dem::ContactOptions o = contact;
@@ -118,7 +121,7 @@ struct Parameters {
     static Parameters from_record(const io::ParameterSet& in, const std::string& where);
 };
 
-/// Adhesion number Ad = γ/(ρ U0² r_p0) (seed, Methodology; dem-model.md §3.1).
+/// Adhesion number Ad = γ/(ρ U0² r_p0) (seed, Methodology).
 inline double adhesion_number(double gamma, double rho, double u0, double r0) { return gamma / (rho * u0 * u0 * r0); }
 
 }  // namespace sizetopo::deposit

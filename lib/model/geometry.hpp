@@ -19,7 +19,7 @@ using sizetopo::solid_angle;
 inline double cone_half_angle(double omega) { return std::acos(1.0 - omega / (2.0 * std::numbers::pi)); }
 
 /// Distance from the central centre to the navigation-map interface along a ray at angle theta
-/// from the line of centres (granocentric.md §2, the corrected Eq. 6):
+/// from the line of centres (docs/model.md, One cell (vii), the corrected Eq. 6):
 ///   rho(theta) = (2 r_c + d_s)(2 r_p + d_s) / (2 [D cos theta - (r_c - r_p)]).
 /// Returns +inf where the ray never meets the sheet (D cos theta <= r_c - r_p).
 inline double sheet_distance(double r_c, double r_p, double d_s, double theta) {
@@ -30,7 +30,7 @@ inline double sheet_distance(double r_c, double r_p, double d_s, double theta) {
 }
 
 /// True when a cone of solid angle `omega` around the neighbour's direction stays inside the
-/// sheet's asymptotic cone, i.e. r_p - r_c + D cos theta_c > 0 (granocentric.md §2, validity).
+/// sheet's asymptotic cone, i.e. r_p - r_c + D cos theta_c > 0 (docs/model.md, "Validity").
 /// Past it the capped volume is infinite and the raw Eq. 7 would return a finite wrong number.
 inline bool cone_meets_sheet(double r_c, double r_p, double d_s, double omega) {
     const double D = r_c + r_p + d_s;

@@ -1,5 +1,6 @@
 // Reads the model parameters from a params.csv row.
 #include "model/params_row.hpp"
+#include "io/size_table.hpp"
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -60,7 +61,7 @@ ParamsRow apply_params_row(const io::CsvTable& t, const std::string& key, const 
     const std::size_t r = out.row;
     p.sizes.kind = parse_size_kind(trim(t.text(r, "distribution")));
     p.sizes.sigma = t.number(r, "sigma");
-    if (p.sizes.kind != SizeKind::mono && p.sizes.sigma == 0) p.sizes.kind = SizeKind::mono;
+    if (p.sizes.single_size()) p.sizes.kind = SizeKind::mono;
     const double omega = t.number(r, "omega_tot_mean");
     if (!(omega > 0 && omega <= 4 * std::numbers::pi))
         data_error(t.source, "line " + std::to_string(t.line_of(r)) + ", column omega_tot_mean: expected a solid angle in (0, 4 pi] sr, got " + t.text(r, "omega_tot_mean"));
@@ -112,8 +113,10 @@ ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
         prov.param("p_c_column", row.p_c_column);
         prov.param("z_min_source", std::string(row.z_min_from_column ? "column z_min" : "ad"));
     }
-    if (c.distribution) p.sizes.kind = parse_size_kind(*c.distribution);
     if (c.sigma) p.sizes.sigma = *c.sigma;
+    // Every size distribution (uniform, bimodal, table:FILE too) through the one parser.
+    if (c.distribution) io::set_size_distribution(p.sizes, *c.distribution, c.sigma.has_value());
+    if (p.sizes.kind == SizeKind::table) prov.input(p.sizes.table_source, p.sizes.table_sha256, {});
     if (c.r_min) p.sizes.r_min = *c.r_min;
     if (c.r_max) p.sizes.r_max = *c.r_max;
     if (c.omega_star) p.omega_star = parse_omega_star(*c.omega_star);
