@@ -94,12 +94,7 @@ double profile_distance(const Profile& a, const Profile& b, double min_count) {
 }
 
 namespace {
-std::string num(double v, int digits = 3) {
-    if (!std::isfinite(v)) return "–";
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*g", digits, v);
-    return b;
-}
+std::string num(double v, int digits = 3) { return style::shown(v, digits); }
 // "2.08π ± 0.012π (4 runs)" style text of an estimate (scale 1/π gives the π unit).
 std::string estimate_text(const Estimate& e, const std::string& unit = "", double scale = 1) {
     if (e.n == 0) return "–";

@@ -18,12 +18,7 @@
 namespace sizetopo::compare {
 
 namespace {
-std::string num(double v, int digits = 3) {
-    if (!std::isfinite(v)) return "–";
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*g", digits, v);
-    return b;
-}
+std::string num(double v, int digits = 3) { return style::shown(v, digits); }
 
 style::Palette palette(const Study& s) {
     std::vector<CaseKey> keys;

@@ -14,12 +14,7 @@ namespace sizetopo::compare {
 namespace fs = std::filesystem;
 
 namespace {
-std::string num(double v, int digits = 4) {
-    if (!std::isfinite(v)) return "–";
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*g", digits, v);
-    return b;
-}
+std::string num(double v, int digits = 4) { return style::shown(v, digits); }
 std::string range_text(const std::vector<double>& v, int digits = 3) {
     double lo = INFINITY, hi = -INFINITY;
     for (double x : v) if (std::isfinite(x)) { lo = std::min(lo, x); hi = std::max(hi, x); }

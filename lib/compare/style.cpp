@@ -65,6 +65,13 @@ CaseLook Palette::of(const CaseKey& key) const {
     return {of_ad(key.ad), point_type_of(key.distribution, key.sigma), dashes[index % 5]};
 }
 
+std::string shown(double v, int digits) {
+    if (!std::isfinite(v)) return "–";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    return b;
+}
+
 std::string distribution_name(const std::string& d) {
     if (d == "gaussian") return "Gaussian";
     if (d == "lognormal") return "log-normal";

@@ -40,6 +40,8 @@ private:
 };
 
 /// "Gaussian", "log-normal", "monodisperse" (any other name is returned unchanged).
+/// A value for a table or a key: `digits` significant digits, "–" when not finite.
+std::string shown(double v, int digits);
 std::string distribution_name(const std::string& distribution);
 /// "Ad = 12" or "non-adhesive".
 std::string ad_label(double ad);

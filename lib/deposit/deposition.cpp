@@ -31,6 +31,15 @@ const char* to_string(StopReason r) {
 }
 
 namespace {
+/// Two spheres falling vertically can come within `reach` of each other only if their axes are
+/// closer than r_a + r_b + reach.
+bool share_column(const dem::PeriodicBox& box, const FallingSphere& a, const FallingSphere& b, double reach) {
+    const double near = a.radius + b.radius + reach;
+    const double dx = dem::PeriodicBox::nearest_image(a.start.x() - b.start.x(), box.lx),
+                 dy = dem::PeriodicBox::nearest_image(a.start.y() - b.start.y(), box.ly);
+    return dx * dx + dy * dy < near * near;
+}
+
 std::string fmt(double v, int precision = 4) {
     std::ostringstream s;
     s.precision(precision);
@@ -302,10 +311,8 @@ std::int64_t Deposition::next_due_step(const RunControl& control, bool idle) con
         for (std::size_t f = 0; f < falling.size(); ++f)
             for (std::size_t e = f + 1; e < falling.size(); ++e) {
                 const auto &a = falling[f], &b = falling[e];
+                if (!share_column(box, a, b, params_.skin)) continue;
                 const double near = a.radius + b.radius + params_.skin;
-                const double dx = dem::PeriodicBox::nearest_image(a.start.x() - b.start.x(), box.lx),
-                             dy = dem::PeriodicBox::nearest_image(a.start.y() - b.start.y(), box.ly);
-                if (dx * dx + dy * dy >= near * near) continue;
                 const double gap = std::abs(falling_.position(a, step_).z() - falling_.position(b, step_).z()) - near,
                              closing = gap + near - std::abs(falling_.position(a, step_ + 1).z() - falling_.position(b, step_ + 1).z());
                 if (closing <= 0) continue;
@@ -348,10 +355,7 @@ void Deposition::admit_falling() {
         for (std::size_t e = 0; e < falling.size(); ++e) {
             if (e == f) continue;
             const auto &a = falling[f], &b = falling[e];
-            const double near = a.radius + b.radius + reach;
-            const double dx = dem::PeriodicBox::nearest_image(a.start.x() - b.start.x(), box.lx),
-                         dy = dem::PeriodicBox::nearest_image(a.start.y() - b.start.y(), box.ly);
-            if (dx * dx + dy * dy >= near * near) continue;
+            if (!share_column(box, a, b, reach)) continue;
             const double now = std::abs(falling_.position(a, step_).z() - falling_.position(b, step_).z()),
                          then = std::abs(falling_.position(a, step_ + admission_horizon).z() -
                                          falling_.position(b, step_ + admission_horizon).z());
