@@ -29,7 +29,7 @@ UPDATE := scripts/update_if_changed.sh
 
 # --- per-run stages (pattern rules; the stem is ROOT/<dist>/sigma<S>/ad<A>/seed<K>) --------------
 %/deposit.args: FORCE
-	@$(STUDY_ARGS) deposit $* '$(STUDY_N)' '$(STUDY_DEPOSIT_OPTS) $(DEPOSIT_OPTS)' | $(UPDATE) $@
+	@$(STUDY_ARGS) deposit $* '$(STUDY_N)' '$(STUDY_DEPOSIT_OPTS) $(DEPOSIT_OPTS)' '$(STUDY_PAIRS)' | $(UPDATE) $@
 %/tess.args: FORCE
 	@echo '$(TESS_OPTS)' | $(UPDATE) $@
 %/local.args: FORCE
@@ -42,8 +42,10 @@ UPDATE := scripts/update_if_changed.sh
 %/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args
 	$(RUN) $(LOCALSTATS) $*/packing.h5 $*/tess.h5 $$(cat $*/local.args) -o $*/local.h5 --profiles $*/profiles.csv
 
-# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS[,DEPOSIT_OPTS[,LOCAL_OPTS[,LEFT_OUT]]]) -------------
+# --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS[,DEPOSIT_OPTS[,LOCAL_OPTS[,LEFT_OUT[,PAIRS]]]]) -------------
 # LEFT_OUT: cases of the product DISTS x SIGMAS x ADS not to run (e.g. gaussian/sigma0.3/ad2.4).
+# PAIRS: r_p0 (and U0) per Ad, "A=R0[:U0] ..." (scripts/study_args.sh); an Ad not listed keeps
+# deposit's default r_p0 = 10 um.
 # sigma 0 is monodisperse whatever the distribution, so it is run once, as 'mono'.
 define study_cases
 $(sort $(foreach d,$(2),$(foreach s,$(3),$(foreach a,$(4),$(if $(filter 0,$(s)),mono,$(d))/sigma$(s)/ad$(a)))))
@@ -59,6 +61,7 @@ $(1)/%: STUDY_N := $(6)
 $(1)/%: STUDY_MC_CELLS := $(7)
 $(1)/%: STUDY_DEPOSIT_OPTS := $(8)
 $(1)/%: STUDY_LOCAL_OPTS := $(9)
+$(1)/%: STUDY_PAIRS := $(11)
 
 # The laws in Ad (a + b exp(c x), three coefficients) need three Ad values; a study with fewer
 # fits the per-case parameters only.
@@ -87,12 +90,14 @@ PAPER_ADS ?= 12 2.4 0.48 0.015 nonadh
 PAPER_SEEDS ?= 1 2 3
 PAPER_N ?= 5000
 PAPER_MC_CELLS ?= 10000000
-# r_p0 = 10 um for every case (U0 from Ad); radii truncated at r > 0.25 r_p0 so the smallest pair
-# does not set a vanishing step; the feed 4x denser than the dilute default (docs/deposit.md, "The feed rate changes a loose packing");
-# a 5 ns step (T_R/13 of the smallest pair, within the stability bound). Expected cost in
-# docs/pipelines.md.
-PAPER_DEPOSIT_OPTS ?= --r-min 0.25 --feed-fraction 0.02 --dt 5e-9
-$(eval $(call study,$(PAPER_ROOT),$(PAPER_DISTS),$(PAPER_SIGMAS),$(PAPER_ADS),$(PAPER_SEEDS),$(PAPER_N),$(PAPER_MC_CELLS),$(PAPER_DEPOSIT_OPTS)))
+# (r_p0, U0) per Ad inside the paper's Table 1 (r_p0 2-100 um, U0 0.5-2 m/s): Ad = 12, 2.4, 0.48 are
+# U0 = 0.5 m/s with r_p0 = 2, 10, 50 um and Ad = 0.015 is 100 um at 2 m/s, the only reading in
+# which the paper's Ad values are Table 1's corners (docs/deposit.md, "Ad alone does not set the
+# packing"); the non-adhesive case uses Ad = 0.015's pair. Radii truncated at r > 0.25 r_p0 so the
+# smallest pair does not set a vanishing step. Expected cost in docs/pipelines.md.
+PAPER_PAIRS ?= 12=2e-6 2.4=10e-6 0.48=50e-6 0.015=100e-6 nonadh=100e-6:2
+PAPER_DEPOSIT_OPTS ?= --r-min 0.25 --feed-fraction 0.02
+$(eval $(call study,$(PAPER_ROOT),$(PAPER_DISTS),$(PAPER_SIGMAS),$(PAPER_ADS),$(PAPER_SEEDS),$(PAPER_N),$(PAPER_MC_CELLS),$(PAPER_DEPOSIT_OPTS),,,$(PAPER_PAIRS)))
 
 # The reduced study (docs/paper-small/ holds the report of one run): 8 cases of N = 1000 at
 # r_p0 = 10 um, one seed, in about half an hour on 2 cores. Its deposits trade accuracy for time,

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
             app.add_option("--lid", p.lid_gap, "frictionless elastic lid this far above the insertion plane, units of r0; it rises with the bed (default 60: the seed's 80 r0 domain above the bed; inf: none)")->group(g);
             app.add_option("--feed-fraction", p.feed_fraction, "feed as a volume flux: solid fraction of the falling stream (default 0.005, dilute)")->group(g);
             app.add_option("--feed-rate", p.feed_rate, "feed as a count per second (overrides --feed-fraction)")->group(g);
+            app.add_flag("--feed-one-at-a-time", p.feed_one_at_a_time, "the dilute limit: release each sphere only once the bed is asleep again (nothing awake, nothing falling; tested every --check-every steps); overrides --feed-fraction and --feed-rate")->group(g);
             app.add_option("--gravity", p.gravity, "m/s^2 along -z (default 9.81)")->group(g);
             app.add_flag("--no-floor", no_floor, "no floor wall (for --from runs of free clusters)")->group(g);
             auto* m = "Material and contact model";

@@ -300,7 +300,8 @@ std::int64_t Deposition::next_due_step(const RunControl& control, bool idle) con
     at(control.stop_after_step);
     at(continue_mode_ ? step_limit_ : params_.max_steps);
     at(first_step_at(params_.max_time / units_.time()));
-    if (!continue_mode_ && inserted_ < params_.n) at(first_step_at(double(inserted_) * insertion_interval_));
+    if (!continue_mode_ && inserted_ < params_.n && !params_.feed_one_at_a_time)
+        at(first_step_at(double(inserted_) * insertion_interval_));
     if (settling_start_ >= 0 && params_.settling_gate == SettlingGate::network) at(after);  // the gate follows landed()
     if (idle) {
         const auto& falling = falling_.spheres();
@@ -422,10 +423,18 @@ StopReason Deposition::run(const RunControl& control) {
             stop_ = StopReason::interrupted;
             return stop_;
         }
-        while (!continue_mode_ && inserted_ < params_.n && time_ >= double(inserted_) * insertion_interval_) {
-            const auto before = inserted_;
-            try_insert();
-            if (inserted_ == before) break;
+        if (params_.feed_one_at_a_time) {
+            // Tested at the checks only (every run is cut there), so the release steps do not
+            // depend on where checkpoints and frames cut the run.
+            if (!continue_mode_ && inserted_ < params_.n && step_ % params_.check_every == 0 &&
+                system_->awake_count() == 0 && falling_.empty())
+                try_insert();
+        } else {
+            while (!continue_mode_ && inserted_ < params_.n && time_ >= double(inserted_) * insertion_interval_) {
+                const auto before = inserted_;
+                try_insert();
+                if (inserted_ == before) break;
+            }
         }
         admit_falling();
         if (settling_start_ >= 0) system_->set_settling_damping(settling() ? params_.settling_damping : 0.0);
@@ -533,7 +542,8 @@ io::Packing Deposition::packing() const {
     q.set("at_rest", rest_time_ >= 0 ? "true" : "false");
     q.set("relaxation_time", relaxation_time_si());
     q.set("settling_start", settling_start_si());
-    q.set("insertion_interval", insertion_interval_ * units_.time());
+    // One at a time: no fixed interval (NaN); the release times follow the bed.
+    q.set("insertion_interval", params_.feed_one_at_a_time ? std::numeric_limits<double>::quiet_NaN() : insertion_interval_ * units_.time());
     q.set("inserted", double(inserted_));
     q.set("wall_time", elapsed_wall_);
     q.set("particle_steps", double(particle_steps()));

@@ -90,6 +90,7 @@ void Parameters::validate() const {
     require(lid_gap >= 2, "--lid must be >= 2 (units of r_p0 above the insertion plane) or inf, got " + num(lid_gap));
     require(std::isfinite(feed_fraction) && feed_fraction > 0 && feed_fraction < 0.5, "--feed-fraction must lie in (0, 0.5), got " + num(feed_fraction));
     require(std::isfinite(feed_rate) && feed_rate >= 0, "--feed-rate must be >= 0 per s, got " + num(feed_rate));
+    require(!feed_one_at_a_time || sleeping, "--feed-one-at-a-time needs --sleeping on (it waits for the bed to fall asleep)");
     require(check_every > 0, "--check-every must be > 0 steps");
     require(rest_checks > 0, "--rest-checks must be > 0");
     require(rest_kinetic > 0 && rest_speed > 0, "rest thresholds must be > 0");
@@ -140,6 +141,7 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("lid_gap_over_r0", lid_gap);
     out.set("feed_fraction", feed_fraction);
     out.set("feed_rate", feed_rate);
+    out.set("feed_one_at_a_time", feed_one_at_a_time ? "true" : "false");
     out.set("check_every", double(check_every));
     out.set("rest_checks", double(rest_checks));
     out.set("rest_kinetic", rest_kinetic);
@@ -212,6 +214,7 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.lid_gap = number("lid_gap_over_r0", p.lid_gap);
     p.feed_fraction = number("feed_fraction", p.feed_fraction);
     p.feed_rate = number("feed_rate", p.feed_rate);
+    p.feed_one_at_a_time = text("feed_one_at_a_time", "false") == "true";
     p.check_every = int(number("check_every", p.check_every));
     p.rest_checks = int(number("rest_checks", p.rest_checks));
     p.rest_kinetic = number("rest_kinetic", p.rest_kinetic);

@@ -47,6 +47,10 @@ struct Parameters {
     double lid_gap = 60;                   ///< elastic lid above the insertion plane, in r_p0 (inf: none)
     double feed_fraction = 0.005;          ///< volume flux as a solid fraction φ_feed = Q V̄_p/(A U0) (§4.3)
     double feed_rate = 0;                  ///< particles per second (overrides feed_fraction when > 0)
+    /// The dilute limit of the feed: each sphere is released only once nothing is awake and
+    /// nothing falls (the bed asleep again, tested at the checks); needs sleeping. Overrides
+    /// feed_fraction and feed_rate.
+    bool feed_one_at_a_time = false;
     int check_every = 1000;                ///< steps between rest checks and observable samples
     int rest_checks = 10;                  ///< consecutive passing checks that mean "at rest" (§4.5)
     double rest_kinetic = 1e-8;            ///< KE < this × N ½ m̄ U0²

@@ -221,3 +221,50 @@ TEST(Deposit, InterruptedDuringTheFillThenResumedEndsBitwiseIdentical) {
         EXPECT_EQ(resumed->skipped_steps(), whole.skipped_steps());
     }
 }
+
+TEST(Deposit, OneAtATimeReleasesASphereOnlyWhenTheBedIsAsleep) {
+    // Stepped check by check: a sphere is released at a check exactly when nothing is awake and
+    // nothing falls there, never two at once; the run cut at every check ends bitwise as the
+    // uncut one, and a checkpoint resumes it (the feed mode is in the record).
+    auto p = small_adhesive(8, 8);
+    p.feed_one_at_a_time = true;
+    p.max_steps = 3000000;
+    p.sleep_speed = 1e-2;  // the fast settings: the machinery, not the default
+    p.wake_speed = 5e-2;
+    p.fill_damping = 0.7;
+    Deposition whole(p);
+    ASSERT_EQ(whole.run(RunControl{}), StopReason::rest);
+    ASSERT_EQ(whole.inserted(), p.n);
+    EXPECT_TRUE(std::isnan(whole.packing().parameters.number("insertion_interval").value()));
+    Deposition cut(p);
+    RunControl control;
+    int releases = 0;
+    for (std::int64_t k = 0; cut.step() < whole.step(); ++k) {
+        const auto inserted = cut.inserted();
+        const bool bed_asleep = cut.system().awake_count() == 0 &&
+                                cut.spheres().radius.size() == cut.system().particles().size();
+        control.stop_after_step = (k + 1) * p.check_every;
+        cut.run(control);
+        if (cut.step() < control.stop_after_step) break;  // at rest before this check
+        const bool due = bed_asleep && inserted < p.n;
+        ASSERT_EQ(cut.inserted() - inserted, due ? 1 : 0) << "check " << k;
+        releases += due;
+    }
+    EXPECT_EQ(releases, p.n) << "every sphere released at a check, the first at step 0";
+    ASSERT_EQ(cut.step(), whole.step());
+    const auto a = whole.spheres(), b = cut.spheres();
+    for (std::size_t i = 0; i < a.radius.size(); ++i) EXPECT_EQ(a.position[i], b.position[i]) << i;
+    const std::string path = testing::TempDir() + "deposit_one_at_a_time.ckpt.h5";
+    Deposition first(p);
+    RunControl stop;
+    stop.checkpoint = path;
+    stop.stop_after_step = whole.step() / 2;
+    ASSERT_EQ(first.run(stop), StopReason::interrupted);
+    auto resumed = Deposition::resume(path);
+    resumed->run(RunControl{});
+    std::remove(path.c_str());
+    EXPECT_TRUE(resumed->parameters().feed_one_at_a_time);
+    ASSERT_EQ(resumed->step(), whole.step());
+    const auto c = resumed->spheres();
+    for (std::size_t i = 0; i < a.radius.size(); ++i) EXPECT_EQ(a.position[i], c.position[i]) << i;
+}
