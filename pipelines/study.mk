@@ -77,9 +77,11 @@ $(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/params.csv $
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
 $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
-$(1)/compare/report.md: $$($(1)_MC) $(1)/fit/params.csv $(1)/compare/compare.args
+# The report, its figures, agreement.csv and the claims table (claims.csv) are made together; a new
+# compare binary re-makes them (the claims are computed by it).
+$(1)/compare/report.md: $$($(1)_MC) $(1)/fit/params.csv $(1)/compare/compare.args $$(COMPARE)
 	@mkdir -p $(1)/compare
-	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --params $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --report $$@
+	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --params $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --claims $(1)/compare/claims.csv --report $$@
 endef
 
 # --- the paper's study and a reduced one --------------------------------------------------------------

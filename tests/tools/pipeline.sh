@@ -56,6 +56,10 @@ check "agreement.csv compares each case with its model run" bash -c "
 check "report.md lists every case with its bulk particles" bash -c "
   paste -d, <(csvcol $root/fit/params.csv ad) <(csvcol $root/fit/params.csv n_particles) | while IFS=, read ad n; do
     grep -qE \"^\\| Gaussian σ = 0.3, Ad = \$ad \\| 1 \\| \$n \\| gaussian_sigma0.3_ad\$ad.h5 \\|\" $root/compare/report.md || exit 1; done"
+check "claims.csv: the paper's claims, ⟨Ω_tot⟩ at Ad = 12 measured on the one run (undecided without an SE)" bash -c "
+  grep -v '^#' $root/compare/claims.csv | head -1 | grep -q '^claim,paper,paper_value,ours_mean,ours_se,n,verdict,ours,rule\$' &&
+  [ \"\$(grep -v '^#' $root/compare/claims.csv | tail -n +2 | wc -l)\" -ge 15 ] &&
+  grep '^⟨Ω_tot⟩ at Ad = 12,' $root/compare/claims.csv | awk -F, '{exit !(\$3 == 2.2 && \$4 > 1 && \$4 < 4 && \$6 == 1 && \$7 == \"undecided\")}'"
 check "the tiny study's report says it is a pipeline check (its deposits are not at rest)" \
   bash -c "grep -q '^\*\*A pipeline check, not results:\*\* 3 of 3 DEM runs not at rest' $root/compare/report.md && grep -q '^# unfinished_runs=3 of 3' $root/fit/params.csv"
 check "first run ran 3 deposits, 3 tessellations, 3 analyses, 1 fit, 3 model runs" \
