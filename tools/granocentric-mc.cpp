@@ -24,9 +24,9 @@ int main(int argc, char** argv) {
     RunSettings run;
     std::string distribution, omega_star, gap, r_range, include_next, redistribute, gap_scaling,
         flagged = "exclude-volume", output, profiles, summary;
-    double sigma = 0, p_c = 0, r_min = 0, r_max = INFINITY;
+    double sigma = 0, p_c = 0, r_min = 0, r_max = INFINITY, neighbour_bias = 0;
     int z_min = 0, bins = 0, max_neighbours = 0;
-    CLI::Option *o_sigma, *o_pc, *o_zmin, *o_zmin_old, *o_rmin, *o_rmax, *o_max_neighbours;
+    CLI::Option *o_sigma, *o_pc, *o_bias, *o_zmin, *o_zmin_old, *o_rmin, *o_rmax, *o_max_neighbours;
     const cli::ToolInfo info{
         "granocentric-mc",
         "Monte Carlo of the modified granocentric model (Liu, Chen, Wu & Li, arXiv:1805.12391, steps (i)-(vii), "
@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
             o_max_neighbours = app.add_option("--max-neighbours", max_neighbours, "the paper's m: at most M potential neighbours, saturated cells counted (default 0: unlimited)");
             app.add_option("--include-next", include_next, "step (v), the neighbour that crosses Omega*: random (default, Bernoulli 1/2 per cell), never, always");
             app.add_option("--redistribute", redistribute, "step (vi), 4pi - Omega_tot: proportional (default, the paper), equal, none");
+            o_bias = app.add_option("--neighbour-bias", neighbour_bias, "step (i) for the neighbours: 0 (default, the paper) draws them from the size law P(r); K > 0 from (1 + K(r - 1)) P(r), the law of a neighbour when n_b(r) is linear (docs/model.md)");
             app.add_option("--gap-scaling", gap_scaling, "d_s absolute in r_p0 (absolute, default) or times (r_c + r_p)/2 (pair)");
             app.add_option("--flagged", flagged, "cells past the asymptote: exclude-volume (default: kept in n_b, Z, Omega) or exclude-all");
             app.add_option("--bins", bins, "number of equal-width size bins of the profiles (default: width 0.1)");
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
             if (o_rmin->count()) choices.r_min = r_min;
             if (o_rmax->count()) choices.r_max = r_max;
             if (o_pc->count()) choices.p_c = p_c;
+            if (o_bias->count()) choices.neighbour_bias = neighbour_bias;
             if (o_zmin->count() || o_zmin_old->count()) choices.z_min = z_min;
             if (o_max_neighbours->count()) choices.max_neighbours = max_neighbours;
             const ModelParams p = resolve_model_params(choices, prov);

@@ -131,7 +131,7 @@ SIZETOPO_KERNEL void cells_body(const FastParams& p, CellStream& st, CellScratch
         Cell& c = out[n];
         c = Cell{};
         if (st.filled == st.next) SIZETOPO_DISPATCH(refill_kernel, st, p);
-        c.r_c = st.radius[st.next];                          // (i) the centre
+        c.r_c = st.centre ? (*st.centre)(st.rng) : st.radius[st.next];  // (i) the centre (its own law: neighbour_bias)
         const bool heads = st.uniform[st.next] < 0.5;        // (v)'s Bernoulli(1/2), from the same entry
         ++st.next;
         const double r_c = c.r_c;

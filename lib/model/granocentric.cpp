@@ -39,6 +39,8 @@ void ModelParams::validate() const {
     if (!(omega_star > 0.0 && omega_star <= 4.0 * pi * (1 + 1e-12)))
         usage_error("--omega-star: Omega*_tot must lie in (0, 4] in units of pi, got " + std::to_string(omega_star / pi));
     if (z_min < 0) usage_error("--zmin: must be >= 0, got " + std::to_string(z_min));
+    if (!(neighbour_bias >= 0.0) || !std::isfinite(neighbour_bias))
+        usage_error("--neighbour-bias: must be a finite number >= 0, got " + std::to_string(neighbour_bias));
     if (max_neighbours < 0) usage_error("--max-neighbours: must be >= 0 (0 = unlimited), got " + std::to_string(max_neighbours));
 }
 
@@ -48,12 +50,15 @@ std::string ModelParams::describe() const {
       << " m=" << (max_neighbours ? std::to_string(max_neighbours) : std::string("unlimited"))
       << " include_next=" << to_string(include_next) << " redistribute=" << to_string(redistribution)
       << " gap_scaling=" << to_string(gap_scaling);
+    if (neighbour_bias != 0.0) o << " neighbour_bias=" << neighbour_bias;
     return o.str();
 }
 
 Granocentric::Granocentric(const ModelParams& p) : p_(p) {
     p_.validate();
     gap_ = make_gap_law(p_.gap);
+    neighbour_sizes_ = neighbour_size_distribution(p_.sizes, p_.neighbour_bias);
+    biased_ = p_.neighbour_bias > 0.0 && !p_.sizes.single_size();
 }
 
 }  // namespace sizetopo::model

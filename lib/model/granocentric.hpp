@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 #include "core/rng.hpp"
@@ -39,12 +40,21 @@ struct ModelParams {
     IncludeNext include_next = IncludeNext::random;
     Redistribution redistribution = Redistribution::proportional;
     GapScaling gap_scaling = GapScaling::absolute;
+    /// Step (i) for the potential neighbours: 0 (default, the paper) draws them from `sizes`;
+    /// K > 0 from the neighbour-number-weighted law w(r) P(r), w(r) = max(0, 1 + K (r - 1))
+    /// (neighbour_size_distribution; the centre is still drawn from `sizes`).
+    double neighbour_bias = 0;
 
     /// Usage error for p_c outside [0, 1], Omega* outside (0, 4 pi], z_min < 0, m < 0, bad sizes.
     void validate() const;
     /// One line, e.g. "lognormal sigma=0.4 ... omega*=2.2pi p_c=0.3 z_min=2 gap=rayleigh:1.28".
     std::string describe() const;
 };
+
+/// The law of the potential neighbours' radii for neighbour_bias K: `parent` itself for K = 0 or
+/// one size, else w(r) P(r) / <w>, w(r) = max(0, 1 + K (r - 1)), as a table of 4096 narrow classes
+/// between the parent's 1e-10 quantiles (lib/model/neighbour_sizes.cpp). Usage error for K < 0.
+SizeDistribution neighbour_size_distribution(const SizeDistribution& parent, double bias);
 
 /// One local cell.
 struct Cell {
@@ -75,11 +85,18 @@ struct CellScratch {
 /// (U - p_c) / (1 - p_c) is uniform and independent of the contact draw).
 struct CellStream {
     /// Block `stream` of a run seeded with `seed`: rng = Rng(seed, stream), lanes derived from it.
-    CellStream(const SizeDistribution& sizes, std::uint64_t seed, std::uint64_t stream)
-        : rng(seed, stream), lanes(rng), size(sizes) {}
+    /// With `centre_sizes`, the centres' radii are drawn from it (one draw from `rng` per cell)
+    /// instead of taken from the entries, whose radii then follow `sizes` for the neighbours only
+    /// (ModelParams::neighbour_bias; see Granocentric::centre_sizes()).
+    CellStream(const SizeDistribution& sizes, std::uint64_t seed, std::uint64_t stream,
+               const SizeDistribution* centre_sizes = nullptr)
+        : rng(seed, stream), lanes(rng), size(sizes) {
+        if (centre_sizes) centre.emplace(*centre_sizes);
+    }
     Rng rng;                 ///< the samplers' rare slow branches and truncation redraws
     LaneRng lanes;           ///< the batch draws
     FastSizeSampler size;
+    std::optional<FastSizeSampler> centre;  ///< the centres' law when it differs from the entries'
     static constexpr std::size_t batch = 512;  ///< entries drawn per refill (a multiple of LaneRng::lanes)
     static constexpr std::size_t chunk = 8;    ///< neighbours a cell evaluates at a time
     alignas(64) double radius[batch + chunk], uniform[batch + chunk], gap[batch + chunk];
@@ -92,6 +109,13 @@ public:
     explicit Granocentric(const ModelParams& p);
     const ModelParams& params() const { return p_; }
     const GapLaw& gap_law() const { return *gap_; }
+    /// The potential neighbours' size law (params().sizes unless neighbour_bias > 0).
+    const SizeDistribution& neighbour_sizes() const { return neighbour_sizes_; }
+    /// True when the neighbours' size law differs from the centres' (neighbour_bias > 0, not one size).
+    bool biased_neighbours() const { return biased_; }
+    /// What a stream of this model takes as CellStream's `centre_sizes`: nullptr, or the centres'
+    /// law when the neighbours' differs (then its `sizes` must be neighbour_sizes()).
+    const SizeDistribution* centre_sizes() const { return biased_ ? &p_.sizes : nullptr; }
 
     /// `count` successive cells of the stream into `out` (the fast path, vectorised for the CPU,
     /// core/simd.hpp; the same cells on every CPU). Per cell: the next entry of the stream's
@@ -112,6 +136,8 @@ public:
 private:
     ModelParams p_;
     std::unique_ptr<GapLaw> gap_;
+    SizeDistribution neighbour_sizes_;
+    bool biased_ = false;
 };
 
 /// The plain, obviously-correct per-cell loop: steps (i)-(vii) literally as the paper writes

@@ -28,6 +28,7 @@ io::ParameterSet parameter_set(const ModelParams& p, const RunSettings& s) {
     ps.set("max_neighbours", double(p.max_neighbours));
     ps.set("include_next", to_string(p.include_next));
     ps.set("redistribute", to_string(p.redistribution));
+    ps.set("neighbour_bias", p.neighbour_bias);
     ps.set("flagged", to_string(s.flagged));
     ps.set("cells", double(s.cells));
     ps.set("seed", double(s.seed));

@@ -38,7 +38,7 @@ RunResult run_monte_carlo(const Granocentric& model, const RunSettings& s) {
                 stats.clear();
                 const std::uint64_t first = b * s.block_cells;
                 const std::uint64_t count = std::min(s.block_cells, s.cells - first);
-                CellStream stream(model.params().sizes, s.seed, b);
+                CellStream stream(model.neighbour_sizes(), s.seed, b, model.centre_sizes());
                 if (s.keep_cells) slot_cells[k].clear();
                 for (std::uint64_t i = 0; i < count; i += batch) {
                     const std::size_t n = std::size_t(std::min<std::uint64_t>(batch, count - i));

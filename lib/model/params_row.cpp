@@ -127,6 +127,7 @@ ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
     if (c.include_next) p.include_next = parse_include_next(*c.include_next);
     if (c.redistribute) p.redistribution = parse_redistribution(*c.redistribute);
     if (c.gap_scaling) p.gap_scaling = parse_gap_scaling(*c.gap_scaling);
+    if (c.neighbour_bias) p.neighbour_bias = *c.neighbour_bias;
     return p;
 }
 

@@ -35,7 +35,7 @@ struct ModelChoices {
     std::string params_file, row_key;      ///< --params FILE --row KEY (both or neither)
     std::string pc_column;                 ///< --pc-column ("" : p_c_model, else p_c)
     std::optional<std::string> distribution, omega_star, gap, include_next, redistribute, gap_scaling;
-    std::optional<double> sigma, r_min, r_max, p_c;
+    std::optional<double> sigma, r_min, r_max, p_c, neighbour_bias;
     std::optional<int> z_min, max_neighbours;
 };
 
