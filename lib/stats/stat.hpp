@@ -46,6 +46,7 @@ std::unique_ptr<ParticleStatistic> make_stat_n_neighbours();
 std::unique_ptr<ParticleStatistic> make_stat_omega_tot();
 std::unique_ptr<ParticleStatistic> make_stat_z_geometric();
 std::unique_ptr<ParticleStatistic> make_stat_z_dem();
+std::unique_ptr<ParticleStatistic> make_stat_phi_cone();
 
 /// Sum over each particle's CSR entries of value(k) where keep(k).
 template <class Value, class Keep>

@@ -14,6 +14,7 @@ const std::vector<std::unique_ptr<ParticleStatistic>>& particle_statistics() {
         v.push_back(make_stat_omega_tot());
         v.push_back(make_stat_z_geometric());
         v.push_back(make_stat_z_dem());
+        v.push_back(make_stat_phi_cone());
         return v;
     }();
     return stats;

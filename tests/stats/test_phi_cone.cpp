@@ -1,0 +1,44 @@
+// Statistic "phi_cone" (the model's cones over a cell's own neighbours) on lattices of equal
+// spheres, where the navigation-map sheet between two spheres is the bisecting plane at h = D/2
+// from the centre: a cone of half-angle theta capped by it holds (pi/3) h^3 tan^2 theta, and the
+// proportional redistribution gives each of n equal neighbours 4 pi / n, cos theta = 1 - 2/n.
+#include <gtest/gtest.h>
+#include <cmath>
+#include "lattices.hpp"
+#include "stats/local_stats.hpp"
+
+using namespace sizetopo;
+using namespace sizetopo::stats;
+
+namespace {
+const double pi = 3.14159265358979323846;
+// phi of a centre of radius 1 with n equal neighbours at centre distance D, each cone capped by a plane
+double phi_of_planar_cones(int n, double D) {
+    const double c = 1.0 - 2.0 / n, tan2 = (1 - c * c) / (c * c), h = D / 2;
+    return (4.0 / 3.0) * pi / (n * pi / 3.0 * h * h * h * tan2);
+}
+void expect_phi_cone(const LocalStats& s, double value) {
+    const auto v = s.bulk_values("phi_cone");
+    ASSERT_FALSE(v.empty());
+    for (double x : v) ASSERT_NEAR(x, value, 1e-11);
+}
+}  // namespace
+
+TEST(PhiCone, TouchingLatticesGiveTheClosedFormOfTheModel) {
+    LocalStatsOptions o;
+    o.bulk.margin_over_r0 = 0;
+    const LocalStats fcc = compute_local_stats(lattice::face_centred_cubic(3, 2 * std::sqrt(2.0), 1.0, 1.0), o, "fcc");
+    expect_phi_cone(fcc, 100.0 / 132.0);  // docs/model.md: 4c^2/(n(1-c^2)), c = 1 - 2/n, n = 12
+    EXPECT_NEAR(phi_of_planar_cones(12, 2.0), 100.0 / 132.0, 1e-14);
+    o.bulk.margin_over_r0 = 3;
+    const LocalStats sc = compute_local_stats(lattice::simple_cubic(6, 6, 12, 2.0, 1.0, 1.0), o, "sc");
+    expect_phi_cone(sc, 16.0 / 30.0);  // n = 6; the true cube gives pi/6 = 0.5236
+}
+
+TEST(PhiCone, SeparatedLatticeUsesTheActualGaps) {
+    LocalStatsOptions o;
+    o.bulk.margin_over_r0 = 4;
+    const LocalStats s = compute_local_stats(lattice::simple_cubic(5, 5, 14, 2.5, 1.0, 1.0), o, "sc");
+    expect_phi_cone(s, phi_of_planar_cones(6, 2.5));  // 0.27307, d_s = 0.5
+    EXPECT_NEAR(phi_of_planar_cones(6, 2.5), (4.0 / 3.0) / (2 * std::pow(1.25, 4)), 1e-14);  // tan^2 = 5/4, h = 1.25
+}
