@@ -4,7 +4,7 @@ localstats) and compares it with what the model assumes (docs/model.md, steps (i
 then tabulates compare's distances for the model runs scripts/model_gap.sh made.
 
 Usage: model_gap.py OUT CASE_DIR... > model_gap.md
-  CASE_DIR holds local.h5 (with phi_cone), case.txt ("<name> <distribution> <sigma> <ad>")
+  CASE_DIR holds local.h5 (with phi_cone), case.txt ("<name> <distribution> <sigma> <ad> <run dir>")
   and, per model variant V, agreement_V.csv (compare -o) and mc_V.h5.
 Writes the Markdown tables to stdout and OUT/ingredients.csv, OUT/omega_by_r.csv.
 Lengths in r_p0, solid angles in units of pi where the column says so.
@@ -67,8 +67,64 @@ def model_sd(mc, name):
     return mu, float(math.sqrt(max(0.0, ((m - mu) ** 2 * p).sum()))), m, p
 
 
+def cone_volumes(rc, rp, ds, omega):
+    """Eq. 7 per cone as lib/model/geometry.hpp's capped_cone_volume writes it (inf past the
+    asymptote). A copy for this analysis only; ray_shares() checks it against localstats' phi_cone."""
+    D = rc + rp + ds
+    w = omega / (2 * PI)
+    a, b = ds + 2 * rc, ds + 2 * rp
+    den = b - D * w
+    safe = np.where(den > 0, den, 1.0)
+    return np.where(den > 0, PI * a ** 3 * b * w * (b + den) / (24 * safe ** 2), np.inf)
+
+
+def ray_shares(run_dir, local, every=2, rays=6000):
+    """The true solid-angle share of each navigation-map face, by casting `rays` directions
+    (a Fibonacci sphere) from the centre of every `every`-th bulk cell: along a direction u at
+    angle theta to neighbour j, the sheet between the two spheres is at
+    rho_j = (2 r_c + d_s)(2 r_p + d_s) / (2 [D cos theta - (r_c - r_p)]) (docs/model.md, (vii),
+    the corrected Eq. 6), the cell boundary at min_j rho_j, and the cell volume is the integral of
+    rho^3 / 3 over the sphere. Returns per-cell ratios to the tessellated V_c of: that ray volume
+    (a check of tessellate and of the sheet), the proportional cones (what phi_cone measures) and
+    cones with the true shares; and corr(Omega_i, true share) per cell."""
+    with h5py.File(os.path.join(run_dir, "packing.h5"), "r") as pk:
+        L = pk["particles/all/box/edges"][:]
+    with h5py.File(os.path.join(run_dir, "tess.h5"), "r") as th:
+        X, R = th["cells/position"][:], th["cells/radius"][:]
+        off, nbr, sh = th["cells/neighbour_offsets"][:], th["cells/neighbours"][:], th["cells/image_shift"][:]
+        V = th["cells/volume"][:]
+    r0 = local["r0"]
+    k = np.arange(rays) + 0.5
+    ct = 1 - 2 * k / rays
+    st = np.sqrt(1 - ct * ct)
+    ph = PI * (1 + 5 ** 0.5) * k
+    U = np.stack([st * np.cos(ph), st * np.sin(ph), ct], 1)
+    rows = []
+    for i in np.where(local["included"])[0][::every]:
+        s = slice(off[i], off[i + 1])
+        j = nbr[s]
+        E = X[j] + sh[s] * L - X[i]
+        Dm = np.linalg.norm(E, axis=1)
+        rc, rp = R[i] / r0, R[j] / r0
+        D = Dm / r0
+        d = D - rc - rp
+        den = 2 * (D * (U @ (E / Dm[:, None]).T) - (rc - rp))
+        rho = np.where(den > 0, (2 * rc + d) * (2 * rp + d) / np.where(den > 0, den, 1.0), np.inf)
+        share = np.bincount(rho.argmin(1), minlength=len(j)) * 4 * PI / rays
+        v_ray = (rho.min(1) ** 3 / 3).sum() * 4 * PI / rays
+        om = local["omega"][s]
+        v_prop = cone_volumes(rc, rp, d, 4 * PI * om / om.sum()).sum()
+        v_true = cone_volumes(rc, rp, d, share).sum()
+        vt = V[i] / r0 ** 3
+        phi_cone = local["phi_cone"][i]
+        if np.isfinite(phi_cone) and abs((4 / 3) * PI * rc ** 3 / v_prop - phi_cone) > 1e-6 * phi_cone:
+            sys.exit(f"model_gap.py: the Eq. 7 copy disagrees with localstats' phi_cone in cell {i} of {run_dir}")
+        rows.append((v_ray / vt, v_prop / vt, v_true / vt, np.corrcoef(om, share)[0, 1]))
+    return np.array(rows)
+
+
 def measure(case_dir):
-    name, dist, sigma, ad = open(os.path.join(case_dir, "case.txt")).read().split()
+    name, dist, sigma, ad, run_dir = open(os.path.join(case_dir, "case.txt")).read().split()
     with h5py.File(os.path.join(case_dir, "local.h5"), "r") as h:
         P, Q = h["particles"], h["pairs"]
         inc = P["included"][:].astype(bool)
@@ -158,6 +214,14 @@ def measure(case_dir):
     out["phi_global_cone"] = float(((4 / 3) * PI * r[ok] ** 3).sum() / ((4 / 3) * PI * r[ok] ** 3 / phic[ok]).sum())
     q = np.quantile(r[ok], [0, 1 / 3, 2 / 3, 1])
     out["cone_ratio_by_r_tercile"] = [float(ratio[(r[ok] >= lo) & (r[ok] <= hi)].mean()) for lo, hi in zip(q[:-1], q[1:])]
+    # the geometry split: true face shares by ray casting
+    rs = ray_shares(run_dir, {"r0": float(np.median(rad / r)), "included": inc, "omega": omp, "phi_cone": phic})
+    fin = np.isfinite(rs[:, 2])
+    out["ray_cells"] = int(len(rs))
+    out["v_ray_over_v_tess"], out["v_ray_over_v_tess_maxdev"] = float(rs[:, 0].mean()), float(np.abs(rs[:, 0] - 1).max())
+    out["v_prop_over_v_tess"] = float(rs[:, 1].mean())
+    out["v_trueshare_over_v_tess"], out["trueshare_valid"] = float(rs[fin, 2].mean()), float(fin.mean())
+    out["corr_omega_trueshare"] = float(np.nanmean(rs[:, 3]))
     # the model runs: their Omega_tot spread and Z law
     out["models"] = {}
     found = [os.path.basename(f)[len("agreement_"):-4] for f in glob.glob(os.path.join(case_dir, "agreement_*.csv"))]
@@ -224,6 +288,14 @@ def main():
         P(f"| {o['case']} | {f(o['cone_valid'])} | {f(o['phi_local_mean'],4)} | {f(o['phi_cone_mean'],4)} | "
           f"{f(o['cone_ratio_mean'])} ± {f(o['cone_ratio_sd'])} | {' / '.join(f(x) for x in o['cone_ratio_by_r_tercile'])} | "
           f"{f(o['cone_corr'])} | {f(o['phi_global_dem'],4)} / {f(o['phi_global_cone'],4)} |")
+    P("\nThe split of the geometry (every 2nd bulk cell, 6000 rays each): V_c by ray casting the sheets of Eq. 6 "
+      "(corrected) against tessellate's V_c; the model's proportional cones (Ω'_i = 4πΩ_i/Ω_tot) and cones given "
+      "each face's true solid-angle share, against V_c.\n")
+    P("| case | cells | V_ray/V_c (max \\|dev\\|) | V_cones,proportional/V_c | V_cones,true shares/V_c | corr(Ω_i, true share) |")
+    P("|---|---|---|---|---|---|")
+    for o in res:
+        P(f"| {o['case']} | {o['ray_cells']} | {f(o['v_ray_over_v_tess'],4)} ({o['v_ray_over_v_tess_maxdev']:.1e}) | "
+          f"{f(o['v_prop_over_v_tess'])} | {f(o['v_trueshare_over_v_tess'])} | {f(o['corr_omega_trueshare'])} |")
     P("\n## 6. Model runs against the DEM (compare's distances)\n")
     P("Profile errors are RMS over the size bins of (model − DEM)/SE_DEM.\n")
     P("| case | model | KS φ | KS n_b | KS Z | prof. φ | prof. Z | prof. n_b | ⟨n_b⟩ model / DEM | ⟨Z⟩ model / DEM | "

@@ -26,7 +26,7 @@ for run in "$root"/*/sigma*/ad*/seed*; do
   name=${dist}_sigma${sigma}_ad${ad}_${p[3]}
   d=$out/$name
   mkdir -p "$d"
-  echo "$name $dist $sigma $ad" > "$d/case.txt"
+  echo "$name $dist $sigma $ad $run" > "$d/case.txt"
   "$BIN/localstats" "$run/packing.h5" "$run/tess.h5" -o "$d/local.h5" --distributions "$d/pdfs" --profiles "$d/profiles.csv" \
     --particles-csv "$d/particles.csv" 2> "$d/localstats.log"
   # K of the n_b-weighted neighbour law from the cells' own n_b(r) = a + b r: K = b / (a + b)
