@@ -174,6 +174,10 @@ def measure(case_dir):
     out["binom_var_zmin2"] = float(((nbi - 2) * pb * (1 - pb)).mean())
     out["var_z_given_nb_zmin0"] = float(((zi - pp * nbi) ** 2).mean())
     out["binom_var_zmin0"] = float((nbi * pp * (1 - pp)).mean())
+    p1 = float((zi.mean() - 1) / (nbi.mean() - 1))
+    out["p_c_zmin1"] = p1
+    out["var_z_given_nb_zmin1"] = float(((zi - 1 - p1 * (nbi - 1)) ** 2).mean())
+    out["binom_var_zmin1"] = float(((nbi - 1) * p1 * (1 - p1)).mean())
     # the z_min = 2 rule
     for k in range(3):
         out[f"frac_z{k}"] = float((zi == k).mean())
@@ -255,14 +259,17 @@ def main():
           f"{f(o['r_mean_population'])} | {f(o['nb_fit_a'],2)} + {f(o['nb_fit_b'],2)} r | {f(o['neighbour_bias_K'])} | "
           f"{f(o['rp_mean_predicted_by_K'])} |")
     P("\n## 2. Contacts: a constant p_c per neighbour, z_min = 2 forced?\n")
-    P("| case | P(contact) by r_p tercile | Z/n_b by r_c tercile | p_c pooled | p_c Bernoulli (z_min 2) | "
-      "Var(Z∣n_b): DEM / binomial z_min 2 / binomial z_min 0 | Z = 0 / 1 / 2 / ≥3 (DEM) |")
-    P("|---|---|---|---|---|---|---|")
+    P("Var(Z∣n_b) is the mean squared residual of Z about z_min + p_c (n_b − z_min) in the DEM, against the "
+      "binomial variance (n_b − z_min) p_c (1 − p_c) the model gives, for z_min = 2, 1, 0 with p_c = "
+      "(⟨Z⟩ − z_min)/(⟨n_b⟩ − z_min).\n")
+    P("| case | P(contact) by r_p tercile | Z/n_b by r_c tercile | p_c: pooled (z_min 0) / z_min 1 / Bernoulli (z_min 2) | "
+      "Var(Z∣n_b) DEM : binomial, z_min 2 | z_min 1 | z_min 0 | Z = 0 / 1 / 2 / ≥3 (DEM) |")
+    P("|---|---|---|---|---|---|---|---|")
     for o in res:
         P(f"| {o['case']} | {' / '.join(f(x) for x in o['pc_by_rp_tercile'])} | "
-          f"{' / '.join(f(x) for x in o['z_over_nb_by_rc_tercile'])} | {f(o['p_c_pooled'])} | {f(o['p_c_bernoulli'])} | "
-          f"{f(o['var_z_given_nb_zmin2'],2)} (z_min 2 residual), {f(o['var_z_given_nb_zmin0'],2)} (z_min 0) / "
-          f"{f(o['binom_var_zmin2'],2)} / {f(o['binom_var_zmin0'],2)} | "
+          f"{' / '.join(f(x) for x in o['z_over_nb_by_rc_tercile'])} | {f(o['p_c_pooled'])} / {f(o['p_c_zmin1'])} / "
+          f"{f(o['p_c_bernoulli'])} | {f(o['var_z_given_nb_zmin2'],2)} : {f(o['binom_var_zmin2'],2)} | "
+          f"{f(o['var_z_given_nb_zmin1'],2)} : {f(o['binom_var_zmin1'],2)} | {f(o['var_z_given_nb_zmin0'],2)} : {f(o['binom_var_zmin0'],2)} | "
           f"{f(o['frac_z0'])} / {f(o['frac_z1'])} / {f(o['frac_z2'])} / {f(o['frac_z_ge3'])} |")
     P("\n## 3. Ω_tot against r: a constant Ω*?\n")
     P("| case | ⟨Ω_tot⟩/π | SD/π (DEM) | SD/π (model, fitted) | slope dΩ/dr /π ± SE | ⟨Ω_tot⟩/π in r quintiles (⟨r⟩: mean ± SE) |")
