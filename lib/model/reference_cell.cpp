@@ -3,6 +3,7 @@
 // printed), to check the fast path in Granocentric::cell().
 #include <cmath>
 #include <numbers>
+#include "core/error.hpp"
 #include "model/geometry.hpp"
 #include "model/granocentric.hpp"
 
@@ -10,6 +11,7 @@ namespace sizetopo::model {
 
 Cell reference_cell(const ModelParams& p, const GapLaw& gap, Rng& rng, SizeSampler& size) {
     constexpr double pi = std::numbers::pi;
+    if (p.neighbour_bias != 0.0) usage_error("reference_cell: --neighbour-bias is a variant of the fast path only (the reference is the paper's loop)");
     Cell c;
     c.r_c = size(rng);                                                    // (i) the centre
     const std::size_t chunk = p.max_neighbours > 0 ? std::size_t(p.max_neighbours) : 64;
