@@ -111,6 +111,15 @@ expect_fail "row naming a missing column rejected" 3 "params.csv.*foo" $MC --par
 expect_fail "missing params file is an I/O error" 4 "nope.csv" $MC --params nope.csv --row 0 --cells 10
 printf 'ds_over_r0,pdf\n0.1,1\n0.2,-1\n' > bad_hist.csv
 expect_fail "negative histogram weight rejected" 3 "bad_hist.csv" $MC --gap hist:bad_hist.csv --cells 10
+expect_fail "negative --neighbour-bias rejected" 2 "neighbour-bias" $MC --distribution gaussian --sigma 0.3 --neighbour-bias -0.5 --cells 10
+# --neighbour-bias K: recorded in mc.h5, fewer (larger) neighbours than K = 0, and 0 is the default bit for bit
+check neighbour_bias_recorded_and_lowers_nb bash -c "
+  $MC --preset ad12 --distribution gaussian --sigma 0.3 --cells 20000 --neighbour-bias 0.8 -o nb.h5 --summary b1.csv -q &&
+  h5dump -a /parameters/neighbour_bias nb.h5 | grep -q 0.8 &&
+  $MC --preset ad12 --distribution gaussian --sigma 0.3 --cells 20000 --neighbour-bias 0 --summary b0.csv -q &&
+  $MC --preset ad12 --distribution gaussian --sigma 0.3 --cells 20000 --summary bd.csv -q &&
+  diff <(data b0.csv) <(data bd.csv) >/dev/null &&
+  awk -F, 'NR == FNR { if (FNR == 2) a = \$2; next } FNR == 2 { exit !(\$2 < a - 0.3) }' <(data b0.csv) <(data b1.csv)"
 expect_fail "unwritable output rejected before running" 4 "no_such_dir" $MC --cells 10 -o no_such_dir/mc.h5
 # One spelling per option across tools: --z-min (as fitparams); the old --zmin stays, hidden.
 check z_min_spellings_agree bash -c "
