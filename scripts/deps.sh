@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Checks (and, as root, installs) the Debian packages sizetopo needs.
-# Usage: scripts/deps.sh check|install [GROUP...]   groups: build test bench sample slurm
+# Usage: scripts/deps.sh check|install [GROUP...]   groups: build test bench sample slurm analysis
+# (analysis: the measurement scripts scripts/protocol_study.sh and scripts/model_gap.sh)
 set -u
 declare -A GROUP
 GROUP[build]="g++ make pkg-config help2man libeigen3-dev libhdf5-dev hdf5-tools libcgal-dev libboost-dev libgmp-dev libmpfr-dev libcli11-dev libssl-dev"
@@ -8,6 +9,7 @@ GROUP[test]="libgtest-dev libgmock-dev libxml2-utils voro++ voro++-dev voronota 
 GROUP[bench]="libbenchmark-dev time"
 GROUP[sample]="gnuplot-nox povray"
 GROUP[slurm]="slurmctld slurmd slurm-client munge"
+GROUP[analysis]="python3-h5py python3-numpy"
 
 mode=${1:-check}; shift || true
 groups=${*:-build test bench sample}

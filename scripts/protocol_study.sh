@@ -11,6 +11,7 @@
 # Environment: BIN (build/bin), OUT (build/protocol), N (1000), SEEDS ("1 2 3"), JOBS (2),
 #   BASE (--distribution gaussian --sigma 0.4 --r-min 0.25 --feed-fraction 0.02).
 set -euo pipefail
+scripts/deps.sh check analysis || exit 1
 BIN=${BIN:-build/bin}
 OUT=${OUT:-build/protocol}
 SEEDS=${SEEDS:-"1 2 3"}
