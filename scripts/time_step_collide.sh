@@ -17,8 +17,7 @@ for c in "12 2e-6 0.5" "2.4 10e-6 0.5" "0.48 12.5e-6 1" "0.48 50e-6 0.5" "0.015 
   set -- $c; ad=$1 r0=$2 u0=$3
   rs=$(awk -v r="$r0" 'BEGIN { print 0.25 * r }')
   dt0=$(collide --r1 "$rs" --r2 "$rs" --v "$u0" | col 7)
-  tauc=$("$bin/collide" --r1 "$rs" --r2 "$rs" --v "$u0" --dt 1 2>/dev/null | grep -c . || true)
-  bound=$(awk -v t="$(rayleigh "$rs")" 'BEGIN { print t / 5 }')
+  bound=$(awk -v t="$(rayleigh "$rs")" 'BEGIN { print t / 5 }')  # T_R/5; deposit also bounds by tau_C/5
   for k in 1 3 10 30 100 300 1000; do
     dt=$(awk -v a="$dt0" -v k="$k" 'BEGIN { printf "%.6g", a * k }')
     awk -v d="$dt" -v b="$bound" 'BEGIN { exit !(d <= b) }' || break
