@@ -13,7 +13,9 @@ if [ "$stage" = deposit ]; then
 else
   dist=${parts[k-3]} sigma=${parts[k-2]#sigma} ad=${parts[k-1]#ad}
 fi
-if [ "$ad" = nonadh ]; then adhesion="--gamma 0"; else adhesion="--ad $ad"; fi
+# Non-adhesive: the gamma -> 0 limit of the contact model: Hertz (JKR without adhesion) and no
+# rolling resistance (Marshall's rolling stiffness 4 F_C (a/a_0)^(3/2) vanishes with F_C).
+if [ "$ad" = nonadh ]; then adhesion="--gamma 0 --normal hertz --rolling none"; else adhesion="--ad $ad"; fi
 pair=
 for entry in $pairs; do
   [ "${entry%%=*}" = "$ad" ] || continue
