@@ -169,7 +169,7 @@ bench-deposit-whole: tools
 # measured in the same run (scripts/bench_deposit_study.sh). Tens of minutes; not in `make bench`.
 .PHONY: bench-deposit-study
 bench-deposit-study: tools $(BUILD)/bench/deposit
-	BIN=$(BIN) BUILD=$(BUILD) STUDY_DEPOSIT_OPTS='$(PAPER_DEPOSIT_OPTS)' scripts/bench_deposit_study.sh
+	BIN=$(BIN) BUILD=$(BUILD) STUDY_DEPOSIT_OPTS='$(PAPER_DEPOSIT_OPTS)' STUDY_PAIRS='$(PAPER_PAIRS)' scripts/bench_deposit_study.sh
 
 # --- granocentric-mc benchmark (issue 3): cells/s for 1e7 ad12 cells, lognormal sigma 0.4 ---------
 .PHONY: bench-model

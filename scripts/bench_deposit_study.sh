@@ -5,7 +5,10 @@
 # integrated, the particle-steps an integrate-everything code needs for the same protocol (sum over
 # the steps of the spheres released), and that code's time at LAMMPS's rate on a settled bed of
 # the same size, measured in the same run (bench/lammps/deposit_lattice.in through bench/deposit's
-# lattice; skipped without `lmp`). ADS, N, SEED and THREADS change the set; results are kept in OUT.
+# lattice; skipped without `lmp`). ADS, N, SEED and THREADS change the set; results are kept in OUT
+# and reused. FROM=ROOT takes a run of the study tree ROOT (make paper: runs) instead of running it
+# again when ROOT/gaussian/sigma0.4/ad<A>/seed<SEED>/packing.h5 exists with N spheres: its wall time
+# is the one it recorded, on the threads it recorded (marked "from ROOT").
 set -euo pipefail
 BIN=${BIN:-build/bin}
 BUILD=${BUILD:-build}
@@ -27,16 +30,24 @@ fi
 
 printf '%-7s %-7s %9s %11s %13s %13s %8s %10s %9s %s\n' Ad threads wall_s steps integrated released ratio LAMMPS_s speedup "phi Z at_rest"
 for ad in $ADS; do
-  args=$(scripts/study_args.sh deposit "x/gaussian/sigma0.4/ad$ad/seed$SEED" "$N" "${STUDY_DEPOSIT_OPTS:-}")
+  args=$(scripts/study_args.sh deposit "x/gaussian/sigma0.4/ad$ad/seed$SEED" "$N" "${STUDY_DEPOSIT_OPTS:-}" "${STUDY_PAIRS:-}")
   for threads in $THREADS; do
     out=$OUT/ad${ad}_t$threads.h5
     log=$OUT/ad${ad}_t$threads.log
-    start=$(date +%s.%N)
-    # shellcheck disable=SC2086
-    "$BIN/deposit" $args --threads "$threads" -o "$out" 2> "$log"
-    end=$(date +%s.%N)
-    wall=$(echo "$end - $start" | bc)
     attr() { h5dump -a "/parameters/$1" "$out" 2>/dev/null | sed -n 's/^ *(0): *"\{0,1\}\([^"]*\)"\{0,1\}$/\1/p' | head -1; }
+    from=${FROM:+$FROM/gaussian/sigma0.4/ad$ad/seed$SEED/packing.h5}
+    if [ -n "$from" ] && [ -s "$from" ] && [ "$(out=$from attr n)" = "$N" ] &&
+       [ "$(h5dump -a /parameters/provenance/00_deposit/command_line "$from" 2>/dev/null | grep -o -- '--threads [0-9]*' | tail -1 | cut -d' ' -f2)" = "$threads" ]; then
+      out=$from; wall=$(attr wall_time); note="from $FROM"
+    elif [ -s "$out" ]; then
+      wall=$(attr wall_time); note="kept"
+    else
+      start=$(date +%s.%N)
+      # shellcheck disable=SC2086
+      "$BIN/deposit" $args --threads "$threads" -o "$out" 2> "$log"
+      end=$(date +%s.%N)
+      wall=$(echo "$end - $start" | bc); note=
+    fi
     steps=$(attr steps); integrated=$(attr particle_steps); released=$(attr released_particle_steps)
     phi=$(attr phi_bulk); z=$(attr z_bulk); rest=$(attr at_rest)
     rate=${lammps_rate[$threads]:-}
@@ -46,6 +57,6 @@ for ad in $ADS; do
       lammps_s=nan; speedup=nan
     fi
     printf '%-7s %-7s %9.1f %11.4g %13.4g %13.4g %8.1f %10.4g %9.1f %s %s %s\n' "$ad" "$threads" "$wall" "$steps" \
-      "$integrated" "$released" "$(echo "$released / $integrated" | bc -l)" "$lammps_s" "$speedup" "$phi" "$z" "$rest"
+      "$integrated" "$released" "$(echo "$released / $integrated" | bc -l)" "$lammps_s" "$speedup" "$phi" "$z" "$rest $note"
   done
 done
