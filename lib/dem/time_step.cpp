@@ -23,8 +23,12 @@ double hertz_contact_time(const PairCoefficients& pc, double speed) {
                             0.2);
 }
 
-TimeStep default_time_step(const ContactModel& model, const PairCoefficients& pc, double smallest_radius,
-                           double speed, double user_dt) {
+namespace {
+
+/// The candidates of both rules: T_R/20, τ_C/`jkr_divisor`, with `approach` the approach criterion
+/// 0.05 δ_C/v; without adhesion the Hertz contact time t_c(v)/50. Every candidate is recorded.
+TimeStep candidates(const ContactModel& model, const PairCoefficients& pc, double smallest_radius, double speed,
+                    double user_dt, double jkr_divisor, bool approach) {
     TimeStep t;
     t.rayleigh_time = rayleigh_time(smallest_radius, model.particle_material());
     t.dt = t.rayleigh_time / 20.0;
@@ -37,10 +41,10 @@ TimeStep default_time_step(const ContactModel& model, const PairCoefficients& pc
     };
     if (pc.pulloff_force > 0.0) {
         t.jkr_time = jkr_time(pc);
-        consider(t.jkr_time / 30.0, "jkr");
+        consider(t.jkr_time / jkr_divisor, "jkr");
         if (speed > 0.0) {
             t.approach_time = pc.critical_overlap / speed;
-            consider(0.05 * t.approach_time, "approach");
+            if (approach) consider(0.05 * t.approach_time, "approach");
         }
     } else if (speed > 0.0) {
         t.hertz_time = hertz_contact_time(pc, speed);
@@ -51,6 +55,18 @@ TimeStep default_time_step(const ContactModel& model, const PairCoefficients& pc
         t.criterion = "user";
     }
     return t;
+}
+
+}  // namespace
+
+TimeStep default_time_step(const ContactModel& model, const PairCoefficients& pc, double smallest_radius,
+                           double speed, double user_dt) {
+    return candidates(model, pc, smallest_radius, speed, user_dt, 30.0, true);
+}
+
+TimeStep bed_time_step(const ContactModel& model, const PairCoefficients& pc, double smallest_radius, double speed,
+                       double user_dt) {
+    return candidates(model, pc, smallest_radius, speed, user_dt, 10.0, false);
 }
 
 }  // namespace sizetopo::dem

@@ -29,5 +29,12 @@ double hertz_contact_time(const PairCoefficients& pc, double speed);
 /// `user_dt` overrides it (criterion "user"); the candidates are still recorded.
 TimeStep default_time_step(const ContactModel& model, const PairCoefficients& pc, double smallest_radius,
                            double speed, double user_dt = 0.0);
+/// The step of a deposition: Δt = min(T_R/20, τ_C/10) without the approach criterion (without
+/// adhesion as default_time_step). A bed's outcome depends on the sticking speed and on
+/// restitution far from it, which this step reproduces to 0.5 % and 3 % against the collision
+/// step, while the approach criterion at U0 would make the step up to 57× smaller where U0 is
+/// far above the sticking speed (docs/notes/2026-12-21-protocol.md, the time step).
+TimeStep bed_time_step(const ContactModel& model, const PairCoefficients& pc, double smallest_radius, double speed,
+                       double user_dt = 0.0);
 
 }  // namespace sizetopo::dem
