@@ -2,6 +2,7 @@
 #include "io/h5.hpp"
 #include "core/vec.hpp"
 #include <openssl/evp.h>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -120,10 +121,23 @@ void H5Out::write_raw(const std::string& path, hid_t file_type, hid_t mem_type, 
     group(parent_of(path));
     if (path_exists(file_.get(), path)) H5Ldelete(file_.get(), path.c_str(), H5P_DEFAULT);
     Handle space(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose);
-    Handle ds(H5Dcreate2(file_.get(), path.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-    if (!ds.valid()) internal_error("cannot create HDF5 dataset " + path);
     bool empty = false;
-    for (auto d : dims) empty |= d == 0;
+    hsize_t elements = 1;
+    for (auto d : dims) empty |= d == 0, elements *= d;
+    // Datasets of a thousand values and more are stored shuffled and deflated (lossless; a study's
+    // packings are kept in the repository, and observables and near-zero velocities shrink
+    // several-fold), in chunks of whole rows of at most 2^20 values.
+    Handle dcpl = property(H5P_DATASET_CREATE);
+    if (!empty && elements >= 1024 && H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
+        std::vector<hsize_t> chunk = dims;
+        const hsize_t row = elements / dims[0];
+        chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], (hsize_t(1) << 20) / row));
+        H5Pset_chunk(dcpl.get(), int(chunk.size()), chunk.data());
+        H5Pset_shuffle(dcpl.get());
+        H5Pset_deflate(dcpl.get(), 4);
+    }
+    Handle ds(H5Dcreate2(file_.get(), path.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
+    if (!ds.valid()) internal_error("cannot create HDF5 dataset " + path);
     if (!empty && H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
         internal_error("cannot write HDF5 dataset " + path);
     ds.reset();
