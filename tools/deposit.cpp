@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
             app.add_option("--floor-normal", p.floor_normal, "the floor's normal model (default: --normal's)")->group(m);
             contact_cli.emplace(app, p.contact, dem::ContactTool::deposit, m);
             auto* n = "Numerics, rest and limits";
-            app.add_option("--dt", p.dt, "time step, s (default: min(T_R/20, tau_C/30, 0.05 delta_C/U0))")->group(n);
+            app.add_option("--dt", p.dt, "time step, s (default: min(T_R/20, tau_C/10) of the smallest sphere and pair, without adhesion min(T_R/20, t_Hertz(U0)/50); collide's collision step is finer: docs/deposit.md)")->group(n);
             app.add_flag("--force-dt", p.force_dt, "run with a --dt above the stability bound")->group(n);
             app.add_option("--skin", p.skin, "Verlet skin, units of r0 (default 0.3)")->group(n);
             app.add_option("--check-every", p.check_every, "steps between rest checks and observable samples (default 1000)")->group(n);

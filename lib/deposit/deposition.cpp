@@ -61,7 +61,7 @@ void Deposition::setup(const Parameters& p) {
     const double m_min = dem::sphere_mass(r_min, particle.density);
     const auto smallest_pair = model_->pair(r_min, m_min, r_min, m_min);
     const double u0 = p.u0 / units_.velocity();
-    time_step_ = dem::default_time_step(*model_, smallest_pair, r_min, u0, p.dt / units_.time());
+    time_step_ = dem::bed_time_step(*model_, smallest_pair, r_min, u0, p.dt / units_.time());
     // Stability of velocity Verlet: a fifth of the shortest elastic (Rayleigh) or adhesive (τ_C)
     // time scale of the smallest pair; the accuracy criterion of §2.6 is 4–6× tighter.
     stability_bound_ = time_step_.rayleigh_time / 5.0;

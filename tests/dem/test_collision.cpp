@@ -124,3 +124,27 @@ TEST(Collision, WallImpactSticksBelowItsOwnCriticalSpeed) {
     s.speed = 2 * v;
     EXPECT_NEAR(run_collision(s).restitution, std::sqrt(1 - 0.25), 3e-3);
 }
+
+TEST(Collision, TheDepositionStepKeepsTheStickingSpeedAndTheRestitution) {
+    // deposit's step min(T_R/20, τ_C/10) (no approach criterion) against the collision step:
+    // the sticking speed within 0.5 % and e within 0.01 from 1.5 to 30 times it (α = 0.2),
+    // the bounds docs/notes/2026-12-21-protocol.md measured at the study's pairs.
+    ContactOptions o;
+    const ContactModel model(o, glass_like());
+    const auto pc = model.pair(radius, mass(), radius, mass());
+    const double speed = 1.0;
+    const auto bed = bed_time_step(model, pc, radius, speed), fine = default_time_step(model, pc, radius, speed);
+    EXPECT_DOUBLE_EQ(bed.dt, std::min(rayleigh_time(radius, glass_like()) / 20, jkr_time(pc) / 10));
+    EXPECT_EQ(fine.criterion, "approach");
+    EXPECT_GT(bed.dt, 3 * fine.dt) << "the approach criterion at 1 m/s is the finer one";
+    auto s = head_on(0.2, 0.1);
+    const double v_fine = find_sticking_velocity(s, 1e-4);
+    s.dt = bed.dt;
+    const double v_bed = find_sticking_velocity(s, 1e-4);
+    EXPECT_NEAR(v_bed, v_fine, 0.005 * v_fine);
+    for (double ratio : {1.5, 3.0, 10.0, 30.0}) {
+        auto a = head_on(0.2, ratio * v_fine), b = a;
+        b.dt = bed.dt;
+        EXPECT_NEAR(run_collision(b).restitution, run_collision(a).restitution, 0.01) << "v/v_s " << ratio;
+    }
+}
