@@ -46,10 +46,8 @@ std::size_t System::add_particle(const Vec3& x, const Vec3& v, const Vec3& w, do
     floor_coefficients_.push_back(floor_model_.wall(radius, mass));
     floor_history_.push_back(dem::ContactHistory{});
     contact_count_.push_back(0);
-    asleep_.push_back(0);
-    sleep_force_.push_back(Vec3::Zero());
-    undamped_for_.push_back(0);
-    sleep_capacity_.push_back(0.0);
+    sleepers_.add();
+    quiet_.add();
     // A sphere inserted out of everybody's reach joins the list with no pairs, and the list stays
     // valid: in a fill that saves most of the rebuilds the insertions would cost (one every ~150
     // steps at a dense pour, as often as the falling spheres trigger one).
@@ -208,7 +206,7 @@ System::ContactState System::contact_state() {
     if (model_.options().synchronized_history) {
         integrator_.synchronized_velocities(p, sync_v_, sync_w_);
         for (std::size_t k = 0; k < p.size(); ++k)
-            if (asleep_[k]) sync_v_[k].setZero(), sync_w_[k].setZero();  // a sleeper is at rest
+            if (sleepers_.asleep(k)) sync_v_[k].setZero(), sync_w_[k].setZero();  // a sleeper is at rest
         s.v = &sync_v_;
         s.w = &sync_w_;
     }
@@ -304,10 +302,7 @@ bool System::finish_particle(std::size_t k, bool next) {
     auto& p = particles_;
     Vec3 f = p.force[k], t = p.torque[k];
     double lambda = settling_damping_;
-    if (lambda == 0.0 && quiet_damping_ > 0.0) {
-        if (undamped_for_[k] == 0) lambda = quiet_damping_;
-        else --undamped_for_[k];
-    }
+    if (lambda == 0.0 && quiet_.on()) lambda = quiet_.lambda_for(k);
     if (lambda > 0.0 && contact_count_[k] > 0) {
         integrator_.local_damping(p, k, lambda, f, t);
         p.force[k] = f;
@@ -354,7 +349,7 @@ void System::steps(std::size_t count) {
         // then cost more than the step: ~8 µs against ~1 µs for 50 spheres here), one step at a
         // time over the awake spheres. Sleepers are put to sleep only between calls, so nothing is
         // advanced yet.
-        if (sleeping_ > 0 || n <= dem::parallel_threshold || quiet_damping_ > 0.0) {
+        if (sleepers_.count() > 0 || n <= dem::parallel_threshold || quiet_.on()) {
             step_awake();
             particle_steps_ += std::int64_t(awake_.size());
             --count;
@@ -428,10 +423,7 @@ void System::sleep(const std::vector<std::uint32_t>& which) {
     auto& p = particles_;
     std::vector<std::uint32_t> fresh;
     for (const std::uint32_t k : which) {
-        if (k >= p.size()) internal_error("sleep: particle " + std::to_string(k) + " out of range");
-        if (asleep_[k]) continue;
-        asleep_[k] = 1;
-        ++sleeping_;
+        if (!sleepers_.fall_asleep(k)) continue;
         p.velocity[k].setZero();
         p.angular_velocity[k].setZero();
         fresh.push_back(k);
@@ -446,49 +438,32 @@ void System::sleep(const std::vector<std::uint32_t>& which) {
     for (const std::uint32_t k : fresh) {
         for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
             const std::uint32_t c = as_i_contact_[e];
-            if (pairs_.touching[c] != 0.0 && asleep_[pairs_.j[c]]) model_.pair_forces(state.batch, c, c + 1, 0.0);
+            if (pairs_.touching[c] != 0.0 && sleepers_.asleep(pairs_.j[c])) model_.pair_forces(state.batch, c, c + 1, 0.0);
         }
         for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
             const std::uint32_t c = as_j_contact_[e];
-            if (pairs_.touching[c] != 0.0 && asleep_[pairs_.i[c]] && !is_fresh[pairs_.i[c]])
+            if (pairs_.touching[c] != 0.0 && sleepers_.asleep(pairs_.i[c]) && !is_fresh[pairs_.i[c]])
                 model_.pair_forces(state.batch, c, c + 1, 0.0);
         }
     }
     const double weight = integrator_.gravity().norm();
     for (const std::uint32_t k : fresh) {
-        Vec3 torque;
-        sum_pairs(k, sleep_force_[k], torque);
+        Vec3 force, torque;
+        sum_pairs(k, force, torque);
         double capacity = p.mass[k] * weight;
         auto add = [&](std::uint32_t c) {
             if (pairs_.touching[c] != 0.0) capacity += pairs_.force(c).norm() + pairs_.pulloff_force[c];
         };
         for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) add(as_i_contact_[e]);
         for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) add(as_j_contact_[e]);
-        sleep_capacity_[k] = capacity;
+        sleepers_.set_reference(k, force, capacity);
     }
 }
 
 void System::wake_all() {
-    if (sleeping_ == 0) return;
-    std::fill(asleep_.begin(), asleep_.end(), 0);
-    sleeping_ = 0;
+    if (sleepers_.count() == 0) return;
+    sleepers_.wake_all();
     awake_stale_ = true;
-}
-
-std::vector<System::SleepReference> System::sleep_references() const {
-    std::vector<SleepReference> out;
-    for (std::size_t k = 0; k < asleep_.size(); ++k)
-        if (asleep_[k]) out.push_back({std::uint32_t(k), sleep_force_[k], sleep_capacity_[k]});
-    return out;
-}
-
-void System::restore_sleep_references(const std::vector<SleepReference>& references) {
-    for (const auto& r : references) {
-        if (r.particle >= asleep_.size() || !asleep_[r.particle])
-            internal_error("restore_sleep_references: particle " + std::to_string(r.particle) + " is not asleep");
-        sleep_force_[r.particle] = r.force;
-        sleep_capacity_[r.particle] = r.capacity;
-    }
 }
 
 std::vector<std::uint8_t> System::grounded() const {
@@ -523,13 +498,14 @@ std::vector<std::uint8_t> System::within_hops(std::vector<std::uint8_t> marked, 
 
 void System::update_awake() {
     awake_.clear();
-    for (std::size_t k = 0; k < asleep_.size(); ++k)
-        if (!asleep_[k]) awake_.push_back(std::uint32_t(k));
+    const auto& asleep = sleepers_.flags();
+    for (std::size_t k = 0; k < asleep.size(); ++k)
+        if (!asleep[k]) awake_.push_back(std::uint32_t(k));
     // The table is in (i, j) order within each run, so the contacts of an awake i are one run of
     // consecutive indices: evaluated as a range, they go through the SIMD lanes.
     awake_runs_.clear();
     for (std::uint32_t c = 0; c < std::uint32_t(pairs_.size()); ++c) {
-        if (asleep_[pairs_.i[c]] && asleep_[pairs_.j[c]]) continue;
+        if (asleep[pairs_.i[c]] && asleep[pairs_.j[c]]) continue;
         if (!awake_runs_.empty() && awake_runs_.back().second == c)
             ++awake_runs_.back().second;
         else
@@ -568,27 +544,28 @@ void System::step_awake() {
     // their contacts with an awake sphere forms or breaks (their contact set is no longer the
     // one they fell asleep with, e.g. the sphere under them rolled away).
     // A sleeper touched by an awake sphere that does neither also wakes when its contact force
-    // has moved by more than wake_force_ of its capacity since it fell asleep (the sphere landed on
+    // has moved by more than the wake-force fraction of its capacity since it fell asleep (the sphere landed on
     // it, say, pushes it without a new contact).
     std::vector<std::uint32_t> woken, pressed;
-    const double wake2 = wake_speed_ * wake_speed_;
+    const double wake2 = sleepers_.wake_speed() * sleepers_.wake_speed();
+    const auto& asleep = sleepers_.flags();
     std::size_t e = 0;
     for (const auto& [first, end] : awake_runs_)
         for (std::uint32_t c = first; c < end; ++c, ++e) {
             const bool now = pairs_.touching[c] != 0.0, changed = now != (touching_before_[e] != 0.0);
             if (!now && !changed) continue;
             const std::uint32_t i = pairs_.i[c], j = pairs_.j[c];
-            if (changed) undamped_for_[i] = undamped_for_[j] = quiet_window_;
-            if (asleep_[i]) (changed || p.velocity[j].squaredNorm() > wake2 ? woken : pressed).push_back(i);
-            if (asleep_[j]) (changed || p.velocity[i].squaredNorm() > wake2 ? woken : pressed).push_back(j);
+            if (changed) quiet_.disturbed(i), quiet_.disturbed(j);
+            if (asleep[i]) (changed || p.velocity[j].squaredNorm() > wake2 ? woken : pressed).push_back(i);
+            if (asleep[j]) (changed || p.velocity[i].squaredNorm() > wake2 ? woken : pressed).push_back(j);
         }
-    if (std::isfinite(wake_force_) && !pressed.empty()) {
+    if (sleepers_.wakes_by_force() && !pressed.empty()) {
         std::sort(pressed.begin(), pressed.end());
         pressed.erase(std::unique(pressed.begin(), pressed.end()), pressed.end());
         for (const std::uint32_t k : pressed) {
             Vec3 force, torque;
             sum_pairs(k, force, torque);
-            if ((force - sleep_force_[k]).norm() > wake_force_ * sleep_capacity_[k]) woken.push_back(k);
+            if (sleepers_.pushed(k, force)) woken.push_back(k);
         }
     }
     if (!woken.empty()) {
@@ -602,15 +579,14 @@ void System::step_awake() {
         for (const std::uint32_t k : woken) {
             for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
                 const std::uint32_t c = as_i_contact_[e];
-                if (asleep_[pairs_.j[c]]) model_.pair_forces(batch, c, c + 1, 0.0);
+                if (asleep[pairs_.j[c]]) model_.pair_forces(batch, c, c + 1, 0.0);
             }
             for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
                 const std::uint32_t c = as_j_contact_[e];
-                if (asleep_[pairs_.i[c]] && !is_woken[pairs_.i[c]]) model_.pair_forces(batch, c, c + 1, 0.0);
+                if (asleep[pairs_.i[c]] && !is_woken[pairs_.i[c]]) model_.pair_forces(batch, c, c + 1, 0.0);
             }
         }
-        for (const std::uint32_t k : woken) asleep_[k] = 0;
-        sleeping_ -= woken.size();
+        sleepers_.wake(woken);
         update_awake();
     }
     for_each_index(awake_.size() > dem::parallel_threshold, awake_.size(), [&](std::size_t a) {

@@ -1,5 +1,7 @@
 // The many-body DEM system of a deposition: particles, the floor, a Verlet list whose contacts
-// keep their history across rebuilds, and a deterministic parallel force evaluation.
+// keep their history across rebuilds, and a deterministic parallel force evaluation. Who sleeps
+// and what wakes a sleeper (Sleepers), and the fill damping's windows (QuietDamping), are in
+// deposit/sleepers.hpp; this class decides when and evaluates what they need.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -13,6 +15,7 @@
 #include "dem/pair_table.hpp"
 #include "dem/particles.hpp"
 #include "deposit/neighbour_list.hpp"
+#include "deposit/sleepers.hpp"
 
 namespace sizetopo::deposit {
 
@@ -56,13 +59,10 @@ public:
     /// the elastic ringing of the bed in place (docs/deposit.md), while an arriving sphere and the
     /// spheres it lands on keep the model's own dissipation through their impact and
     /// rearrangement. 0: none. Steps then go through the awake path, which sees contacts change.
-    void set_quiet_damping(double lambda, std::uint32_t window) {
-        quiet_damping_ = lambda;
-        quiet_window_ = window;
-    }
+    void set_quiet_damping(double lambda, std::uint32_t window) { quiet_.set(lambda, window); }
     /// Per particle: steps left before it is damped again (for checkpoints), and its restore.
-    const std::vector<std::uint32_t>& undamped_for() const { return undamped_for_; }
-    void restore_undamped_for(const std::vector<std::uint32_t>& steps) { undamped_for_ = steps; }
+    const std::vector<std::uint32_t>& undamped_for() const { return quiet_.undamped_for(); }
+    void restore_undamped_for(const std::vector<std::uint32_t>& steps) { quiet_.restore(steps); }
     /// One velocity-Verlet step: kick–drift, wrap, lid, rebuild if needed, forces, (settling
     /// damping), kick.
     void step();
@@ -86,26 +86,22 @@ public:
     /// at-rest forces until the next step evaluates them).
     void wake_all();
     /// Scaled speed above which an awake sphere wakes the sleepers it touches.
-    void set_wake_speed(double speed) { wake_speed_ = speed; }
+    void set_wake_speed(double speed) { sleepers_.set_wake_speed(speed); }
     /// A sleeper also wakes when the sum of its contact forces differs from the sum when it fell
     /// asleep by more than `fraction` of its capacity m|g| + Σ_c (|F_c| + F_C,c) (weight, the
     /// forces it carried, the pull-off forces of its contacts).
-    void set_wake_force(double fraction) { wake_force_ = fraction; }
+    void set_wake_force(double fraction) { sleepers_.set_wake_force(fraction); }
     /// The reference of each sleeper for that test (for checkpoints), and its restore, after
     /// sleep() of the same spheres.
-    struct SleepReference {
-        std::uint32_t particle;
-        Vec3 force;
-        double capacity;
-    };
-    std::vector<SleepReference> sleep_references() const;
-    void restore_sleep_references(const std::vector<SleepReference>& references);
+    using SleepReference = Sleepers::Reference;
+    std::vector<SleepReference> sleep_references() const { return sleepers_.references(); }
+    void restore_sleep_references(const std::vector<SleepReference>& references) { sleepers_.restore(references); }
     /// The awake spheres, ascending.
     const std::vector<std::uint32_t>& awake() {
         if (awake_stale_) update_awake();
         return awake_;
     }
-    std::size_t awake_count() const { return particles_.size() - sleeping_; }
+    std::size_t awake_count() const { return particles_.size() - sleepers_.count(); }
     /// Σ over the steps of the spheres integrated (in this process).
     std::int64_t particle_steps() const { return particle_steps_; }
     /// Per particle: 1 when a chain of touching contacts joins it to the floor (the bed), 0 for
@@ -115,8 +111,8 @@ public:
     /// contacts away from one (hops < 0: any number).
     std::vector<std::uint8_t> within_hops(std::vector<std::uint8_t> seeds, int hops) const;
     /// Per particle: 1 while asleep.
-    const std::vector<std::uint8_t>& asleep() const { return asleep_; }
-    std::size_t sleeping() const { return sleeping_; }
+    const std::vector<std::uint8_t>& asleep() const { return sleepers_.flags(); }
+    std::size_t sleeping() const { return sleepers_.count(); }
 
     /// Touching contacts (pairs and floor), for checkpoints; restore() puts them back (after the
     /// particles are restored and before start()).
@@ -216,9 +212,7 @@ private:
     bool list_stale_ = true;
     double lid_ = std::numeric_limits<double>::infinity();
     double settling_damping_ = 0.0;
-    double quiet_damping_ = 0.0;
-    std::uint32_t quiet_window_ = 0;
-    std::vector<std::uint32_t> undamped_for_;  ///< per particle: steps until quiet damping applies
+    QuietDamping quiet_;
     // pairs_ holds two runs, each in (i, j) order: the contacts touching at the last rebuild
     // [0, touching_end_), then the other candidates.
     std::size_t touching_end_ = 0;
@@ -227,14 +221,9 @@ private:
     std::vector<std::uint32_t> as_j_start_, as_j_contact_, as_i_start_, as_i_contact_;
     std::vector<std::uint16_t> contact_count_;
     std::vector<Vec3> sync_v_, sync_w_;
-    // Sleeping: flags per particle, their count, the awake particles (ascending) and the runs
+    // Sleeping: who sleeps and their wake references; the awake particles (ascending) and the runs
     // [first, second) of table indices whose contacts have an awake end, valid while !awake_stale_.
-    std::vector<std::uint8_t> asleep_;
-    std::size_t sleeping_ = 0;
-    double wake_speed_ = std::numeric_limits<double>::infinity();
-    double wake_force_ = std::numeric_limits<double>::infinity();
-    std::vector<Vec3> sleep_force_;         ///< per particle: Σ pair forces when it fell asleep
-    std::vector<double> sleep_capacity_;    ///< per particle: the scale of the wake-force test
+    Sleepers sleepers_;
     std::vector<std::uint32_t> awake_;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> awake_runs_;
     std::vector<double> touching_before_;  ///< step_awake's scratch: touching of the runs before the step
