@@ -19,6 +19,10 @@ FITPARAMS ?= $(BIN)/fitparams
 GRANOCENTRIC_MC ?= $(BIN)/granocentric-mc
 COMPARE ?= $(BIN)/compare
 DEPOSIT_OPTS ?=
+# Options that do not change a deposit's result (e.g. --threads 1): on its command line, not in
+# deposit.args, so changing them re-runs nothing. A checkpoint every 10 minutes lets a long sweep
+# survive a killed session.
+DEPOSIT_RUN_OPTS ?= --checkpoint-wall 600
 TESS_OPTS ?=
 LOCAL_OPTS ?=
 FIT_OPTS ?=
@@ -35,8 +39,12 @@ UPDATE := scripts/update_if_changed.sh
 %/local.args: FORCE
 	@echo '$(STUDY_LOCAL_OPTS) $(LOCAL_OPTS)' | $(UPDATE) $@
 
+# A deposit interrupted (Ctrl-C, a session's end: SIGTERM) leaves packing.h5.ckpt.h5; the next make
+# continues it bit for bit when it is newer than deposit.args (else it is stale and starts over).
 %/packing.h5: %/deposit.args
-	$(RUN) $(DEPOSIT) $$(cat $<) --quiet -o $@
+	@if [ -s $@.ckpt.h5 ] && [ $@.ckpt.h5 -nt $< ]; then echo "$@: continuing its checkpoint"; \
+	  set -x; $(RUN) $(DEPOSIT) --resume $@.ckpt.h5 $(DEPOSIT_RUN_OPTS) --quiet -o $@; \
+	else set -x; $(RUN) $(DEPOSIT) $$(cat $<) $(DEPOSIT_RUN_OPTS) --quiet -o $@; fi
 %/tess.h5: %/packing.h5 %/tess.args
 	$(RUN) $(TESSELLATE) $< $$(cat $*/tess.args) -o $@
 %/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args

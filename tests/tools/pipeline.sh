@@ -77,3 +77,16 @@ check "changing LOCAL_OPTS re-runs localstats and downstream only" \
 check "changing MC_OPTS re-runs only the model" \
   test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 0 0 3"
 check "a stage can be swapped by a variable" bash -c "make -n -s tiny-study TINY_ROOT=$root TESSELLATE=/opt/other/tessellate TESS_OPTS=--x | grep -q /opt/other/tessellate"
+
+# A deposit interrupted mid-run leaves its checkpoint; the next make continues it (not a fresh
+# start) and ends with the packing the uninterrupted run makes, bit for bit.
+long_opts="--footprint 8 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --check-every 500 --max-steps 1200000 --threads 1 --bulk-margin 1"
+run=$WORK/resume/gaussian/sigma0.3/ad12/seed1
+make -s --no-print-directory $run/deposit.args TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > /dev/null
+timeout -s INT 1 make -s --no-print-directory $run/packing.h5 TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > /dev/null 2>&1 || true
+check "an interrupted deposit leaves its checkpoint and no packing" bash -c "[ -s $run/packing.h5.ckpt.h5 ] && [ ! -e $run/packing.h5 ]"
+make -s --no-print-directory $run/packing.h5 TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > $WORK/resume.out 2>&1
+"$SIZETOPO_BIN/deposit" $(cat $run/deposit.args) --quiet -o $WORK/whole.h5 2> /dev/null || true
+check "the next make continues the checkpoint to the uninterrupted run's packing, bit for bit" bash -c "
+  grep -q 'continuing its checkpoint' $WORK/resume.out && [ ! -e $run/packing.h5.ckpt.h5 ] &&
+  h5diff $run/packing.h5 $WORK/whole.h5 /particles/all/position && h5diff $run/packing.h5 $WORK/whole.h5 /particles/all/velocity"
