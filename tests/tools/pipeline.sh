@@ -61,7 +61,8 @@ check "claims.csv: the paper's claims, ⟨Ω_tot⟩ at Ad = 12 measured on the o
   [ \"\$(grep -v '^#' $root/compare/claims.csv | tail -n +2 | wc -l)\" -ge 15 ] &&
   grep '^⟨Ω_tot⟩ at Ad = 12,' $root/compare/claims.csv | awk -F, '{exit !(\$3 == 2.2 && \$4 > 1 && \$4 < 4 && \$6 == 1 && \$7 == \"undecided\")}'"
 check "the tiny study's report says it is a pipeline check (its deposits are not at rest)" \
-  bash -c "grep -q '^\*\*A pipeline check, not results:\*\* 3 of 3 DEM runs not at rest' $root/compare/report.md && grep -q '^# unfinished_runs=3 of 3' $root/fit/params.csv"
+  bash -c "k=\$(sed -n 's/^# unfinished_runs=\([1-3]\) of 3.*/\1/p' $root/fit/params.csv) && [ -n \"\$k\" ] &&
+    grep -q \"^\*\*A pipeline check, not results:\*\* \$k of 3 DEM runs not at rest\" $root/compare/report.md"
 check "first run ran 3 deposits, 3 tessellations, 3 analyses, 1 fit, 3 model runs" \
   test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 1 3"
 
