@@ -430,22 +430,8 @@ void System::sleep(const std::vector<std::uint32_t>& which) {
     }
     awake_stale_ = true;
     if (fresh.empty() || as_i_start_.size() != p.size() + 1) return;  // no table yet: no contacts
-    // Contacts between two sleepers keep the force of an evaluation at rest (each once: from its
-    // i, or from its j when i is not one of the new sleepers).
-    const auto state = contact_state();
-    std::vector<std::uint8_t> is_fresh(p.size(), 0);
-    for (const std::uint32_t k : fresh) is_fresh[k] = 1;
-    for (const std::uint32_t k : fresh) {
-        for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
-            const std::uint32_t c = as_i_contact_[e];
-            if (pairs_.touching[c] != 0.0 && sleepers_.asleep(pairs_.j[c])) model_.pair_forces(state.batch, c, c + 1, 0.0);
-        }
-        for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
-            const std::uint32_t c = as_j_contact_[e];
-            if (pairs_.touching[c] != 0.0 && sleepers_.asleep(pairs_.i[c]) && !is_fresh[pairs_.i[c]])
-                model_.pair_forces(state.batch, c, c + 1, 0.0);
-        }
-    }
+    // Contacts between two sleepers keep the force of an evaluation at rest.
+    evaluate_at_rest_with_sleepers(fresh, contact_state().batch, true);
     const double weight = integrator_.gravity().norm();
     for (const std::uint32_t k : fresh) {
         Vec3 force, torque;
@@ -464,6 +450,23 @@ void System::wake_all() {
     if (sleepers_.count() == 0) return;
     sleepers_.wake_all();
     awake_stale_ = true;
+}
+
+void System::evaluate_at_rest_with_sleepers(const std::vector<std::uint32_t>& group, const dem::PairBatch& batch,
+                                            bool touching_only) {
+    // Each contact once: from its i, or from its j when i is not in the group itself.
+    std::vector<std::uint8_t> in_group(particles_.size(), 0);
+    for (const std::uint32_t k : group) in_group[k] = 1;
+    auto evaluate = [&](std::uint32_t c, std::uint32_t other, bool counted_from_other) {
+        if ((!touching_only || pairs_.touching[c] != 0.0) && sleepers_.asleep(other) && !counted_from_other)
+            model_.pair_forces(batch, c, c + 1, 0.0);
+    };
+    for (const std::uint32_t k : group) {
+        for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e)
+            evaluate(as_i_contact_[e], pairs_.j[as_i_contact_[e]], false);
+        for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e)
+            evaluate(as_j_contact_[e], pairs_.i[as_j_contact_[e]], in_group[pairs_.i[as_j_contact_[e]]] != 0);
+    }
 }
 
 std::vector<std::uint8_t> System::grounded() const {
@@ -574,18 +577,7 @@ void System::step_awake() {
         // Their contacts with spheres that slept through this step were not evaluated: evaluate
         // them at rest (Δt = 0, both ends at v = Ω = 0), so the result depends only on positions
         // and histories, which checkpoints keep bit for bit (results are not kept).
-        std::vector<std::uint8_t> is_woken(n, 0);
-        for (const std::uint32_t k : woken) is_woken[k] = 1;
-        for (const std::uint32_t k : woken) {
-            for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) {
-                const std::uint32_t c = as_i_contact_[e];
-                if (asleep[pairs_.j[c]]) model_.pair_forces(batch, c, c + 1, 0.0);
-            }
-            for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) {
-                const std::uint32_t c = as_j_contact_[e];
-                if (asleep[pairs_.i[c]] && !is_woken[pairs_.i[c]]) model_.pair_forces(batch, c, c + 1, 0.0);
-            }
-        }
+        evaluate_at_rest_with_sleepers(woken, batch, false);
         sleepers_.wake(woken);
         update_awake();
     }

@@ -183,6 +183,11 @@ private:
     bool advance(std::size_t k, bool checkable);
     /// After a drift: particle k's wrap and lid, and (when `checkable`) whether it moved far.
     bool place(std::size_t k, bool checkable);
+    /// Evaluates at rest (Δt = 0) the contacts of the spheres `group` with sleepers (only the
+    /// touching ones with `touching_only`), each contact once; the group's spheres are still
+    /// flagged asleep (sleep() and the wake-up in step_awake() both need it).
+    void evaluate_at_rest_with_sleepers(const std::vector<std::uint32_t>& group, const dem::PairBatch& batch,
+                                        bool touching_only);
     /// A step while some spheres sleep: the awake ones and the contacts involving one.
     void step_awake();
     /// The awake spheres and the contacts involving one, after a rebuild or a change of who sleeps.
