@@ -61,6 +61,13 @@ endef
 define study
 $(1)_CASES := $(filter-out $(10),$(call study_cases,$(1),$(2),$(3),$(4)))
 $(1)_RUNS := $$(foreach c,$$($(1)_CASES),$$(foreach k,$(5),$(1)/$$(c)/seed$$(k)))
+$(1)_ALL_RUNS := $$($(1)_RUNS)
+# FINISHED_ONLY=1: the group stages (fits, model, compare) over the runs whose packing exists, and
+# no new deposit: the report of a sweep that is still running.
+ifneq ($$(FINISHED_ONLY),)
+$(1)_RUNS := $$(foreach r,$$($(1)_RUNS),$$(if $$(wildcard $$(r)/packing.h5),$$(r)))
+$(1)_CASES := $$(sort $$(foreach r,$$($(1)_RUNS),$$(patsubst $(1)/%/,%,$$(dir $$(r)))))
+endif
 $(1)_LOCALS := $$(addsuffix /local.h5,$$($(1)_RUNS))
 $(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
 # Keep every per-run file (they are intermediate to Make's pattern chains, not temporary).
@@ -73,7 +80,7 @@ $(1)/%: STUDY_PAIRS := $(11)
 
 # The laws in Ad (a + b exp(c x), three coefficients) need three Ad values; a study with fewer
 # fits the per-case parameters only.
-$(1)_LAWS := $(if $(word 3,$(4)),$(1)/fit/laws.csv)
+$(1)_LAWS := $$(if $$(word 3,$$(sort $$(foreach c,$$($(1)_CASES),$$(notdir $$(c))))),$(1)/fit/laws.csv)
 $(1)/fit/params.csv $$($(1)_LAWS) &: $$($(1)_LOCALS) $(1)/fit/fit.args
 	@mkdir -p $(1)/fit
 	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS))
@@ -130,9 +137,15 @@ $(eval $(call study,$(SMALL_ROOT),$(SMALL_DISTS),$(SMALL_SIGMAS),$(SMALL_ADS),$(
 $(SMALL_ROOT)/%: FIT_OPTS := --allow-unfinished $(FIT_OPTS)
 $(SMALL_ROOT)/%: COMPARE_OPTS := --allow-unfinished $(COMPARE_OPTS)
 
-.PHONY: paper paper-small paper-runs paper-small-runs
+.PHONY: paper paper-small paper-runs paper-small-runs reproduction
 paper: tools $(PAPER_ROOT)/compare/report.md
 	@echo "report: $(PAPER_ROOT)/compare/report.md"
+# docs/reproduction/: the paper study's report over the runs finished so far (all of them once the
+# sweep is done), its figures and tables, and the list of the runs that remain.
+REPRODUCTION ?= docs/reproduction
+reproduction: tools
+	$(MAKE) paper FINISHED_ONLY=1
+	@scripts/publish_report.sh $(PAPER_ROOT) $(REPRODUCTION) $(filter-out $(patsubst %/packing.h5,%,$(wildcard $(addsuffix /packing.h5,$($(PAPER_ROOT)_ALL_RUNS)))),$($(PAPER_ROOT)_ALL_RUNS))
 paper-small: tools $(SMALL_ROOT)/compare/report.md
 	@echo "report: $(SMALL_ROOT)/compare/report.md"
 # Only the DEM runs and their local statistics (useful on a cluster before the group stages).

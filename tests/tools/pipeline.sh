@@ -91,3 +91,18 @@ make -s --no-print-directory $run/packing.h5 TINY_ROOT=$WORK/resume TINY_DEPOSIT
 check "the next make continues the checkpoint to the uninterrupted run's packing, bit for bit" bash -c "
   grep -q 'continuing its checkpoint' $WORK/resume.out && [ ! -e $run/packing.h5.ckpt.h5 ] &&
   h5diff $run/packing.h5 $WORK/whole.h5 /particles/all/position && h5diff $run/packing.h5 $WORK/whole.h5 /particles/all/velocity"
+
+# FINISHED_ONLY=1: the group stages over the runs whose packing exists, and no deposit started.
+gone=$root/gaussian/sigma0.3/ad2.4/seed1
+mv $gone/packing.h5 $WORK/held.h5
+: > $log; m FINISHED_ONLY=1
+check "FINISHED_ONLY=1 fits, models and compares the finished runs only, and starts no deposit" bash -c "
+  [ \"$(count deposit) $(count fitparams) $(count granocentric-mc)\" = '0 1 2' ] && [ ! -e $gone/packing.h5 ] &&
+  [ \"\$(csvcol $root/fit/params.csv ad | tr '\n' ' ')\" = '0.48 12 ' ] &&
+  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '0.48 12 ' ]"
+scripts/publish_report.sh $root $WORK/published $gone > /dev/null
+check "publish_report.sh copies the report with its figures and tables and lists the runs left" bash -c "
+  cmp <(sed 's|, SVG beside it)|, SVG in $root/compare/ after a run)|' $root/compare/report.md) $WORK/published/report.md && cmp $root/fit/params.csv $WORK/published/params.csv &&
+  for f in \$(grep -o '([a-z0-9_]*\.png)' $WORK/published/report.md | tr -d '()'); do [ -s $WORK/published/\$f ] || exit 1; done &&
+  [ \"\$(cat $WORK/published/remaining.txt)\" = $gone ]"
+mv $WORK/held.h5 $gone/packing.h5
