@@ -1,4 +1,4 @@
-// System: contact bookkeeping across Verlet-list rebuilds and the deterministic force loop.
+// System: the step, sleeping and waking, and the deterministic force loop (system.hpp).
 #include "deposit/system.hpp"
 
 #include <omp.h>
@@ -16,9 +16,6 @@ namespace sizetopo::deposit {
 
 namespace {
 constexpr std::uint32_t floor_index = std::numeric_limits<std::uint32_t>::max();
-bool pair_less(std::uint32_t i1, std::uint32_t j1, std::uint32_t i2, std::uint32_t j2) {
-    return i1 < i2 || (i1 == i2 && j1 < j2);
-}
 /// body(0 .. count−1), shared by the team when `shared`, else serially with no parallel region at
 /// all (an empty region still costs ~0.3 µs, a tenth of a step on a few awake spheres).
 template <class Body> void for_each_index(bool shared, std::size_t count, Body body) {
@@ -52,8 +49,7 @@ std::size_t System::add_particle(const Vec3& x, const Vec3& v, const Vec3& w, do
     // valid: in a fill that saves most of the rebuilds the insertions would cost (one every ~150
     // steps at a dense pour, as often as the falling spheres trigger one).
     if (!list_stale_ && list_.add_if_isolated(box_, position, particles_.radius)) {
-        as_i_start_.push_back(as_i_start_.back());
-        as_j_start_.push_back(as_j_start_.back());
+        contacts_.add_isolated();
     } else {
         list_stale_ = true;
     }
@@ -71,130 +67,7 @@ void System::rebuild() {
                              double(steps_since_build_) * integrator_.dt());
     else
         list_.build(box_, particles_.position, particles_.radius, skin_);
-    const auto& candidates = list_.pairs();
-    const auto& p = particles_;
-    const auto& old_pairs = pairs_;
-    const std::size_t n = p.size(), old_count = old_pairs.size();
-    // Each thread takes the contacts whose i lies in its share of the particles: the candidates,
-    // the old table's two runs (touching at the last rebuild, then the rest) and the new table's
-    // two runs are all in (i, j) order, so every share is one contiguous piece of each, and the
-    // new table, its runs and its per-particle lists come out the same for any thread count.
-    const int threads = candidates.size() > 2 * dem::parallel_threshold ? omp_get_max_threads() : 1;
-    struct Origin {
-        std::uint32_t i, j;
-        std::size_t old;  ///< index in the old table, or `fresh`
-    };
-    constexpr std::size_t fresh = std::numeric_limits<std::size_t>::max();
-    std::vector<std::vector<Origin>> plans(threads);        // per share, in (i, j) order
-    std::vector<std::size_t> touching_in(threads + 1, 0), far_in(threads + 1, 0), plan_in(threads + 1, 0);
-    std::vector<std::vector<std::uint32_t>> j_counts(threads);  // per share: contacts per particle as j
-    as_i_start_.assign(n + 1, 0);
-    as_j_start_.assign(n + 1, 0);
-    dem::PairTable& merged = previous_pairs_;
-#pragma omp parallel num_threads(threads)
-    {
-        const int t = omp_get_thread_num();
-        const std::uint32_t i_lo = std::uint32_t(n * t / threads), i_hi = std::uint32_t(n * (t + 1) / threads);
-        // The first entry of a sorted range [begin, end) whose i is at least i0.
-        auto first_of = [](std::size_t begin, std::size_t end, std::uint32_t i0, auto i_of) {
-            while (begin < end) {
-                const std::size_t mid = begin + (end - begin) / 2;
-                if (i_of(mid) < i0) begin = mid + 1; else end = mid;
-            }
-            return begin;
-        };
-        auto old_i = [&](std::size_t c) { return old_pairs.i[c]; };
-        auto cand_i = [&](std::size_t c) { return candidates[c].i; };
-        std::size_t a = first_of(0, touching_end_, i_lo, old_i), a_end = first_of(0, touching_end_, i_hi, old_i);
-        std::size_t b = first_of(touching_end_, old_count, i_lo, old_i),
-                    b_end = first_of(touching_end_, old_count, i_hi, old_i);
-        const std::size_t c_begin = first_of(0, candidates.size(), i_lo, cand_i),
-                          c_end = first_of(0, candidates.size(), i_hi, cand_i);
-        // This share of the old table in (i, j) order: one merge of its two runs.
-        std::vector<std::uint32_t> old_sorted;
-        old_sorted.reserve(a_end - a + b_end - b);
-        while (a < a_end || b < b_end) {
-            const bool take_a = b == b_end || (a < a_end && pair_less(old_pairs.i[a], old_pairs.j[a], old_pairs.i[b],
-                                                                      old_pairs.j[b]));
-            old_sorted.push_back(std::uint32_t(take_a ? a++ : b++));
-        }
-        // Merge the new candidates with the old contacts: histories are carried over; an old
-        // touching contact missing from the new list (impossible while the skin exceeds the
-        // rupture distance, kept as a guarantee) stays, so no contact is lost or doubled.
-        auto& plan = plans[t];
-        plan.reserve(c_end - c_begin + 16);
-        std::size_t next = 0;
-        auto keep = [&](std::size_t c) { plan.push_back({old_pairs.i[c], old_pairs.j[c], c}); };
-        for (std::size_t k = c_begin; k < c_end; ++k) {
-            const auto& c = candidates[k];
-            while (next < old_sorted.size() &&
-                   pair_less(old_pairs.i[old_sorted[next]], old_pairs.j[old_sorted[next]], c.i, c.j)) {
-                if (old_pairs.touching[old_sorted[next]] != 0.0) keep(old_sorted[next]);
-                ++next;
-            }
-            if (next < old_sorted.size() && old_pairs.i[old_sorted[next]] == c.i && old_pairs.j[old_sorted[next]] == c.j)
-                keep(old_sorted[next++]);
-            else
-                plan.push_back({c.i, c.j, fresh});
-        }
-        for (; next < old_sorted.size(); ++next)
-            if (old_pairs.touching[old_sorted[next]] != 0.0) keep(old_sorted[next]);
-        auto bonded = [&](const Origin& o) { return o.old != fresh && old_pairs.touching[o.old] != 0.0; };
-        std::size_t touching = 0;
-        auto& j_count = j_counts[t];
-        j_count.assign(n, 0);
-        for (const auto& o : plan) {
-            touching += bonded(o);
-            ++as_i_start_[o.i + 1];  // i lies in this share
-            ++j_count[o.j];
-        }
-        touching_in[t + 1] = touching;
-        far_in[t + 1] = plan.size() - touching;
-        plan_in[t + 1] = plan.size();
-#pragma omp barrier
-#pragma omp single
-        {
-            for (int s = 0; s < threads; ++s) {
-                touching_in[s + 1] += touching_in[s];
-                far_in[s + 1] += far_in[s];
-                plan_in[s + 1] += plan_in[s];
-            }
-            touching_end_ = touching_in[threads];
-            merged.resize(plan_in[threads]);
-            as_j_contact_.assign(plan_in[threads], 0);
-            as_i_contact_.assign(plan_in[threads], 0);
-            // Per particle k, in partner order whatever the table order (so the force sums do not
-            // depend on when the list was built): first the contacts where k is j (partners
-            // i < k, ascending i), then those where k is i (partners j > k, ascending j).
-            for (std::size_t k = 0; k < n; ++k) {
-                as_i_start_[k + 1] += as_i_start_[k];
-                std::uint32_t as_j = 0;
-                for (const auto& counts : j_counts) as_j += counts[k];
-                as_j_start_[k + 1] = as_j_start_[k] + as_j;
-            }
-        }  // implicit barrier
-        // Where this share's contacts go: touching ones first, then the other candidates, each run
-        // in (i, j) order. The step evaluates contacts in blocks of SIMD lanes and skips a block
-        // with nobody in reach, so the far candidates (most of the list in a loose bed) cost a
-        // distance each.
-        std::vector<std::uint32_t> as_j_fill(n);  // next as_j_contact_ entry of each j for this share
-        for (std::size_t k = 0; k < n; ++k) {
-            std::uint32_t before = 0;
-            for (int s = 0; s < t; ++s) before += j_counts[s][k];
-            as_j_fill[k] = as_j_start_[k] + before;
-        }
-        std::size_t next_touching = touching_in[t], next_far = touching_end_ + far_in[t], e = plan_in[t];
-        for (const auto& o : plan) {
-            const std::uint32_t slot = std::uint32_t(bonded(o) ? next_touching++ : next_far++);
-            if (o.old != fresh)
-                merged.copy(slot, old_pairs, o.old);
-            else
-                merged.set(slot, o.i, o.j, model_.pair(p.radius[o.i], p.mass[o.i], p.radius[o.j], p.mass[o.j]), {});
-            as_i_contact_[e++] = slot;  // the plan is in (i, j) order
-            as_j_contact_[as_j_fill[o.j]++] = slot;
-        }
-    }
-    std::swap(pairs_, previous_pairs_);
+    contacts_.rebuild(list_.pairs(), particles_, model_);
     steps_since_build_ = 0;
     list_stale_ = false;
     awake_stale_ = true;
@@ -210,7 +83,7 @@ System::ContactState System::contact_state() {
         s.v = &sync_v_;
         s.w = &sync_w_;
     }
-    s.batch.table = &pairs_;
+    s.batch.table = &contacts_.pairs();
     s.batch.position = p.position.data();
     s.batch.velocity = s.v->data();
     s.batch.angular_velocity = s.w->data();
@@ -243,14 +116,14 @@ void System::plan_passes() {
 #pragma omp single
     {
         const int team = omp_get_num_threads();
-        contact_work_.plan({0, touching_end_, pairs_.size()}, team, 512, 8);
+        contact_work_.plan({0, contacts_.touching_end(), contacts_.pairs().size()}, team, 512, 8);
         particle_work_.plan({0, particles_.size()}, team, 128, 8);
     }  // (the single's barrier: the plans are ready for every thread)
 }
 
 void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt) {
     Vec3 f, t;
-    unsigned count = sum_pairs(k, f, t);
+    unsigned count = contacts_.sum(k, f, t);
     dem::ContactForces r;
     if (floor_ && floor_model_.wall_forces(floor_coefficients_[k], floor_wall_, particles_.position[k], v[k], w[k],
                                            floor_history_[k], dt, r)) {
@@ -261,41 +134,6 @@ void System::sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::
     particles_.force[k] = f;
     particles_.torque[k] = t;
     contact_count_[k] = std::uint16_t(count);
-}
-
-unsigned System::sum_pairs(std::size_t k, Vec3& force, Vec3& torque) const {
-    // Scalar accumulators and the table's arrays as raw pointers held in registers: through
-    // Eigen temporaries and the vectors' members, GCC spilled the sums and reloaded every array's
-    // address at each contact (this pass was a fifth of a step).
-    const auto& pairs = pairs_;
-    const double *touching = pairs.touching.data(), *fx = pairs.force_x.data(), *fy = pairs.force_y.data(),
-                 *fz = pairs.force_z.data();
-    const std::uint32_t *as_j = as_j_contact_.data(), *as_i = as_i_contact_.data();
-    double f0 = 0, f1 = 0, f2 = 0, t0 = 0, t1 = 0, t2 = 0;
-    unsigned count = 0;
-    {
-        const double *tx = pairs.torque_j_x.data(), *ty = pairs.torque_j_y.data(), *tz = pairs.torque_j_z.data();
-        for (std::uint32_t e = as_j_start_[k], end = as_j_start_[k + 1]; e < end; ++e) {
-            const std::uint32_t c = as_j[e];
-            if (touching[c] == 0.0) continue;  // out of reach: zero force (most candidates)
-            ++count;
-            f0 -= fx[c], f1 -= fy[c], f2 -= fz[c];
-            t0 += tx[c], t1 += ty[c], t2 += tz[c];
-        }
-    }
-    {
-        const double *tx = pairs.torque_i_x.data(), *ty = pairs.torque_i_y.data(), *tz = pairs.torque_i_z.data();
-        for (std::uint32_t e = as_i_start_[k], end = as_i_start_[k + 1]; e < end; ++e) {
-            const std::uint32_t c = as_i[e];
-            if (touching[c] == 0.0) continue;
-            ++count;
-            f0 += fx[c], f1 += fy[c], f2 += fz[c];
-            t0 += tx[c], t1 += ty[c], t2 += tz[c];
-        }
-    }
-    force = Vec3(f0, f1, f2);
-    torque = Vec3(t0, t1, t2);
-    return count;
 }
 
 bool System::finish_particle(std::size_t k, bool next) {
@@ -429,19 +267,18 @@ void System::sleep(const std::vector<std::uint32_t>& which) {
         fresh.push_back(k);
     }
     awake_stale_ = true;
-    if (fresh.empty() || as_i_start_.size() != p.size() + 1) return;  // no table yet: no contacts
+    if (fresh.empty() || !contacts_.covers(p.size())) return;  // no table yet: no contacts
     // Contacts between two sleepers keep the force of an evaluation at rest.
     evaluate_at_rest_with_sleepers(fresh, contact_state().batch, true);
     const double weight = integrator_.gravity().norm();
+    const auto& pairs = contacts_.pairs();
     for (const std::uint32_t k : fresh) {
         Vec3 force, torque;
-        sum_pairs(k, force, torque);
+        contacts_.sum(k, force, torque);
         double capacity = p.mass[k] * weight;
-        auto add = [&](std::uint32_t c) {
-            if (pairs_.touching[c] != 0.0) capacity += pairs_.force(c).norm() + pairs_.pulloff_force[c];
-        };
-        for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e) add(as_i_contact_[e]);
-        for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e) add(as_j_contact_[e]);
+        contacts_.for_each_contact(k, [&](std::uint32_t c, std::uint32_t) {
+            if (pairs.touching[c] != 0.0) capacity += pairs.force(c).norm() + pairs.pulloff_force[c];
+        });
         sleepers_.set_reference(k, force, capacity);
     }
 }
@@ -457,16 +294,13 @@ void System::evaluate_at_rest_with_sleepers(const std::vector<std::uint32_t>& gr
     // Each contact once: from its i, or from its j when i is not in the group itself.
     std::vector<std::uint8_t> in_group(particles_.size(), 0);
     for (const std::uint32_t k : group) in_group[k] = 1;
-    auto evaluate = [&](std::uint32_t c, std::uint32_t other, bool counted_from_other) {
-        if ((!touching_only || pairs_.touching[c] != 0.0) && sleepers_.asleep(other) && !counted_from_other)
-            model_.pair_forces(batch, c, c + 1, 0.0);
-    };
-    for (const std::uint32_t k : group) {
-        for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e)
-            evaluate(as_i_contact_[e], pairs_.j[as_i_contact_[e]], false);
-        for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e)
-            evaluate(as_j_contact_[e], pairs_.i[as_j_contact_[e]], in_group[pairs_.i[as_j_contact_[e]]] != 0);
-    }
+    const auto& pairs = contacts_.pairs();
+    for (const std::uint32_t k : group)
+        contacts_.for_each_contact(k, [&](std::uint32_t c, std::uint32_t other) {
+            const bool counted_from_other = other < k && in_group[other];
+            if ((!touching_only || pairs.touching[c] != 0.0) && sleepers_.asleep(other) && !counted_from_other)
+                model_.pair_forces(batch, c, c + 1, 0.0);
+        });
 }
 
 std::vector<std::uint8_t> System::grounded() const {
@@ -477,7 +311,7 @@ std::vector<std::uint8_t> System::grounded() const {
 
 std::vector<std::uint8_t> System::within_hops(std::vector<std::uint8_t> marked, int hops) const {
     const std::size_t n = particles_.size();
-    if (as_i_start_.size() != n + 1) return marked;  // no list yet: no contacts
+    if (!contacts_.covers(n)) return marked;  // no list yet: no contacts
     // Breadth-first over the touching contacts, one ring of neighbours per hop (the CSR lists of
     // both ends).
     std::vector<std::uint32_t> ring, next;
@@ -485,21 +319,18 @@ std::vector<std::uint8_t> System::within_hops(std::vector<std::uint8_t> marked, 
         if (marked[k]) ring.push_back(std::uint32_t(k));
     for (int hop = 0; !ring.empty() && (hops < 0 || hop < hops); ++hop) {
         next.clear();
-        auto visit = [&](std::uint32_t c, std::uint32_t other) {
-            if (pairs_.touching[c] != 0.0 && !marked[other]) marked[other] = 1, next.push_back(other);
-        };
-        for (const std::uint32_t k : ring) {
-            for (std::uint32_t e = as_i_start_[k]; e < as_i_start_[k + 1]; ++e)
-                visit(as_i_contact_[e], pairs_.j[as_i_contact_[e]]);
-            for (std::uint32_t e = as_j_start_[k]; e < as_j_start_[k + 1]; ++e)
-                visit(as_j_contact_[e], pairs_.i[as_j_contact_[e]]);
-        }
+        const auto& touching = contacts_.pairs().touching;
+        for (const std::uint32_t k : ring)
+            contacts_.for_each_contact(k, [&](std::uint32_t c, std::uint32_t other) {
+                if (touching[c] != 0.0 && !marked[other]) marked[other] = 1, next.push_back(other);
+            });
         std::swap(ring, next);
     }
     return marked;
 }
 
 void System::update_awake() {
+    const auto& pairs = contacts_.pairs();
     awake_.clear();
     const auto& asleep = sleepers_.flags();
     for (std::size_t k = 0; k < asleep.size(); ++k)
@@ -507,8 +338,8 @@ void System::update_awake() {
     // The table is in (i, j) order within each run, so the contacts of an awake i are one run of
     // consecutive indices: evaluated as a range, they go through the SIMD lanes.
     awake_runs_.clear();
-    for (std::uint32_t c = 0; c < std::uint32_t(pairs_.size()); ++c) {
-        if (asleep[pairs_.i[c]] && asleep[pairs_.j[c]]) continue;
+    for (std::uint32_t c = 0; c < std::uint32_t(pairs.size()); ++c) {
+        if (asleep[pairs.i[c]] && asleep[pairs.j[c]]) continue;
         if (!awake_runs_.empty() && awake_runs_.back().second == c)
             ++awake_runs_.back().second;
         else
@@ -518,6 +349,7 @@ void System::update_awake() {
 }
 
 void System::step_awake() {
+    const auto& pairs = contacts_.pairs();
     // The same step as step(), on the awake spheres only (their contacts in runs of SIMD lanes); a
     // sleeper keeps its position, zero velocities, forces and contact count. With more awake
     // spheres than the parallel threshold the team shares the per-particle and per-contact
@@ -539,7 +371,7 @@ void System::step_awake() {
     const auto &v = *state.v, &w = *state.w;
     touching_before_.clear();
     for (const auto& [first, end] : awake_runs_)
-        touching_before_.insert(touching_before_.end(), pairs_.touching.begin() + first, pairs_.touching.begin() + end);
+        touching_before_.insert(touching_before_.end(), pairs.touching.begin() + first, pairs.touching.begin() + end);
     for_each_index(awake_.size() > dem::parallel_threshold, awake_runs_.size(),
                    [&](std::size_t r) { model_.pair_forces(batch, awake_runs_[r].first, awake_runs_[r].second, dt); });
     // Sleepers wake now (ascending index), to be summed and kicked with the awake ones from this
@@ -555,9 +387,9 @@ void System::step_awake() {
     std::size_t e = 0;
     for (const auto& [first, end] : awake_runs_)
         for (std::uint32_t c = first; c < end; ++c, ++e) {
-            const bool now = pairs_.touching[c] != 0.0, changed = now != (touching_before_[e] != 0.0);
+            const bool now = pairs.touching[c] != 0.0, changed = now != (touching_before_[e] != 0.0);
             if (!now && !changed) continue;
-            const std::uint32_t i = pairs_.i[c], j = pairs_.j[c];
+            const std::uint32_t i = pairs.i[c], j = pairs.j[c];
             if (changed) quiet_.disturbed(i), quiet_.disturbed(j);
             if (asleep[i]) (changed || p.velocity[j].squaredNorm() > wake2 ? woken : pressed).push_back(i);
             if (asleep[j]) (changed || p.velocity[i].squaredNorm() > wake2 ? woken : pressed).push_back(j);
@@ -567,7 +399,7 @@ void System::step_awake() {
         pressed.erase(std::unique(pressed.begin(), pressed.end()), pressed.end());
         for (const std::uint32_t k : pressed) {
             Vec3 force, torque;
-            sum_pairs(k, force, torque);
+            contacts_.sum(k, force, torque);
             if (sleepers_.pushed(k, force)) woken.push_back(k);
         }
     }
@@ -588,21 +420,11 @@ void System::step_awake() {
     ++steps_since_build_;
 }
 
-std::vector<std::uint32_t> System::contacts_in_pair_order() const {
-    // as_i_contact_ lists, particle by particle, the contacts where it is i in ascending j; it
-    // covers the table from its first rebuild on (before that the table is empty).
-    if (as_i_contact_.size() != pairs_.size()) {
-        std::vector<std::uint32_t> all(pairs_.size());
-        for (std::size_t c = 0; c < all.size(); ++c) all[c] = std::uint32_t(c);
-        return all;
-    }
-    return as_i_contact_;
-}
-
 std::vector<StoredContact> System::stored_contacts() const {
+    const auto& pairs = contacts_.pairs();
     std::vector<StoredContact> out;
-    for (const std::uint32_t c : contacts_in_pair_order())
-        if (pairs_.touching[c] != 0.0) out.push_back({pairs_.i[c], pairs_.j[c], pairs_.history(c)});
+    for (const std::uint32_t c : contacts_.in_pair_order())
+        if (pairs.touching[c] != 0.0) out.push_back({pairs.i[c], pairs.j[c], pairs.history(c)});
     for (std::size_t k = 0; k < floor_history_.size(); ++k)
         if (floor_history_[k].touching) out.push_back({std::uint32_t(k), floor_index, floor_history_[k]});
     return out;
@@ -626,27 +448,18 @@ void System::restore_contacts(const std::vector<StoredContact>& stored) {
         ++contact_count_[s.j];
         pairs.push_back(s);
     }
-    std::sort(pairs.begin(), pairs.end(),
-              [](const StoredContact& a, const StoredContact& b) { return pair_less(a.i, a.j, b.i, b.j); });
-    pairs_.clear();
-    for (std::size_t c = 0; c < pairs.size(); ++c) {
-        const auto& s = pairs[c];
-        if (c > 0 && s.i == pairs[c - 1].i && s.j == pairs[c - 1].j)
-            internal_error("restore_contacts: duplicate contact (" + std::to_string(s.i) + ", " + std::to_string(s.j) +
-                           ")");
-        pairs_.push_back(s.i, s.j, model_.pair(p.radius[s.i], p.mass[s.i], p.radius[s.j], p.mass[s.j]), s.history);
-    }
-    touching_end_ = pairs_.size();  // one run, sorted (rebuild's precondition)
+    contacts_.restore(std::move(pairs), p, model_);
     rebuild();
 }
 
 std::vector<System::ContactReport> System::report_contacts() const {
+    const auto& pairs = contacts_.pairs();
     std::vector<ContactReport> out;
     const auto& p = particles_;
-    for (const std::uint32_t c : contacts_in_pair_order()) {
-        if (pairs_.touching[c] == 0.0) continue;
-        const std::uint32_t i = pairs_.i[c], j = pairs_.j[c];
-        auto history = pairs_.history(c);
+    for (const std::uint32_t c : contacts_.in_pair_order()) {
+        if (pairs.touching[c] == 0.0) continue;
+        const std::uint32_t i = pairs.i[c], j = pairs.j[c];
+        auto history = pairs.history(c);
         const auto r = model_.evaluate_pair(model_.pair(p.radius[i], p.mass[i], p.radius[j], p.mass[j]),
                                             box_.separation(p.position[i], p.position[j]), p.velocity[i],
                                             p.angular_velocity[i], p.velocity[j], p.angular_velocity[j], history, 0.0);

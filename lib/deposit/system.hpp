@@ -1,7 +1,8 @@
-// The many-body DEM system of a deposition: particles, the floor, a Verlet list whose contacts
-// keep their history across rebuilds, and a deterministic parallel force evaluation. Who sleeps
-// and what wakes a sleeper (Sleepers), and the fill damping's windows (QuietDamping), are in
-// deposit/sleepers.hpp; this class decides when and evaluates what they need.
+// The many-body DEM system of a deposition: particles, the floor, a Verlet list, and a
+// deterministic parallel force evaluation. The pair contacts carried across the list's rebuilds
+// are in deposit/contact_table.hpp; who sleeps and what wakes a sleeper (Sleepers), and the fill
+// damping's windows (QuietDamping), in deposit/sleepers.hpp; this class decides when and
+// evaluates what they need.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -12,18 +13,12 @@
 #include "dem/contact_model.hpp"
 #include "dem/integrator.hpp"
 #include "dem/parallel.hpp"
-#include "dem/pair_table.hpp"
 #include "dem/particles.hpp"
+#include "deposit/contact_table.hpp"
 #include "deposit/neighbour_list.hpp"
 #include "deposit/sleepers.hpp"
 
 namespace sizetopo::deposit {
-
-/// A touching contact's history, as stored in checkpoints (everything else is recomputed).
-struct StoredContact {
-    std::uint32_t i, j;  ///< i < j; j == UINT32_MAX means the floor
-    dem::ContactHistory history;
-};
 
 /// All quantities in the model's scaled units (dem/units.hpp).
 class System {
@@ -164,9 +159,6 @@ private:
     /// Particle k's force and torque from its contacts in partner order and the floor, and its
     /// contact count (pass 2 of a step, or of evaluate_forces).
     void sum_particle(std::size_t k, const std::vector<Vec3>& v, const std::vector<Vec3>& w, double dt);
-    /// The force and torque of particle k's pair contacts (the last results, in partner order)
-    /// and their number: the first part of sum_particle.
-    unsigned sum_pairs(std::size_t k, Vec3& force, Vec3& torque) const;
     /// The rest of a step for particle k after its sum: settling damping (if on) and the second
     /// kick; with `next`, also the next step's kick–drift and place(), whose answer it returns.
     bool finish_particle(std::size_t k, bool next);
@@ -192,8 +184,6 @@ private:
     void step_awake();
     /// The awake spheres and the contacts involving one, after a rebuild or a change of who sleeps.
     void update_awake();
-    /// Table indices of the pairs in (i, j) order, so outputs do not depend on the table's order.
-    std::vector<std::uint32_t> contacts_in_pair_order() const;
 
     dem::ContactModel model_;
     dem::ContactModel floor_model_;
@@ -206,24 +196,15 @@ private:
     std::vector<dem::PairCoefficients> floor_coefficients_;
     std::vector<dem::ContactHistory> floor_history_;
     VerletList list_;
-    // The candidate pairs of the Verlet list with their coefficients, the history that must
-    // survive rebuilds and the last evaluation's results.
-    dem::PairTable pairs_;
-    // The table before the last rebuild, kept for its memory: the next rebuild writes into it,
-    // so a fill (a rebuild every ~100 steps) does not map and fault in ~7 MB each time.
-    dem::PairTable previous_pairs_;
+    // The list's candidate pairs with their coefficients, histories and last results, and each
+    // particle's contacts in partner order.
+    ContactTable contacts_;
     std::size_t steps_since_build_ = 0;  ///< the partial rebuild's estimate of the next interval
     SharedWork contact_work_, particle_work_;  ///< the step's two passes, shared by the team
     bool list_stale_ = true;
     double lid_ = std::numeric_limits<double>::infinity();
     double settling_damping_ = 0.0;
     QuietDamping quiet_;
-    // pairs_ holds two runs, each in (i, j) order: the contacts touching at the last rebuild
-    // [0, touching_end_), then the other candidates.
-    std::size_t touching_end_ = 0;
-    // Per particle k: the contacts where k is j, as_j_contact_[as_j_start_[k] .. as_j_start_[k+1])
-    // (ascending i), and those where k is i, as_i_contact_[as_i_start_[k] .. as_i_start_[k+1]).
-    std::vector<std::uint32_t> as_j_start_, as_j_contact_, as_i_start_, as_i_contact_;
     std::vector<std::uint16_t> contact_count_;
     std::vector<Vec3> sync_v_, sync_w_;
     // Sleeping: who sleeps and their wake references; the awake particles (ascending) and the runs
