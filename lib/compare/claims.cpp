@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include "compare/distance.hpp"
 #include "compare/style.hpp"
 #include "core/error.hpp"
 #include "fit/group_params.hpp"
@@ -135,6 +136,57 @@ std::vector<Profile> profiles(const Study& s, std::vector<double> DemCase::*fiel
     return p;
 }
 
+// A weighted straight line mean = a + b r through a profile's bins with >= 10 particles (weights
+// 1/SEM²): its coefficients, weighted R² and the radii of the first and last bin used; `bins` < 3
+// means no line.
+struct Line {
+    double a = NAN, b = NAN, r2 = NAN, r_lo = NAN, r_hi = NAN;
+    int bins = 0;
+};
+Line weighted_line(const Profile& p) {
+    Line l;
+    std::vector<size_t> use;
+    for (size_t k = 0; k < p.r.size(); ++k)
+        if (p.count[k] >= 10 && p.sem[k] > 0) use.push_back(k);
+    l.bins = int(use.size());
+    if (use.size() < 3) return l;
+    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (size_t k : use) {
+        const double w = 1 / (p.sem[k] * p.sem[k]);
+        sw += w; sx += w * p.r[k]; sy += w * p.mean[k]; sxx += w * p.r[k] * p.r[k]; sxy += w * p.r[k] * p.mean[k];
+    }
+    l.b = (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
+    l.a = (sy - l.b * sx) / sw;
+    const double ybar = sy / sw;
+    double res = 0, tot = 0;
+    for (size_t k : use) {
+        const double w = 1 / (p.sem[k] * p.sem[k]);
+        res += w * std::pow(p.mean[k] - l.a - l.b * p.r[k], 2);
+        tot += w * std::pow(p.mean[k] - ybar, 2);
+    }
+    l.r2 = tot > 0 ? 1 - res / tot : NAN;
+    l.r_lo = p.r[use.front()];
+    l.r_hi = p.r[use.back()];
+    return l;
+}
+
+// The gaps d_s / r_p0 of every run at each Ad, pooled (non-adhesive first).
+std::map<double, std::vector<double>> gaps_by_ad(const Study& s) {
+    std::map<double, std::vector<double>> out;
+    for (const auto& r : s.runs) out[r.key.ad].insert(out[r.key.ad].end(), r.gaps.begin(), r.gaps.end());
+    return out;
+}
+
+// The centre of the fullest bin of width w (from 0) of positive samples.
+double histogram_mode(const std::vector<double>& x, double w) {
+    std::map<long, long> count;
+    for (double v : x) ++count[long(std::floor(v / w))];
+    long best = 0, most = -1;
+    for (const auto& [bin, n] : count)
+        if (n > most) best = bin, most = n;
+    return (double(best) + 0.5) * w;
+}
+
 // Largest (or smallest) pairwise profile distance over pairs the predicate accepts; n = pairs.
 std::pair<double, int> pair_distance(const Study& s, const std::vector<Profile>& p, const std::function<bool(size_t, size_t)>& accept,
                                      bool largest, std::string* which = nullptr) {
@@ -188,7 +240,7 @@ std::map<double, Estimate> by_ad(const Study& s, double RunStats::*field) {
 // Holds if the per-Ad means fall strictly as Ad grows, each step by more than 2 combined SE when
 // both SE are known; the text lists the means.
 Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, double RunStats::*field, const std::string& extra_rule,
-                     const std::function<bool(double last)>& end_check) {
+                     const std::function<bool(double last)>& end_check, double scale = 1, const std::string& unit = "") {
     Claim c;
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
@@ -201,8 +253,8 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         bool falls = true, decided = true;
         const Estimate* prev = nullptr;
         for (auto& [ad, est] : e) {
-            c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + num(est.mean) +
-                      (std::isfinite(est.se) ? " ± " + num(est.se, 2) : std::string());
+            c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + num(est.mean * scale) + unit +
+                      (std::isfinite(est.se) ? " ± " + num(est.se * scale, 2) + unit : std::string());
             if (prev) {
                 const double step = prev->mean - est.mean, se = std::hypot(prev->se, est.se);
                 if (!(step > 0)) falls = false;
@@ -211,7 +263,7 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
             prev = &est;
         }
         const bool end_ok = end_check(e.rbegin()->second.mean);
-        c.value = e.rbegin()->second.mean;
+        c.value = e.rbegin()->second.mean * scale;
         c.verdict = !falls || !end_ok ? Verdict::fails : decided ? Verdict::holds : Verdict::undecided;
     }
     c.rule = "per Ad, mean ± SE over runs; holds if the means fall as Ad grows, each step > 2 combined SE" + extra_rule;
@@ -267,6 +319,106 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                 &RunStats::p_c_bernoulli));
     out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12, &RunStats::rayleigh_scale,
                                 " r_p0"));
+    const RunPick adhesive = [](const RunStats& r) { return r.key.ad > 0; };
+    out.push_back(numeric_claim(s, "p_c, adhesive (every Ad > 0), pooled ΣZ/Σn_b", "≈ 0.3, slightly different between Ad (Fig. 5c)",
+                                paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_pooled));
+    out.push_back(numeric_claim(s, "p_c, adhesive (every Ad > 0), Bernoulli, as fitparams", "≈ 0.3, slightly different between Ad (Fig. 5c)",
+                                paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_bernoulli));
+    out.push_back(monotone_claim(s, "⟨Ω_tot⟩ falls as Ad grows", "from ≈ 3.2π (non-adhesive) to ≈ 2.2π (Fig. 5b)", &RunStats::omega_mean, "",
+                                 [](double) { return true; }, 1 / M_PI, "π"));
+    {
+        // The model draws neighbours until one constant Omega*_tot (the paper, after Clusel et al.
+        // 2009 and Newhall et al. 2011): a <Omega_tot> that changes with r biases n_b(r).
+        Claim c;
+        c.claim = "⟨Ω_tot⟩ does not depend on the particle radius";
+        c.paper = "independent of r (the model's constant Ω*_tot)";
+        int flat = 0, fitted = 0;
+        double worst = NAN;
+        std::string where;
+        for (const auto& dc : s.cases) {
+            const Line l = weighted_line(size_profile(dc.r, dc.omega, s.options.bin_width));
+            if (l.bins < 3) continue;
+            const double change = std::abs(l.b) * (l.r_hi - l.r_lo) / mean_of(dc.omega);
+            ++fitted;
+            flat += change <= 0.05;
+            if (!std::isfinite(worst) || change > worst) worst = change, where = style::case_label(dc.key);
+        }
+        c.n = fitted;
+        c.value = worst;
+        c.verdict = fitted == 0 ? Verdict::no_data : flat == fitted ? Verdict::holds : Verdict::fails;
+        c.ours = fitted ? std::to_string(flat) + " of " + std::to_string(fitted) + " cases flat; largest change " + num(worst * 100, 2) +
+                              " % (" + where + ")"
+                        : "–";
+        c.rule = "weighted straight line through the size bins (≥ 10 particles); holds if it changes by ≤ 5 % of ⟨Ω_tot⟩ "
+                 "across them in every case";
+        out.push_back(c);
+    }
+    const auto gaps = gaps_by_ad(s);
+    {
+        Claim c;
+        c.claim = "d_s: a peak near r_p0, gone beyond 4 r_p0, at Ad = 12 and 2.4";
+        c.paper = "peak at d_s = r_p0, decays to zero after 4 r_p0 (Fig. 6a, b)";
+        int ok = 0;
+        for (const double ad : {2.4, 12.0}) {
+            const auto it = gaps.find(ad);
+            if (it == gaps.end() || it->second.empty()) continue;
+            const auto& g = it->second;
+            const double mode = histogram_mode(g, 0.1);
+            const double beyond = double(std::count_if(g.begin(), g.end(), [](double x) { return x > 4; })) / double(g.size());
+            ++c.n;
+            ok += mode >= 0.5 && mode <= 1.5 && beyond < 0.05;
+            c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": peak at " + num(mode, 2) + " r_p0, " + num(beyond * 100, 2) +
+                      " % beyond 4 r_p0";
+        }
+        c.verdict = c.n == 0 ? Verdict::no_data : ok == c.n ? Verdict::holds : Verdict::fails;
+        if (c.n == 0) c.ours = "–";
+        c.rule = "gaps of every run at that Ad pooled; holds if the fullest bin of 0.1 r_p0 is within 0.5–1.5 r_p0 and < 5 % of the gaps "
+                 "exceed 4 r_p0, at each Ad with data";
+        out.push_back(c);
+    }
+    {
+        Claim c;
+        c.claim = "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive";
+        c.paper = "almost constant on 0–r_p0, drops to zero beyond r_p0 (Fig. 6c, d)";
+        int ok = 0;
+        const PiecewiseCdf uniform = PiecewiseCdf::from_histogram({0.0, 1.0}, {1.0});
+        for (const auto& [ad, g] : gaps) {
+            if (ad > 0.48 || g.empty()) continue;
+            std::vector<double> inside;
+            for (double x : g) if (x <= 1) inside.push_back(x);
+            const double share = double(inside.size()) / double(g.size());
+            const double ks = inside.empty() ? 1.0 : ks_distance(PiecewiseCdf::from_samples(inside), uniform);
+            ++c.n;
+            ok += share >= 0.9 && ks <= 0.1;
+            c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + num(share * 100, 3) + " % ≤ r_p0, KS to uniform " + num(ks, 2);
+        }
+        c.verdict = c.n == 0 ? Verdict::no_data : ok == c.n ? Verdict::holds : Verdict::fails;
+        if (c.n == 0) c.ours = "–";
+        c.rule = "gaps of every run at that Ad pooled; holds if ≥ 90 % are ≤ r_p0 and those are within KS 0.1 of uniform on [0, r_p0], "
+                 "at each Ad with data";
+        out.push_back(c);
+    }
+    {
+        Claim c;
+        c.claim = "d_s distribution at one Ad independent of σ and distribution";
+        c.paper = "PDFs for the same Ad almost identical (Fig. 6)";
+        double worst = NAN;
+        std::string which;
+        for (size_t i = 0; i < s.cases.size(); ++i)
+            for (size_t j = i + 1; j < s.cases.size(); ++j) {
+                if (s.cases[i].key.ad != s.cases[j].key.ad || s.cases[i].gaps.empty() || s.cases[j].gaps.empty()) continue;
+                const double ks = ks_distance(PiecewiseCdf::from_samples(s.cases[i].gaps), PiecewiseCdf::from_samples(s.cases[j].gaps));
+                ++c.n;
+                if (!std::isfinite(worst) || ks > worst)
+                    worst = ks, which = style::case_label(s.cases[i].key) + " vs " + style::case_label(s.cases[j].key);
+            }
+        c.value = worst;
+        c.verdict = c.n == 0 ? Verdict::no_data : worst <= 0.05 ? Verdict::holds : Verdict::fails;
+        c.ours = c.n == 0 ? "no pair of cases at one Ad" : "largest KS " + num(worst, 2) + " over " + std::to_string(c.n) +
+                                                              (c.n == 1 ? " pair (" : " pairs (") + which + ")";
+        c.rule = "two-sample KS distance of the gaps of every pair of cases at one Ad; holds if every pair ≤ 0.05";
+        out.push_back(c);
+    }
 
     // Shapes of the size profiles (Figs. 2 and 3).
     const auto nb = profiles(s, &DemCase::nb), phi = profiles(s, &DemCase::phi), z = profiles(s, &DemCase::z);
@@ -277,27 +429,11 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         int linear = 0, fitted = 0;
         double worst = NAN;
         for (const Profile& p : nb) {
-            // Weighted straight line through the bins with >= 10 particles; weighted R^2.
-            double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-            std::vector<size_t> use;
-            for (size_t k = 0; k < p.r.size(); ++k)
-                if (p.count[k] >= 10 && p.sem[k] > 0) use.push_back(k);
-            if (use.size() < 3) continue;
-            for (size_t k : use) {
-                const double w = 1 / (p.sem[k] * p.sem[k]);
-                sw += w; sx += w * p.r[k]; sy += w * p.mean[k]; sxx += w * p.r[k] * p.r[k]; sxy += w * p.r[k] * p.mean[k];
-            }
-            const double b = (sw * sxy - sx * sy) / (sw * sxx - sx * sx), a = (sy - b * sx) / sw, ybar = sy / sw;
-            double res = 0, tot = 0;
-            for (size_t k : use) {
-                const double w = 1 / (p.sem[k] * p.sem[k]);
-                res += w * std::pow(p.mean[k] - a - b * p.r[k], 2);
-                tot += w * std::pow(p.mean[k] - ybar, 2);
-            }
-            const double r2 = tot > 0 ? 1 - res / tot : NAN;
+            const Line l = weighted_line(p);
+            if (l.bins < 3) continue;
             ++fitted;
-            if (r2 >= 0.95) ++linear;
-            if (!std::isfinite(worst) || r2 < worst) worst = r2;
+            if (l.r2 >= 0.95) ++linear;
+            if (!std::isfinite(worst) || l.r2 < worst) worst = l.r2;
         }
         c.n = fitted;
         c.value = worst;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include "compare/figure.hpp"
 #include "compare/study.hpp"
 #include "core/error.hpp"
@@ -19,8 +20,13 @@ std::string dir() { return ::testing::TempDir(); }
 
 // A local.h5 with n bulk particles: phi uniform on [lo, lo + 0.2] (evenly spaced), n_b and Z
 // alternating between two values, one excluded particle that must be ignored.
+// Every particle has one contact and one gap, by default 0.5 + (i mod 10)/10 r_p0.
+// `gap(u)` gives the non-contact gap d_s / r_p0 of particle i at u = (i + 0.5) / (n + 1) (a quantile
+// function: the gaps then follow its distribution); `omega(r)` its Omega_tot.
+using Quantile = std::function<double(double)>;
 void write_local(const std::string& path, const std::string& distribution, double sigma, double ad, double phi_lo,
-                 double nb_a, double nb_b, double z_a, double z_b, int n = 4000) {
+                 double nb_a, double nb_b, double z_a, double z_b, int n = 4000, const Quantile& gap = {},
+                 const std::function<double(double)>& omega = {}) {
     io::H5Out out;
     std::vector<double> r, phi, z, nb, om;
     std::vector<std::int32_t> included;
@@ -29,7 +35,7 @@ void write_local(const std::string& path, const std::string& distribution, doubl
         phi.push_back(phi_lo + 0.2 * (i + 0.5) / n);
         nb.push_back(i % 2 ? nb_b : nb_a);
         z.push_back(i % 2 ? z_b : z_a);
-        om.push_back(2.2 * M_PI);
+        om.push_back(omega ? omega(r.back()) : 2.2 * M_PI);
         included.push_back(1);
     }
     r.push_back(1); phi.push_back(0.99); nb.push_back(99); z.push_back(99); om.push_back(0); included.push_back(0);
@@ -48,7 +54,7 @@ void write_local(const std::string& path, const std::string& distribution, doubl
     std::vector<std::int64_t> neighbours;   // both of particle i's neighbours are particle i + 1 (the last one's: 0)
     for (int i = 0; i <= n; ++i) {
         ds.push_back(0.0); contact.push_back(1);
-        ds.push_back(0.5 + (i % 10) / 10.0); contact.push_back(0);
+        ds.push_back(gap ? gap((i + 0.5) / (n + 1)) : 0.5 + (i % 10) / 10.0); contact.push_back(0);
         neighbours.push_back((i + 1) % (n + 1));
         neighbours.push_back((i + 1) % (n + 1));
         offsets.push_back(2 * (i + 1));
@@ -412,4 +418,83 @@ TEST(CompareClaims, CasesOverSeedsAndTheClaimsCsv) {
     EXPECT_EQ(t.text(1, "verdict"), "agrees");
     EXPECT_NEAR(t.number(1, "ours_mean"), 2.2, 1e-12);
     EXPECT_FALSE(t.meta("provenance.00.tool").empty());
+}
+
+namespace {
+const Claim& find_claim(const std::vector<Claim>& claims, const std::string& name) {
+    const auto it = std::find_if(claims.begin(), claims.end(), [&](const Claim& c) { return c.claim == name; });
+    if (it == claims.end()) throw std::runtime_error("no claim " + name);
+    return *it;
+}
+// One run per (Ad, gap law, Omega(r)), Gaussian sigma 0.4 unless given; each with the same model.
+struct RunSpec { double ad; Quantile gap; std::function<double(double)> omega; double sigma = 0.4; };
+Study study_of(const std::vector<RunSpec>& specs) {
+    CompareOptions o;
+    int k = 0;
+    for (const auto& r : specs) {
+        const std::string p = dir() + "/spec" + std::to_string(k++) + ".h5";
+        write_local(p, "gaussian", r.sigma, r.ad, 0.3, 10, 12, 4, 6, 4000, r.gap, r.omega);
+        o.dem.push_back(p);
+    }
+    write_model(dir() + "/mspec.h5", "gaussian", 0.4, "sigma=0.4,distribution=gaussian");
+    o.model = {dir() + "/mspec.h5"};
+    Study s = load_study(o);
+    compute_agreement(s);
+    return s;
+}
+const Quantile rayleigh1 = [](double u) { return std::sqrt(-2 * std::log(1 - u)); };  // mode 1, 3.4e-4 beyond 4
+const Quantile uniform1 = [](double u) { return u; };
+const Quantile exponential = [](double u) { return -0.3 * std::log(1 - u); };        // mode at 0
+}  // namespace
+
+TEST(CompareClaims, TheGapLawClaimsFollowTheGapsDistribution) {
+    // Rayleigh gaps (scale r_p0: mode r_p0) at Ad = 12 and 2.4, uniform ones on [0, r_p0] at 0.48
+    // and non-adhesive: both claims hold; and two sigmas with the same gaps at one Ad: KS 0.
+    const auto ok = evaluate_claims(study_of({{12, rayleigh1, {}}, {2.4, rayleigh1, {}}, {0.48, uniform1, {}}, {0, uniform1, {}},
+                                              {0.48, uniform1, {}, 0.2}}));
+    const Claim& peak = find_claim(ok, "d_s: a peak near r_p0, gone beyond 4 r_p0, at Ad = 12 and 2.4");
+    EXPECT_EQ(peak.verdict, Verdict::holds) << peak.ours;
+    EXPECT_EQ(peak.n, 2);
+    EXPECT_NE(peak.ours.find("peak at 0.95 r_p0"), std::string::npos) << peak.ours;  // the bin [0.9, 1.0) holds the mode 1
+    const Claim& flat = find_claim(ok, "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive");
+    EXPECT_EQ(flat.verdict, Verdict::holds) << flat.ours;
+    EXPECT_EQ(flat.n, 2);
+    EXPECT_NE(flat.ours.find("100 % ≤ r_p0"), std::string::npos) << flat.ours;
+    const Claim& same = find_claim(ok, "d_s distribution at one Ad independent of σ and distribution");
+    EXPECT_EQ(same.n, 1);
+    EXPECT_NEAR(same.value, 0, 1e-12);
+    EXPECT_EQ(same.verdict, Verdict::holds);
+    // Swapped: exponential gaps (mode 0) at Ad = 12 and Rayleigh ones (39 % below r_p0) at 0.48.
+    const auto bad = evaluate_claims(study_of({{12, exponential, {}}, {0.48, rayleigh1, {}}, {0.48, uniform1, {}, 0.2}}));
+    EXPECT_EQ(find_claim(bad, "d_s: a peak near r_p0, gone beyond 4 r_p0, at Ad = 12 and 2.4").verdict, Verdict::fails);
+    const Claim& notflat = find_claim(bad, "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive");
+    EXPECT_EQ(notflat.verdict, Verdict::fails) << notflat.ours;
+    // Pooled at Ad = 0.48: half Rayleigh (1 - e^-1/2 = 39.3 % of them <= 1), half uniform.
+    EXPECT_NE(notflat.ours.find("69.7 % ≤ r_p0"), std::string::npos) << notflat.ours;
+    const Claim& differ = find_claim(bad, "d_s distribution at one Ad independent of σ and distribution");
+    EXPECT_EQ(differ.verdict, Verdict::fails);
+    EXPECT_GT(differ.value, 0.3);  // sup |F_Rayleigh - F_uniform| = 0.39 at 1 (sampled)
+}
+
+TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) {
+    const auto flat = evaluate_claims(study_of({{12, {}, [](double) { return 2.2 * M_PI; }}, {0, {}, [](double) { return 3.2 * M_PI; }}}));
+    const Claim& f = find_claim(flat, "⟨Ω_tot⟩ does not depend on the particle radius");
+    EXPECT_EQ(f.verdict, Verdict::holds);
+    EXPECT_NEAR(f.value, 0, 1e-9);
+    const Claim& falls = find_claim(flat, "⟨Ω_tot⟩ falls as Ad grows");
+    EXPECT_EQ(falls.verdict, Verdict::holds);  // one run per Ad: steps without an SE count by their sign
+    EXPECT_NE(falls.ours.find("non-adhesive: 3.2π; Ad = 12: 2.2π"), std::string::npos) << falls.ours;
+    EXPECT_NEAR(falls.value, 2.2, 1e-9);
+    // Omega = (2 + 0.5 r) pi on r in [0.6, 1.4]: the line changes by 0.5 * 0.7 (the bin centres
+    // used, 0.65 .. 1.35) / 2.5 = 14 % of its mean; and rising with Ad.
+    const auto sloped = evaluate_claims(study_of({{12, {}, [](double r) { return (2 + 0.5 * r) * M_PI; }}, {0, {}, [](double) { return 2.0 * M_PI; }}}));
+    const Claim& s = find_claim(sloped, "⟨Ω_tot⟩ does not depend on the particle radius");
+    EXPECT_EQ(s.verdict, Verdict::fails);
+    EXPECT_NEAR(s.value, 0.5 * 0.7 / 2.5, 0.01);
+    EXPECT_EQ(find_claim(sloped, "⟨Ω_tot⟩ falls as Ad grows").verdict, Verdict::fails);
+    // p_c over every adhesive run: three seeds at Ad = 12 (5/11) and one at 2.4 (6/12).
+    const Study two = two_case_study(3);
+    const Claim& pc = find_claim(evaluate_claims(two), "p_c, adhesive (every Ad > 0), pooled ΣZ/Σn_b");
+    EXPECT_EQ(pc.n, 4);
+    EXPECT_NEAR(pc.value, (3 * 5.0 / 11 + 0.5) / 4, 1e-12);
 }
