@@ -187,6 +187,27 @@ double histogram_mode(const std::vector<double>& x, double w) {
     return (double(best) + 0.5) * w;
 }
 
+// A claim about the law of the gaps at some Ad values: `test` decides each Ad's pooled gaps (and
+// says what it found); holds when every Ad with data passes.
+Claim gap_law_claim(const std::map<double, std::vector<double>>& gaps, std::string claim, std::string paper_text, const std::string& rule,
+                    const std::function<bool(double ad)>& at, const std::function<bool(const std::vector<double>&, std::string&)>& test) {
+    Claim c;
+    c.claim = std::move(claim);
+    c.paper = std::move(paper_text);
+    int ok = 0;
+    for (const auto& [ad, g] : gaps) {
+        if (!at(ad) || g.empty()) continue;
+        std::string text;
+        ++c.n;
+        ok += test(g, text);
+        c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + text;
+    }
+    c.verdict = c.n == 0 ? Verdict::no_data : ok == c.n ? Verdict::holds : Verdict::fails;
+    if (c.n == 0) c.ours = "–";
+    c.rule = "gaps of every run at that Ad pooled; holds if " + rule + ", at each Ad with data";
+    return c;
+}
+
 // Largest (or smallest) pairwise profile distance over pairs the predicate accepts; n = pairs.
 std::pair<double, int> pair_distance(const Study& s, const std::vector<Profile>& p, const std::function<bool(size_t, size_t)>& accept,
                                      bool largest, std::string* which = nullptr) {
@@ -354,50 +375,28 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         out.push_back(c);
     }
     const auto gaps = gaps_by_ad(s);
-    {
-        Claim c;
-        c.claim = "d_s: a peak near r_p0, gone beyond 4 r_p0, at Ad = 12 and 2.4";
-        c.paper = "peak at d_s = r_p0, decays to zero after 4 r_p0 (Fig. 6a, b)";
-        int ok = 0;
-        for (const double ad : {2.4, 12.0}) {
-            const auto it = gaps.find(ad);
-            if (it == gaps.end() || it->second.empty()) continue;
-            const auto& g = it->second;
+    const PiecewiseCdf uniform = PiecewiseCdf::from_histogram({0.0, 1.0}, {1.0});
+    out.push_back(gap_law_claim(
+        gaps, "d_s: a peak near r_p0, gone beyond 4 r_p0, at Ad = 12 and 2.4", "peak at d_s = r_p0, decays to zero after 4 r_p0 (Fig. 6a, b)",
+        "the fullest bin of 0.1 r_p0 is within 0.5–1.5 r_p0 and < 5 % of the gaps exceed 4 r_p0",
+        [](double ad) { return ad == 12 || ad == 2.4; },
+        [](const std::vector<double>& g, std::string& text) {
             const double mode = histogram_mode(g, 0.1);
             const double beyond = double(std::count_if(g.begin(), g.end(), [](double x) { return x > 4; })) / double(g.size());
-            ++c.n;
-            ok += mode >= 0.5 && mode <= 1.5 && beyond < 0.05;
-            c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": peak at " + num(mode, 2) + " r_p0, " + num(beyond * 100, 2) +
-                      " % beyond 4 r_p0";
-        }
-        c.verdict = c.n == 0 ? Verdict::no_data : ok == c.n ? Verdict::holds : Verdict::fails;
-        if (c.n == 0) c.ours = "–";
-        c.rule = "gaps of every run at that Ad pooled; holds if the fullest bin of 0.1 r_p0 is within 0.5–1.5 r_p0 and < 5 % of the gaps "
-                 "exceed 4 r_p0, at each Ad with data";
-        out.push_back(c);
-    }
-    {
-        Claim c;
-        c.claim = "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive";
-        c.paper = "almost constant on 0–r_p0, drops to zero beyond r_p0 (Fig. 6c, d)";
-        int ok = 0;
-        const PiecewiseCdf uniform = PiecewiseCdf::from_histogram({0.0, 1.0}, {1.0});
-        for (const auto& [ad, g] : gaps) {
-            if (ad > 0.48 || g.empty()) continue;
+            text = "peak at " + num(mode, 2) + " r_p0, " + num(beyond * 100, 2) + " % beyond 4 r_p0";
+            return mode >= 0.5 && mode <= 1.5 && beyond < 0.05;
+        }));
+    out.push_back(gap_law_claim(
+        gaps, "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive", "almost constant on 0–r_p0, drops to zero beyond r_p0 (Fig. 6c, d)",
+        "≥ 90 % are ≤ r_p0 and those are within KS 0.1 of uniform on [0, r_p0]", [](double ad) { return ad <= 0.48; },
+        [&uniform](const std::vector<double>& g, std::string& text) {
             std::vector<double> inside;
             for (double x : g) if (x <= 1) inside.push_back(x);
             const double share = double(inside.size()) / double(g.size());
             const double ks = inside.empty() ? 1.0 : ks_distance(PiecewiseCdf::from_samples(inside), uniform);
-            ++c.n;
-            ok += share >= 0.9 && ks <= 0.1;
-            c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + num(share * 100, 3) + " % ≤ r_p0, KS to uniform " + num(ks, 2);
-        }
-        c.verdict = c.n == 0 ? Verdict::no_data : ok == c.n ? Verdict::holds : Verdict::fails;
-        if (c.n == 0) c.ours = "–";
-        c.rule = "gaps of every run at that Ad pooled; holds if ≥ 90 % are ≤ r_p0 and those are within KS 0.1 of uniform on [0, r_p0], "
-                 "at each Ad with data";
-        out.push_back(c);
-    }
+            text = num(share * 100, 3) + " % ≤ r_p0, KS to uniform " + num(ks, 2);
+            return share >= 0.9 && ks <= 0.1;
+        }));
     {
         Claim c;
         c.claim = "d_s distribution at one Ad independent of σ and distribution";
