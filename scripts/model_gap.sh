@@ -38,10 +38,10 @@ with h5py.File('$d/local.h5') as h:
     z = h['particles/z_local'][:][i]
 b, a = np.polyfit(r, n, 1); print(f'{b / (a + b):.4f} {(z.mean() - 1) / (n.mean() - 1):.4f}')")
   echo "neighbour_bias=$K p_c_zmin1=$pc1" > "$d/derived.txt"
-  row="--params $params --row ad=$ad,sigma=$sigma,distribution=$dist"
+  key=$ad; [ "$ad" != nonadh ] || key=0   # params.csv keys the non-adhesive case as Ad = 0
+  row="--params $params --row ad=$key,sigma=$sigma,distribution=$dist"
   hist="--gap hist:$d/pdfs/pdf_ds_over_r0.csv"
   declare -A variant=(
-    [paper]="--preset ad12"
     [fitted]="$row"
     [fitted-zmin0-pooled]="$row --z-min 0 --pc-column p_c_pooled"
     [fitted-zmin1]="$row --z-min 1 --pc $pc1"
@@ -52,6 +52,9 @@ b, a = np.polyfit(r, n, 1); print(f'{b / (a + b):.4f} {(z.mean() - 1) / (n.mean(
     [fitted-bias-hist-zmin1]="$row --neighbour-bias $K $hist --z-min 1 --pc $pc1"
     [fitted-bias-hist-zmin1-equal]="$row --neighbour-bias $K $hist --z-min 1 --pc $pc1 --redistribute equal"
   )
+  # The paper's own values where it gives them: its Ad = 12 example, and the jammed non-adhesive
+  # values it starts from; at Ad = 2.4, 0.48 and 0.015 it gives only the laws of Fig. 5.
+  case $ad in 12) variant[paper]="--preset ad12" ;; nonadh) variant[paper]="--preset non-adhesive" ;; esac
   for v in "${!variant[@]}"; do
     # shellcheck disable=SC2086  # the options are words
     "$BIN/granocentric-mc" ${variant[$v]} --distribution "$dist" --sigma "$sigma" --cells "$CELLS" --seed 1 \
