@@ -1,5 +1,7 @@
 // The Markdown report (report.hpp).
 #include "compare/report.hpp"
+#include <cstdlib>
+#include <numeric>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -171,6 +173,36 @@ std::string compact_provenance(const std::vector<io::ProvenanceRecord>& chain, c
     return md;
 }
 
+// Wall time per tool over the chain (each record once): deposit's own wall_time parameter (all of
+// a resumed run's segments), else the record's wall_seconds; records without either are counted
+// apart (older builds).
+std::string stage_costs(const std::vector<io::ProvenanceRecord>& chain) {
+    std::vector<std::string> order;
+    std::map<std::string, std::vector<double>> seconds;
+    std::map<std::string, int> untimed;
+    for (const auto& rec : chain) {
+        const std::string tool = rec.get("tool");
+        if (!seconds.count(tool) && !untimed.count(tool)) order.push_back(tool);
+        std::string t = rec.get("param.wall_time");
+        if (t.empty()) t = rec.get("wall_seconds");
+        char* end = nullptr;
+        const double v = t.empty() ? NAN : std::strtod(t.c_str(), &end);
+        if (std::isfinite(v)) seconds[tool].push_back(v);
+        else ++untimed[tool];
+    }
+    std::string md = "| stage | runs timed | total wall time | per run: median (range) | not timed |\n|---|---|---|---|---|\n";
+    for (const auto& tool : order) {
+        auto v = seconds[tool];
+        std::sort(v.begin(), v.end());
+        const double total = std::accumulate(v.begin(), v.end(), 0.0);
+        const double median = v.empty() ? NAN : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+        md += "| " + tool + " | " + std::to_string(v.size()) + " | " + (v.empty() ? "–" : num(total) + " s") + " | " +
+              (v.empty() ? "–" : num(median) + " s (" + num(v.front()) + "–" + num(v.back()) + " s)") + " | " +
+              std::to_string(untimed[tool]) + " |\n";
+    }
+    return md;
+}
+
 std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figures) {
     const auto claims = evaluate_claims(s);
     const fs::path report_dir = fs::absolute(s.options.report).parent_path();
@@ -241,6 +273,9 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
     md += "## Provenance\n\nEach tool once (×N: how many runs of it), paths relative to the run directory " + run_dir.filename().string() +
           "/; the whole chain, with every input's checksum, is in agreement.csv.\n\n";
     md += compact_provenance(s.provenance.chain(), run_dir.string());
+    md += "\n## What it cost\n\nWall time of each stage on the machine that ran it, per run of the tool (deposit: its own wall_time, "
+          "every segment of a resumed run; the others: their time when they wrote the output; compare: this report so far).\n\n";
+    md += stage_costs(s.provenance.chain());
     return md;
 }
 

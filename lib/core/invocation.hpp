@@ -10,5 +10,7 @@ void set_invocation(const std::string& tool, int argc, char** argv);
 const std::string& invocation_tool();
 /// The full command line, arguments shell-quoted where needed.
 const std::string& invocation_command_line();
+/// Wall-clock seconds since set_invocation (since the program started when it was not called).
+double invocation_seconds();
 
 }  // namespace sizetopo

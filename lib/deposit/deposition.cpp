@@ -455,7 +455,12 @@ StopReason Deposition::run(const RunControl& control) {
             const bool by_wall = control.checkpoint_wall > 0 &&
                                  std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= control.checkpoint_wall;
             if (by_steps || by_wall) {
+                // The checkpoint carries the wall time so far, so a run killed after it and resumed
+                // still reports all of its segments.
+                const double before = elapsed_wall_;
+                elapsed_wall_ += wall_seconds();
                 checkpoint();
+                elapsed_wall_ = before;
                 last_checkpoint = Clock::now();
             }
         }

@@ -59,6 +59,10 @@ void Provenance::input(const CsvTable& table) { input(table.source, table.sha256
 std::vector<ProvenanceRecord> Provenance::chain() const {
     auto c = inherited_;
     c.push_back(own_);
+    // How long the tool had run when it wrote this output (the stage costs of a study's report).
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.3f", invocation_seconds());
+    c.back().fields.emplace_back("wall_seconds", seconds);
     return c;
 }
 

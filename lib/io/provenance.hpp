@@ -13,7 +13,8 @@ class ParameterSet;
 struct CsvTable;
 
 /// One step of the chain: ordered key/value strings (tool, version, command_line, utc_time, host,
-/// input.K.path, input.K.sha256, param.NAME, ...).
+/// input.K.path, input.K.sha256, param.NAME, ..., wall_seconds: the tool's run time when it wrote
+/// the output).
 struct ProvenanceRecord {
     std::vector<std::pair<std::string, std::string>> fields;
     /// Value of `key`, or "" when absent.
@@ -33,7 +34,7 @@ public:
     void input(const std::string& path, const std::string& sha256, const std::vector<ProvenanceRecord>& chain);
     void input(const H5In& file);
     void input(const CsvTable& table);
-    /// Inherited records first (oldest first), this tool's record last.
+    /// Inherited records first (oldest first), this tool's record last (with its wall_seconds so far).
     std::vector<ProvenanceRecord> chain() const;
     const ProvenanceRecord& own() const { return own_; }
     /// Writes the chain as /parameters/provenance/NN_tool groups of string attributes.

@@ -392,6 +392,16 @@ TEST(CompareReport, SummaryFirstProvenanceCompact) {
     std::vector<io::ProvenanceRecord> chain{{{{"tool", "localstats"}, {"version", "v1"}, {"command_line", "/a/b/localstats out/s/r1/p.h5"}}},
                                             {{{"tool", "localstats"}, {"version", "v1"}, {"command_line", "/a/b/localstats out/s/r2/p.h5"}}}};
     EXPECT_EQ(compact_provenance(chain, "out/s"), "- `localstats` v1 ×2, the first: `localstats r1/p.h5`\n");
+    // Stage costs: deposit by its own wall_time, the others by wall_seconds; an untimed record apart.
+    EXPECT_NE(md.find("## What it cost"), std::string::npos);
+    std::vector<io::ProvenanceRecord> timed{{{{"tool", "deposit"}, {"param.wall_time", "100"}, {"wall_seconds", "1"}}},
+                                            {{{"tool", "deposit"}, {"param.wall_time", "300"}}},
+                                            {{{"tool", "deposit"}, {"param.wall_time", "200"}}},
+                                            {{{"tool", "tessellate"}, {"wall_seconds", "2.5"}}},
+                                            {{{"tool", "tessellate"}}}};
+    const std::string costs = stage_costs(timed);
+    EXPECT_NE(costs.find("| deposit | 3 | 600 s | 200 s (100–300 s) | 0 |"), std::string::npos) << costs;
+    EXPECT_NE(costs.find("| tessellate | 1 | 2.5 s | 2.5 s (2.5–2.5 s) | 1 |"), std::string::npos) << costs;
 }
 
 TEST(CompareClaims, CasesOverSeedsAndTheClaimsCsv) {

@@ -12,6 +12,7 @@
 #include "deposit/deposition.hpp"
 #include "deposit/bulk_measure.hpp"
 #include "dem/jkr.hpp"
+#include "io/h5.hpp"
 #include "small_deposition.hpp"
 
 using namespace sizetopo;
@@ -246,6 +247,23 @@ TEST(Deposition, WhereTheRunIsCutIntoChunksChangesNoBit) {
     EXPECT_EQ(plain.step(), other.step());
     EXPECT_GT(plain.system().pair_contacts(), 10u);
     EXPECT_TRUE(same_state(plain, other));
+}
+
+// A run killed after a periodic checkpoint (no signal: e.g. a session's end) and resumed from it
+// must still report the wall time of the segment before it.
+TEST(Deposition, APeriodicCheckpointCarriesTheWallTimeSoFar) {
+    auto p = small_adhesive(40, 8);
+    p.max_steps = 4000;
+    const std::string path = testing::TempDir() + "deposit_wall_test.ckpt.h5";
+    RunControl c;
+    c.checkpoint = path;
+    c.checkpoint_every = 4000;  // one checkpoint, at the last step
+    Deposition d(p);
+    d.run(c);
+    const double at_checkpoint = io::H5In::open(path).attr_double("/checkpoint", "elapsed_wall").value();
+    std::remove(path.c_str());
+    EXPECT_GT(at_checkpoint, 0.0);
+    EXPECT_LE(at_checkpoint, d.packing().parameters.number("wall_time").value());
 }
 
 TEST(Deposition, CorruptCheckpointIsABadDataError) {

@@ -1,5 +1,7 @@
 // HDF5 helpers and the packing format: round trips, provenance chains, precise validation errors.
 #include <gtest/gtest.h>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include "core/error.hpp"
 #include "io/h5.hpp"
@@ -88,6 +90,12 @@ TEST(H5, ProvenanceChainIsCopiedForwardWithoutDuplicates) {
     EXPECT_EQ(c[0].get("param.step"), "one");
     EXPECT_EQ(c[1].get("input.0.sha256"), in.sha256());
     EXPECT_EQ(in.sha256().size(), 64u);
+    // Each record says how long its tool had run when it wrote the output; the clock runs on.
+    const double then = std::stod(c[1].get("wall_seconds"));
+    EXPECT_GE(then, 0.0);
+    EXPECT_FALSE(c[0].get("wall_seconds").empty());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    EXPECT_GE(std::stod(second.chain().back().get("wall_seconds")), then + 0.015);
 }
 
 TEST(H5, Sha256KnownVector) {
