@@ -62,7 +62,9 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
     std::string md = "## Summary\n\n";
     md += "- **What ran:** " + std::to_string(s.runs.size()) + " DEM runs in " + std::to_string(s.cases.size()) + " cases (" + list_text(sizes) +
           "; " + ads_joined + "), " + (*seeds_per_case.rbegin() == 1 ? std::string("one seed per case") :
-          std::to_string(*seeds_per_case.begin()) + "–" + std::to_string(*seeds_per_case.rbegin()) + " seeds per case") + ", " +
+          (seeds_per_case.size() == 1 ? std::to_string(*seeds_per_case.begin())
+                                      : std::to_string(*seeds_per_case.begin()) + "–" + std::to_string(*seeds_per_case.rbegin())) +
+              " seeds per case") + ", " +
           std::to_string(particles) + " bulk particles; " + std::to_string(s.models.size()) + " model runs.\n";
     if (*seeds_per_case.rbegin() == 1)
         md += "- **Errors:** each case has one seed, so no case has an across-seed standard error; a claim at one Ad takes each run "

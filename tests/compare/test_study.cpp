@@ -448,6 +448,7 @@ Study study_of(const std::vector<RunSpec>& specs) {
     }
     write_model(dir() + "/mspec.h5", "gaussian", 0.4, "sigma=0.4,distribution=gaussian");
     o.model = {dir() + "/mspec.h5"};
+    o.report = dir() + "/compare/report.md";
     Study s = load_study(o);
     compute_agreement(s);
     return s;
@@ -488,6 +489,9 @@ TEST(CompareClaims, TheGapLawClaimsFollowTheGapsDistribution) {
 
 TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) {
     const auto flat = evaluate_claims(study_of({{12, {}, [](double) { return 2.2 * M_PI; }}, {0, {}, [](double) { return 3.2 * M_PI; }}}));
+    // Every case with the same number of seeds: one number in the summary, not a range.
+    EXPECT_NE(report_markdown(study_of({{12, {}, {}}, {12, {}, [](double) { return 2.3 * M_PI; }}}), {}).find("2 seeds per case"), std::string::npos);
+    EXPECT_NE(report_markdown(two_case_study(2), {}).find("1–2 seeds per case"), std::string::npos);
     const Claim& f = find_claim(flat, "⟨Ω_tot⟩ does not depend on the particle radius");
     EXPECT_EQ(f.verdict, Verdict::holds);
     EXPECT_NEAR(f.value, 0, 1e-9);
