@@ -66,7 +66,13 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
         const Series& se = f.series[i];
         if (se.key_only) continue;
         s += "$d" + std::to_string(i) + " << EOD\n";
+        const bool joined = se.style == SeriesStyle::lines || se.style == SeriesStyle::steps;
         for (size_t k = 0; k < se.x.size(); ++k) {
+            // A NaN breaks a line only as a blank line: as a 'missing' value gnuplot joins across it.
+            if (joined && !(std::isfinite(se.x[k]) && std::isfinite(se.y[k]))) {
+                s += "\n";
+                continue;
+            }
             s += num(se.x[k]) + " " + num(se.y[k]);
             if (se.style == SeriesStyle::labels) s += " " + gp_quoted(k < se.text.size() ? se.text[k] : "");
             if (se.style == SeriesStyle::errorbars) s += " " + num(k < se.yerr.size() ? se.yerr[k] : 0.0);

@@ -281,6 +281,9 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     std::map<double, std::vector<double>> values_at_ad;   // sorted y of the points at one Ad
     for (size_t r = 0; r < t.rows.size(); ++r) values_at_ad[keys[r].ad].push_back(t.number(r, column) * scale);
     for (auto& [ad, v] : values_at_ad) std::sort(v.begin(), v.end());
+    // Points are labelled by their size distribution; with a single one (the key names it) by Ad.
+    std::set<std::string> sizes;
+    for (size_t r = 0; r < t.rows.size(); ++r) sizes.insert(style::size_label(keys[r].distribution, keys[r].sigma));
     for (size_t r = 0; r < t.rows.size(); ++r) {
         const auto look = pal.of(keys[r]);
         const double x = style::plot_ad(keys[r].ad), y = t.number(r, column) * scale, e = t.has(sem) ? t.number(r, sem) * scale : 0.0;
@@ -293,7 +296,7 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
         const std::string size = style::size_label(keys[r].distribution, keys[r].sigma);
         shown[size] = look.point_type;
         Series label = Series::of("", SeriesStyle::labels, {x}, {y});
-        label.text = {size};
+        label.text = {sizes.size() == 1 ? style::ad_label(keys[r].ad) : size};
         label.rgb = look.rgb;
         // Left of the point, stacked by value among the points at the same Ad so that no two overlap.
         const auto& ys = values_at_ad[keys[r].ad];

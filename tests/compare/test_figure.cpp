@@ -1,5 +1,6 @@
 // Figures: gnuplot produces valid, non-empty PNG and SVG files, atomically.
 #include <gtest/gtest.h>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include "compare/figure.hpp"
@@ -32,6 +33,17 @@ TEST(Figure, ScriptHoldsDataInlineAndLabels) {
     EXPECT_NE(g.find("set logscale x"), std::string::npos);
     EXPECT_NE(g.find("1e-05 2.2"), std::string::npos);
     EXPECT_NE(g.find("title \"fit\""), std::string::npos);
+}
+
+TEST(Figure, ANaNBreaksALineAndIsMissingInPoints) {
+    // gnuplot joins a line across a 'missing' value and breaks it only at a blank line: a law
+    // drawn dotted on both sides of the data must not be one segment across it.
+    Figure f;
+    f.series = {Series::of("law", SeriesStyle::lines, {1, 2, NAN, 10, 20}, {1, 2, NAN, 3, 4}),
+                Series::of("dem", SeriesStyle::points, {1, NAN}, {1, 2})};
+    const std::string g = gnuplot_script(f, "svg", "x.svg");
+    EXPECT_NE(g.find("$d0 << EOD\n1 1\n2 2\n\n10 3\n20 4\nEOD"), std::string::npos) << g;
+    EXPECT_NE(g.find("$d1 << EOD\n1 1\nNaN 2\nEOD"), std::string::npos) << g;
 }
 
 TEST(Figure, LooksLikeRejectsOtherFiles) {

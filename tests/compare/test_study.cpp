@@ -304,7 +304,8 @@ TEST(CompareFigures, LawsAreDrawnOverTheDataAndMarkedBeyondIt) {
     EXPECT_NE(err.find("no_such_form"), std::string::npos) << "an unknown law form is named, not drawn";
     int labels = 0, laws = 0;
     for (const auto& se : f.series) {
-        if (se.style == SeriesStyle::labels) { ++labels; EXPECT_EQ(se.text[0], "Gaussian σ = 0.4"); }
+        // one size distribution (named in the key): each point labelled by its Ad
+        if (se.style == SeriesStyle::labels) { ++labels; EXPECT_EQ(se.text[0].rfind("Ad = ", 0), 0u) << se.text[0]; }
         if (se.style == SeriesStyle::lines && se.title.rfind("fit ", 0) == 0) {
             ++laws;
             EXPECT_NEAR(se.x.front(), 0.48, 0.48 * 0.05);
