@@ -84,7 +84,14 @@ check "a stage can be swapped by a variable" bash -c "make -n -s tiny-study TINY
 long_opts="--footprint 8 --r0 2e-6 --feed-fraction 0.4 --insertion-gap 2 --gravity 1000 --check-every 500 --max-steps 1200000 --threads 1 --bulk-margin 1"
 run=$WORK/resume/gaussian/sigma0.3/ad12/seed1
 make -s --no-print-directory $run/deposit.args TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > /dev/null
-timeout -s INT 1 make -s --no-print-directory $run/packing.h5 TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > /dev/null 2>&1 || true
+# Ctrl-C to make's process group once the deposit runs (polled: a fixed delay is too short on a
+# loaded machine, where the deposit may not have started yet).
+setsid make -s --no-print-directory $run/packing.h5 TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > /dev/null 2>&1 &
+group=$!
+for _ in $(seq 600); do pgrep -f -- "-o $run/packing.h5" > /dev/null && break; sleep 0.1; done
+sleep 0.5
+kill -INT -- -$group 2> /dev/null || true
+wait $group || true
 check "an interrupted deposit leaves its checkpoint and no packing" bash -c "[ -s $run/packing.h5.ckpt.h5 ] && [ ! -e $run/packing.h5 ]"
 make -s --no-print-directory $run/packing.h5 TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > $WORK/resume.out 2>&1
 "$SIZETOPO_BIN/deposit" $(cat $run/deposit.args) --quiet -o $WORK/whole.h5 2> /dev/null || true
