@@ -18,6 +18,8 @@ THREADS=${THREADS:-"2 1"}
 N=${N:-5000}
 SEED=${SEED:-1}
 mkdir -p "$OUT"
+# a / b of two numbers in any notation h5dump prints (bc reads no exponents).
+div() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.6g", a / b }'; }
 
 # LAMMPS's particle-steps/s on a settled adhesive bed of N spheres (one rank, then two).
 declare -A lammps_rate
@@ -52,11 +54,11 @@ for ad in $ADS; do
     phi=$(attr phi_bulk); z=$(attr z_bulk); rest=$(attr at_rest)
     rate=${lammps_rate[$threads]:-}
     if [ -n "$rate" ]; then
-      lammps_s=$(echo "$released / $rate" | bc -l); speedup=$(echo "$lammps_s / $wall" | bc -l)
+      lammps_s=$(div "$released" "$rate"); speedup=$(div "$lammps_s" "$wall")
     else
       lammps_s=nan; speedup=nan
     fi
     printf '%-7s %-7s %9.1f %11.4g %13.4g %13.4g %8.1f %10.4g %9.1f %s %s %s\n' "$ad" "$threads" "$wall" "$steps" \
-      "$integrated" "$released" "$(echo "$released / $integrated" | bc -l)" "$lammps_s" "$speedup" "$phi" "$z" "$rest $note"
+      "$integrated" "$released" "$(div "$released" "$integrated")" "$lammps_s" "$speedup" "$phi" "$z" "$rest $note"
   done
 done
