@@ -7,9 +7,28 @@ root=$1 dest=$2
 shift 2
 mkdir -p "$dest"
 shopt -s nullglob
-rm -f "$dest"/*.png
-# The figures are there only where gnuplot (and POV-Ray for Fig. 1a) are installed.
-cp "$root"/compare/report.md "$root"/compare/claims.csv "$root"/compare/agreement.csv "$root"/compare/*.png "$dest"/
+# The figures are there only where gnuplot (and POV-Ray for Fig. 1a) are installed. A figure whose
+# pixels are those of the published one is not replaced: only its embedded provenance (times)
+# would differ, and every copy would add its bytes to the repository's history.
+same_pixels() {
+  command -v python3 > /dev/null && python3 - "$1" "$2" << 'PY'
+import struct, sys
+def pixels(path):
+    data, i, out = open(path, "rb").read(), 8, b""
+    while i < len(data):
+        n, = struct.unpack(">I", data[i:i + 4])
+        if data[i + 4:i + 8] == b"IDAT": out += data[i + 8:i + 8 + n]
+        i += 12 + n
+    return out
+sys.exit(0 if pixels(sys.argv[1]) == pixels(sys.argv[2]) else 1)
+PY
+}
+for old in "$dest"/*.png; do [ -e "$root/compare/$(basename "$old")" ] || rm -f "$old"; done
+for png in "$root"/compare/*.png; do
+  published=$dest/$(basename "$png")
+  [ -e "$published" ] && same_pixels "$png" "$published" || cp "$png" "$published"
+done
+cp "$root"/compare/report.md "$root"/compare/claims.csv "$root"/compare/agreement.csv "$dest"/
 # The SVGs (up to megabytes each: the CDFs draw every particle) stay in ROOT/compare/.
 sed -i "s|, SVG beside it)|, SVG in $root/compare/ after a run)|" "$dest"/report.md
 cp "$root"/fit/params.csv "$dest"/
