@@ -208,15 +208,16 @@ Claim gap_law_claim(const std::map<double, std::vector<double>>& gaps, std::stri
     return c;
 }
 
-// Largest (or smallest) pairwise profile distance over pairs the predicate accepts; n = pairs.
-std::pair<double, int> pair_distance(const Study& s, const std::vector<Profile>& p, const std::function<bool(size_t, size_t)>& accept,
-                                     bool largest, std::string* which = nullptr) {
+// Largest (or smallest) distance(i, j) over the pairs of cases the predicate accepts (a NaN
+// distance skips the pair); n = pairs.
+std::pair<double, int> pair_distance(const Study& s, const std::function<double(size_t, size_t)>& distance,
+                                     const std::function<bool(size_t, size_t)>& accept, bool largest, std::string* which = nullptr) {
     double best = NAN;
     int pairs = 0;
-    for (size_t i = 0; i < p.size(); ++i)
-        for (size_t j = i + 1; j < p.size(); ++j) {
+    for (size_t i = 0; i < s.cases.size(); ++i)
+        for (size_t j = i + 1; j < s.cases.size(); ++j) {
             if (!accept(i, j)) continue;
-            const double d = profile_distance(p[i], p[j]);
+            const double d = distance(i, j);
             if (!std::isfinite(d)) continue;
             ++pairs;
             if (!std::isfinite(best) || (largest ? d > best : d < best)) {
@@ -233,7 +234,7 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
     std::string which;
-    const auto [d, pairs] = pair_distance(s, p, accept, expect_same, &which);
+    const auto [d, pairs] = pair_distance(s, [&](size_t i, size_t j) { return profile_distance(p[i], p[j]); }, accept, expect_same, &which);
     c.n = pairs;
     c.value = d;
     if (pairs == 0) {
@@ -401,16 +402,15 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         Claim c;
         c.claim = "d_s distribution at one Ad independent of σ and distribution";
         c.paper = "PDFs for the same Ad almost identical (Fig. 6)";
-        double worst = NAN;
         std::string which;
-        for (size_t i = 0; i < s.cases.size(); ++i)
-            for (size_t j = i + 1; j < s.cases.size(); ++j) {
-                if (s.cases[i].key.ad != s.cases[j].key.ad || s.cases[i].gaps.empty() || s.cases[j].gaps.empty()) continue;
-                const double ks = ks_distance(PiecewiseCdf::from_samples(s.cases[i].gaps), PiecewiseCdf::from_samples(s.cases[j].gaps));
-                ++c.n;
-                if (!std::isfinite(worst) || ks > worst)
-                    worst = ks, which = style::case_label(s.cases[i].key) + " vs " + style::case_label(s.cases[j].key);
-            }
+        const auto [worst, pairs] = pair_distance(
+            s,
+            [&](size_t i, size_t j) {
+                const auto &a = s.cases[i].gaps, &b = s.cases[j].gaps;
+                return a.empty() || b.empty() ? NAN : ks_distance(PiecewiseCdf::from_samples(a), PiecewiseCdf::from_samples(b));
+            },
+            [&](size_t i, size_t j) { return s.cases[i].key.ad == s.cases[j].key.ad; }, true, &which);
+        c.n = pairs;
         c.value = worst;
         c.verdict = c.n == 0 ? Verdict::no_data : worst <= 0.05 ? Verdict::holds : Verdict::fails;
         c.ours = c.n == 0 ? "no pair of cases at one Ad" : "largest KS " + num(worst, 2) + " over " + std::to_string(c.n) +

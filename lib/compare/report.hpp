@@ -16,9 +16,9 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
 /// argument written relative to `run_dir` (paths under it) or to the working directory.
 std::string compact_command(const std::string& command_line, const std::string& run_dir);
 /// One line per tool: "`tool` VERSION ×N: `first command`", oldest first.
+std::string compact_provenance(const std::vector<io::ProvenanceRecord>& chain, const std::string& run_dir);
 /// The wall time of each tool over a provenance chain, as a Markdown table: per tool the records
 /// timed (deposit's param.wall_time, else wall_seconds), total, median and range, and those untimed.
 std::string stage_costs(const std::vector<io::ProvenanceRecord>& chain);
-std::string compact_provenance(const std::vector<io::ProvenanceRecord>& chain, const std::string& run_dir);
 
 }  // namespace sizetopo::compare
