@@ -402,10 +402,15 @@ StopReason Deposition::run(const RunControl& control) {
     auto rate_time = wall_start;
     double steps_per_second = 0;
     auto wall_seconds = [&] { return std::chrono::duration<double>(Clock::now() - wall_start).count(); };
+    // A checkpoint carries the wall time so far, this segment included, so a run killed after it
+    // (a signal or not) and resumed still reports all of its segments.
     auto checkpoint = [&] {
         if (control.checkpoint.empty()) return;
         const auto trajectory = control.trajectory ? std::optional(control.trajectory->state()) : std::nullopt;
+        const double before = elapsed_wall_;
+        elapsed_wall_ += wall_seconds();
         write_checkpoint(control.checkpoint, trajectory ? &*trajectory : nullptr);
+        elapsed_wall_ = before;
     };
     auto frame = [&] {
         if (control.trajectory && control.trajectory->due(step_)) control.trajectory->record(*this);
@@ -418,8 +423,8 @@ StopReason Deposition::run(const RunControl& control) {
         if (time_ * units_.time() >= params_.max_time) { stop_ = StopReason::time_limit; break; }
         if (elapsed_wall_ + wall_seconds() >= params_.max_wall) { stop_ = StopReason::wall_limit; break; }
         if ((control.cooperative_signals && signals::interrupted()) || step_ == control.stop_after_step) {
-            elapsed_wall_ += wall_seconds();
             checkpoint();
+            elapsed_wall_ += wall_seconds();
             stop_ = StopReason::interrupted;
             return stop_;
         }
@@ -455,12 +460,7 @@ StopReason Deposition::run(const RunControl& control) {
             const bool by_wall = control.checkpoint_wall > 0 &&
                                  std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= control.checkpoint_wall;
             if (by_steps || by_wall) {
-                // The checkpoint carries the wall time so far, so a run killed after it and resumed
-                // still reports all of its segments.
-                const double before = elapsed_wall_;
-                elapsed_wall_ += wall_seconds();
                 checkpoint();
-                elapsed_wall_ = before;
                 last_checkpoint = Clock::now();
             }
         }
