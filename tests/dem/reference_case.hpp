@@ -1,4 +1,4 @@
-// The validation case of docs/dem-model.md, "Validation": equal spheres r = 10 µm, SI units.
+// The validation case of docs/notes/dem-model-validation.md, "Validation": equal spheres r = 10 µm, SI units.
 #pragma once
 #include "dem/contact_model.hpp"
 #include "dem/material.hpp"

@@ -1,5 +1,5 @@
 // Head-on collisions: restitution vs speed and damping, sticking velocity, Δt convergence,
-// energy balance (docs/dem-model.md, "Validation", b and c).
+// energy balance (docs/notes/dem-model-validation.md, "Validation", b and c).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// JKR closed form and key points (docs/dem-model.md, "Normal slot" and "Validation" a).
+// JKR closed form and key points (docs/dem-model.md, "Normal slot"; docs/notes/dem-model-validation.md, "Validation" a).
 #include <gtest/gtest.h>
 
 #include <cmath>

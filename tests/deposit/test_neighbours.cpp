@@ -18,7 +18,7 @@ using namespace sizetopo::deposit;
 
 namespace {
 dem::Material scaled_glass(const dem::ScaledUnits& u) {
-    dem::Material m;  // docs/dem-model.md, "Validation": E = 1e8, ν = 0.33, γ = 0.015, ρ = 2500
+    dem::Material m;  // docs/notes/dem-model-validation.md, "Validation": E = 1e8, ν = 0.33, γ = 0.015, ρ = 2500
     return u.scale(m);
 }
 
