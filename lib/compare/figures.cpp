@@ -387,6 +387,87 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     return f;
 }
 
+Figure p_c_sigma_figure(const Study& s) {
+    Figure f;
+    const std::vector<CaseOverSeeds> cases = cases_over_seeds(s);
+    if (cases.empty()) return f;
+    const style::Palette pal = palette(s);
+    f.xlabel = "σ = σ_r / r_{p0}  (size variance)";
+    f.ylabel = "p_c  (contact probability)";
+    // One line per (Ad, size distribution) through sigma; the monodisperse case is the sigma = 0
+    // end of every distribution's line at its Ad.
+    std::set<std::string> distributions;
+    for (const auto& c : cases) if (c.key.distribution != "mono") distributions.insert(c.key.distribution);
+    if (distributions.empty()) distributions.insert("mono");
+    std::map<std::pair<double, std::string>, std::vector<const CaseOverSeeds*>> lines;
+    for (const auto& c : cases)
+        for (const auto& d : distributions)
+            if (c.key.distribution == d || c.key.distribution == "mono") lines[{c.key.ad, d}].push_back(&c);
+    // Marker by size distribution, filled for the pooled reading and open for the Bernoulli one;
+    // the two distributions set a little apart in sigma so that their error bars do not overlap.
+    auto marker = [](const std::string& d, bool bernoulli) {
+        const int filled = d == "gaussian" ? 7 : d == "lognormal" ? 5 : 13;
+        return bernoulli ? filled - 1 : filled;
+    };
+    auto shift = [](const std::string& d) { return d == "gaussian" ? -0.004 : d == "lognormal" ? 0.004 : 0.0; };
+    double lo = INFINITY, hi = -INFINITY;
+    bool any_bernoulli = false;
+    for (auto& [line, members] : lines) {
+        std::sort(members.begin(), members.end(), [](auto* a, auto* b) { return a->key.sigma < b->key.sigma; });
+        const std::string colour = pal.of_ad(line.first);
+        for (const bool bernoulli : {false, true}) {
+            // The Bernoulli reading differs from the pooled one only where contacts are forced (z_min > 0).
+            bool differs = false;
+            for (const auto* c : members) differs |= std::abs(c->p_c_bernoulli.mean - c->p_c_pooled.mean) > 1e-12;
+            if (bernoulli && !differs) continue;
+            any_bernoulli |= bernoulli;
+            std::vector<double> x, y;
+            for (const auto* c : members) {
+                const Estimate& e = bernoulli ? c->p_c_bernoulli : c->p_c_pooled;
+                const double at = c->key.sigma + shift(c->key.distribution);
+                x.push_back(at);
+                y.push_back(e.mean);
+                lo = std::min(lo, at);
+                hi = std::max(hi, at);
+                Series p = Series::of("", SeriesStyle::errorbars, {at}, {e.mean}, {std::isfinite(e.se) ? e.se : 0.0});
+                p.rgb = colour;
+                p.point_type = marker(c->key.distribution, bernoulli);
+                f.series.push_back(p);
+            }
+            Series l = Series::of("", SeriesStyle::lines, x, y);
+            l.rgb = colour;
+            l.dash = bernoulli ? 2 : 1;
+            l.line_width = 1.5;
+            f.series.push_back(l);
+        }
+    }
+    std::set<double> ads;
+    for (const auto& c : cases) ads.insert(c.key.ad);
+    for (auto it = ads.rbegin(); it != ads.rend(); ++it) f.series.push_back(key_entry(style::ad_label(*it), SeriesStyle::points, 1, 7, pal.of_ad(*it)));
+    std::set<std::string> drawn;
+    for (const auto& c : cases) drawn.insert(c.key.distribution);
+    for (const auto& d : drawn)
+        f.series.push_back(key_entry(style::distribution_name(d) + ": ΣZ/Σn_b (filled)" + (any_bernoulli ? ", Bernoulli (open)" : ""),
+                                     SeriesStyle::points, 1, marker(d, false), "#555555"));
+    const double x0 = std::min(lo, 0.0) - 0.03, x1 = std::max(hi, 0.4) + 0.03;
+    for (const auto& [value, text] : {std::pair{paper::p_c_nonadhesive, "paper: ≈ 0.41 non-adhesive"}, std::pair{paper::p_c_ad12, "paper: ≈ 0.3 adhesive"}}) {
+        Series ref = Series::of(text, SeriesStyle::lines, {x0, x1}, {value, value});
+        ref.rgb = style::reference_colour;
+        ref.dash = value == paper::p_c_ad12 ? 3 : 4;
+        ref.line_width = 1.5;
+        f.series.push_back(ref);
+    }
+    f.x_range = std::make_pair(x0, x1);
+    f.key = "outside below center vertical maxcols 1 box";
+    f.caption = "The contact probability p_c of each case against its size variance σ (the paper's Fig. 5c), mean ± SE over seeds, in "
+                "both readings: the pooled ratio ΣZ/Σn_b (filled markers, solid lines) and the Bernoulli reading (⟨Z⟩ − z_min)/(⟨n_b⟩ − "
+                "z_min) that fitparams gives the model (open markers, dashed lines; drawn where z_min > 0, elsewhere the two are one). "
+                "Colour: Ad; marker: size distribution (the monodisperse case is the σ = 0 end of every line; Gaussian and log-normal "
+                "set 0.004 apart in σ). Black lines: the paper's ≈ 0.41 non-adhesive (dash-dot) and ≈ 0.3 adhesive (dotted). " +
+                cases_sentence(s) + ".";
+    return f;
+}
+
 std::vector<DrawnFigure> draw_figures(const Study& s, const std::string& directory) {
     std::vector<DrawnFigure> made;
     const std::string dir = directory + "/";
@@ -398,6 +479,7 @@ std::vector<DrawnFigure> draw_figures(const Study& s, const std::string& directo
     draw(profile_figure(s, ProfileQuantity::nb), "fig3_n_b");
     draw(omega_cdf_figure(s), "fig5a_omega_tot_cdf");
     draw(vs_ad_figure(s, AdPanel::omega), "fig5b_omega_tot_vs_ad");
+    draw(p_c_sigma_figure(s), "fig5c_p_c_vs_sigma");
     draw(vs_ad_figure(s, AdPanel::p_c), "fig5d_p_c_vs_ad");
     draw(ds_pdf_figure(s), "fig6_ds_pdf");
     draw(phi_pdf_figure(s), "fig7_phi_local_pdf");

@@ -23,6 +23,10 @@ enum class AdPanel { omega, p_c };
 /// laws.csv over the data's range (dotted beyond it: extrapolation), the paper's values marked.
 /// Empty (no series) without --params.
 Figure vs_ad_figure(const Study& s, AdPanel panel);
+/// Fig. 5c: p_c of every case against its size variance sigma, both readings (the pooled ratio
+/// sum Z / sum n_b and the Bernoulli one the model draws with), mean ± SE over seeds, one line per
+/// (Ad, size distribution) through sigma, the paper's 0.41 and 0.3 marked.
+Figure p_c_sigma_figure(const Study& s);
 /// y of a law row of laws.csv at Ad, through the fit library's form (fit::law_forms()); NaN for
 /// an unknown form.
 double law_value(const std::string& form, double a, double b, double c, double ad);

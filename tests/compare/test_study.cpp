@@ -337,6 +337,32 @@ TEST(CompareFigures, LawsAreDrawnOverTheDataAndMarkedBeyondIt) {
     EXPECT_TRUE(std::isnan(law_value("log10", 1, 2, -1, 2)));
 }
 
+TEST(CompareFigures, PcAgainstSigmaDrawsBothReadingsPerCase) {
+    // Ad = 12: n_b 10/12, Z 4/6 -> pooled 5/11, Bernoulli (z_min = 2) 3/9; Ad = 2.4: n_b 11/13,
+    // Z 5/7 -> 6/12 and 4/10 (write_local's alternating values).
+    const Study s = two_case_study(2);
+    const Figure f = p_c_sigma_figure(s);
+    std::map<std::string, std::set<long>> at;   // colour -> the points' p_c, in 1e-6
+    std::set<double> xs, refs;
+    for (const auto& se : f.series) {
+        if (se.style == SeriesStyle::errorbars) {
+            at[se.rgb].insert(std::lround(se.y[0] * 1e6));
+            xs.insert(se.x[0]);
+            EXPECT_EQ(se.yerr[0], 0.0) << "both Ad = 12 seeds have the same p_c: zero spread";
+            EXPECT_TRUE(se.point_type == 7 || se.point_type == 6) << "Gaussian: filled circle (pooled) or open (Bernoulli)";
+        }
+        if (se.rgb == style::reference_colour && !se.key_only) refs.insert(se.y[0]);
+    }
+    const style::Palette pal = style::Palette({{"gaussian", 0.4, 12}, {"gaussian", 0.4, 2.4}});
+    EXPECT_EQ(at[pal.of_ad(12)], (std::set<long>{std::lround(3e6 / 9), std::lround(5e6 / 11)}));
+    EXPECT_EQ(at[pal.of_ad(2.4)], (std::set<long>{400000, 500000}));
+    ASSERT_EQ(xs.size(), 1u);
+    EXPECT_NEAR(*xs.begin(), 0.4 - 0.004, 1e-12) << "Gaussian set left of its sigma";
+    EXPECT_EQ(refs, (std::set<double>{0.3, 0.41}));
+    EXPECT_NE(f.caption.find("2 cases, 1–2 runs"), std::string::npos) << f.caption;
+    EXPECT_TRUE(p_c_sigma_figure(Study{}).series.empty()) << "no case, no figure";
+}
+
 TEST(CompareFigures, RenderedFigureCarriesTheLegend) {
     if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
     const Study s = two_case_study(1);
