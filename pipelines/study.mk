@@ -70,6 +70,8 @@ $(1)_CASES := $$(sort $$(foreach r,$$($(1)_RUNS),$$(patsubst $(1)/%/,%,$$(dir $$
 endif
 $(1)_LOCALS := $$(addsuffix /local.h5,$$($(1)_RUNS))
 $(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
+# The model variant with measured ingredients beside the paper's (granocentric-mc --measured).
+$(1)_VARIANT := $$(patsubst %.summary.csv,%.measured.h5,$$($(1)_MC))
 # Keep every per-run file (they are intermediate to Make's pattern chains, not temporary).
 .SECONDARY: $$(foreach r,$$($(1)_RUNS),$$(addprefix $$(r)/,deposit.args packing.h5 tess.args tess.h5 local.args profiles.csv))
 $(1)/%: STUDY_N := $(6)
@@ -83,20 +85,23 @@ $(1)/%: STUDY_PAIRS := $(11)
 $(1)_LAWS := $$(if $$(word 3,$$(sort $$(foreach c,$$($(1)_CASES),$$(notdir $$(c))))),$(1)/fit/laws.csv)
 $(1)/fit/params.csv $$($(1)_LAWS) &: $$($(1)_LOCALS) $(1)/fit/fit.args
 	@mkdir -p $(1)/fit
-	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS))
+	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --gap-histograms $(1)/fit/gaps
 $(1)/fit/fit.args: FORCE
 	@echo '$$(FIT_OPTS)' | $$(UPDATE) $$@
 $(1)/mc/mc.args: FORCE
 	@echo '$$(STUDY_MC_CELLS) $$(MC_OPTS)' | $$(UPDATE) $$@
 $(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/params.csv $(1)/mc/mc.args
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
+# The variant: the case's row with its measured ingredients and its own gap histogram (written with params.csv).
+$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/params.csv $(1)/mc/mc.args
+	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
 $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
 # The report, its figures, agreement.csv and the claims table (claims.csv) are made together; a new
 # compare binary re-makes them (the claims are computed by it).
-$(1)/compare/report.md: $$($(1)_MC) $(1)/fit/params.csv $(1)/compare/compare.args $$(COMPARE)
+$(1)/compare/report.md: $$($(1)_MC) $$($(1)_VARIANT) $(1)/fit/params.csv $(1)/compare/compare.args $$(COMPARE)
 	@mkdir -p $(1)/compare
-	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --params $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --claims $(1)/compare/claims.csv --report $$@
+	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --variant $$($(1)_VARIANT) --params $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --claims $(1)/compare/claims.csv --report $$@
 endef
 
 # --- the paper's study and a reduced one --------------------------------------------------------------

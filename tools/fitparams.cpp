@@ -1,5 +1,6 @@
 // fitparams: the modified granocentric model's parameters (<Omega_tot>, p_c, the d_s law) from many runs' local.h5, and their laws in Ad.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include "cli/app.hpp"
@@ -16,7 +17,7 @@ using namespace sizetopo;
 int main(int argc, char** argv) {
     cli::CommonOptions common;
     std::vector<std::string> inputs;
-    std::string output, laws_path, runs_path, sem = "auto", z_min = "auto", nonadhesive = "1e-5";
+    std::string output, laws_path, runs_path, gaps_dir, sem = "auto", z_min = "auto", nonadhesive = "1e-5";
     bool unweighted = false, absolute_sigma = false;
     io::RunChecks checks;
     fit::GroupFitOptions opt;
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
             app.add_option("inputs", inputs, "local.h5 files written by localstats (one may be -)")->required();
             app.add_option("-o,--output", output, "params.csv, one row per group (- for stdout)")->required();
             app.add_option("--laws", laws_path, "laws.csv: exponential laws of <Omega_tot>(Ad) and p_c(Ad)");
+            app.add_option("--gap-histograms", gaps_dir, "directory: each group's pooled gaps d_s/r_p0 as DIR/<case>.csv (e.g. gaussian_sigma0.4_ad12.csv; bins of 0.02), for granocentric-mc --gap hist:FILE");
             app.add_option("--runs", runs_path, "per-run parameters, same columns plus source and seed");
             app.add_option("--sem", sem, "standard error of group means: auto (runs if >= 2, else particles), particles, runs");
             app.add_option("--z-min", z_min, "forced contacts of the model for the Bernoulli p_c: auto (2 if Ad > 0.48, else 0) or N");
@@ -109,6 +111,16 @@ int main(int argc, char** argv) {
             // law fit then reports its error (exit 3) without taking them with it.
             params.commit(output);
             if (runs_csv) runs_csv->commit(runs_path);
+            if (!gaps_dir.empty()) {
+                std::error_code ec;
+                std::filesystem::create_directories(gaps_dir, ec);
+                if (ec) io_error(gaps_dir, "cannot create the directory (" + ec.message() + ")");
+                for (const auto& g : groups) {
+                    auto h = fit::gap_histogram_csv(g);
+                    h.meta(provenance.csv_metadata());
+                    h.commit(gaps_dir + "/" + fit::case_id(g.distribution, g.sigma, g.ad) + ".csv");
+                }
+            }
             if (!laws_path.empty()) {
                 std::vector<fit::LawRow> laws;
                 try {

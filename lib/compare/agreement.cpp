@@ -115,10 +115,21 @@ const ModelCase* match_model(const DemCase& d, const std::vector<ModelCase>& mod
     return m;
 }
 
+const ModelCase* match_variant(const DemCase& d, const std::vector<ModelCase>& variants) {
+    for (auto& m : variants) if (m.ad_known && m.key == d.key) return &m;
+    return nullptr;
+}
+
 void compute_agreement(Study& s) {
     s.matched.clear();
     s.rows.clear();
+    s.matched_variant.clear();
+    s.variant_rows.clear();
     for (auto& c : s.cases) {
+        const ModelCase* v = match_variant(c, s.variants);
+        s.matched_variant.push_back(v);
+        if (v) s.variant_rows.push_back(agree(c, *v, s.options.bin_width));
+        else if (!s.variants.empty()) std::cerr << "compare: warning: no variant run for DEM case " << c.key.legend() << "\n";
         const ModelCase* m = match_model(c, s.models);
         s.matched.push_back(m);
         if (!m) std::cerr << "compare: warning: no model run for DEM case " << c.key.legend() << " (row left empty)\n";
@@ -133,17 +144,20 @@ io::CsvWriter agreement_table(const Study& s) {
     io::CsvWriter table({"case", "distribution", "sigma", "ad", "n_runs", "n_particles", "model", "model_case", "distribution_matches",
                          "ks_phi", "w1_phi", "ks_nb", "w1_nb", "ks_z", "w1_z", "profile_rms_z_phi", "profile_rms_z_z",
                          "profile_rms_z_nb", "profile_bins", "phi_global_dem", "phi_global_model", "z_mean_dem", "z_mean_model",
-                         "nb_mean_dem", "nb_mean_model"});
+                         "nb_mean_dem", "nb_mean_model", "model_kind"});
     table.meta(s.provenance.csv_metadata());
     table.meta("unfinished_runs", unfinished_note(s) + (s.unfinished ? " (--allow-unfinished): a pipeline check, not results" : ""));
-    for (size_t i = 0; i < s.rows.size(); ++i) {
-        const Agreement& a = s.rows[i];
+    auto row = [&](const Agreement& a, const ModelCase* m, const char* kind) {
         table.row({a.key.id(), a.key.distribution, fmt(a.key.sigma), fmt(a.key.ad), std::to_string(a.n_runs), std::to_string(a.n_particles),
-                   a.model_source, s.matched[i] ? s.matched[i]->key.id() : "none", a.distribution_matches ? "yes" : "no", fmt(a.ks_phi),
+                   a.model_source, m ? m->key.id() : "none", a.distribution_matches ? "yes" : "no", fmt(a.ks_phi),
                    fmt(a.w1_phi), fmt(a.ks_nb), fmt(a.w1_nb), fmt(a.ks_z), fmt(a.w1_z), fmt(a.profile_phi), fmt(a.profile_z),
                    fmt(a.profile_nb), std::to_string(a.profile_bins), fmt(a.phi_global_dem), fmt(a.phi_global_model),
-                   fmt(a.z_mean_dem), fmt(a.z_mean_model), fmt(a.nb_mean_dem), fmt(a.nb_mean_model)});
-    }
+                   fmt(a.z_mean_dem), fmt(a.z_mean_model), fmt(a.nb_mean_dem), fmt(a.nb_mean_model), kind});
+    };
+    // The paper's model (its construction, our fitted parameters), then the variant's rows.
+    for (size_t i = 0; i < s.rows.size(); ++i) row(s.rows[i], s.matched[i], "paper");
+    for (size_t i = 0, k = 0; i < s.cases.size(); ++i)
+        if (s.matched_variant[i]) row(s.variant_rows[k++], s.matched_variant[i], "variant");
     return table;
 }
 

@@ -61,6 +61,20 @@ std::string cases_sentence(const Study& s) {
 
 std::string bin_text(double w) { return num(w) + " r_p0"; }
 
+// The variant run of case i (compute_agreement's match), or nullptr.
+const ModelCase* variant_of(const Study& s, size_t i) { return i < s.matched_variant.size() ? s.matched_variant[i] : nullptr; }
+bool any_variant(const Study& s) { return std::any_of(s.matched_variant.begin(), s.matched_variant.end(), [](auto* v) { return v != nullptr; }); }
+// The variant's line: thin and solid, in the case's colour (the paper's model keeps the broken lines).
+Series variant_line(std::vector<double> x, std::vector<double> y, const style::CaseLook& look) {
+    Series v = Series::of("", SeriesStyle::lines, std::move(x), std::move(y));
+    v.rgb = look.rgb;
+    v.dash = 1;
+    v.line_width = 1.2;
+    return v;
+}
+const char* variant_words = "the model variant with measured ingredients (granocentric-mc --measured: size-biased neighbours, the "
+                            "measured gap histogram, z_min and p_c; thin solid line)";
+
 // Key entries explaining the DEM marker and, per size distribution, the dash of its model lines.
 void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, const std::string& dem_text) {
     if (!dem_text.empty()) f.series.push_back(key_entry(dem_text, dem_style, 1, 6));
@@ -70,6 +84,11 @@ void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, 
         if (s.matched[i]) sizes.insert({s.cases[i].key.distribution, s.cases[i].key.sigma});
     for (const auto& [d, sigma] : sizes)
         f.series.push_back(key_entry("model, " + style::size_label(d, sigma), SeriesStyle::lines, pal.of({d, sigma, 0}).dash));
+    if (any_variant(s)) {
+        Series v = key_entry("model variant, measured ingredients", SeriesStyle::lines, 1);
+        v.line_width = 1.2;
+        f.series.push_back(v);
+    }
 }
 }  // namespace
 
@@ -108,10 +127,20 @@ Figure profile_figure(const Study& s, ProfileQuantity q) {
                 }
             f.series.push_back(styled(Series::of("", SeriesStyle::lines, x, y), look, true));
         }
+        if (const ModelCase* v = variant_of(s, i); v && !(v->*model_field).empty()) {
+            std::vector<double> x, y;
+            for (size_t k = 0; k < v->profile_r.size(); ++k)
+                if (!p.r.empty() && v->profile_r[k] >= p.r.front() - s.options.bin_width && v->profile_r[k] <= p.r.back() + s.options.bin_width) {
+                    x.push_back(v->profile_r[k]);
+                    y.push_back((v->*model_field)[k]);
+                }
+            f.series.push_back(variant_line(x, y, look));
+        }
     }
     explain_points_and_lines(f, s, SeriesStyle::errorbars, "DEM mean ± SE (bins of " + bin_text(s.options.bin_width) + ")");
     f.caption = what + " against the radius r_p / r_p0: DEM (points, mean ± standard error over the bulk particles in bins of " +
-                bin_text(s.options.bin_width) + "; bins of fewer than 5 particles not drawn) and the model run for each case (broken line of the same colour, its dash by size distribution). Colour: Ad; marker: size "
+                bin_text(s.options.bin_width) + "; bins of fewer than 5 particles not drawn) and the model run for each case (broken line of the same colour, its dash by size distribution)" +
+                (any_variant(s) ? std::string(" and ") + variant_words : std::string()) + ". Colour: Ad; marker: size "
                 "distribution and σ. " + cases_sentence(s) + ".";
     return f;
 }
@@ -179,10 +208,16 @@ Figure phi_pdf_figure(const Study& s) {
             for (size_t k = 0; k + 1 < e.size(); ++k) mx.push_back(0.5 * (e[k] + e[k + 1]));
             f.series.push_back(styled(Series::of("", SeriesStyle::lines, mx, s.matched[i]->phi_density), look, true));
         }
+        if (const ModelCase* v = variant_of(s, i)) {
+            std::vector<double> vx;
+            for (size_t k = 0; k + 1 < v->phi_edges.size(); ++k) vx.push_back(0.5 * (v->phi_edges[k] + v->phi_edges[k + 1]));
+            f.series.push_back(variant_line(vx, v->phi_density, look));
+        }
     }
     explain_points_and_lines(f, s, SeriesStyle::points, "DEM (histogram, bins of 0.02)");
     f.caption = "Probability density of the local packing fraction φ_local: DEM (points, histogram of the bulk particles in bins of "
-                "0.02) and the model (broken line of the same colour, its dash by size distribution). " + cases_sentence(s) + ".";
+                "0.02) and the model (broken line of the same colour, its dash by size distribution)" +
+                (any_variant(s) ? std::string(" and ") + variant_words : std::string()) + ". " + cases_sentence(s) + ".";
     return f;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include "core/error.hpp"
 #include "core/size_distribution.hpp"
+#include "fit/group_params.hpp"
 #include "io/csv.hpp"
 #include "io/h5.hpp"
 #include "io/parameter_set.hpp"
@@ -14,7 +15,7 @@
 namespace sizetopo::compare {
 
 std::string CaseKey::id() const {
-    return distribution + "_sigma" + io::format_double(sigma) + "_ad" + (ad > 0 ? io::format_double(ad) : std::string("nonadh"));
+    return fit::case_id(distribution, sigma, ad);
 }
 
 std::string CaseKey::legend() const {

@@ -43,6 +43,27 @@ bool is_under(const fs::path& p, const fs::path& dir) {
     return !rel.empty() && *rel.begin() != "..";
 }
 
+// "- **DEM against the model:** ..." over agreement rows (nothing without rows with a model).
+std::string against_model(const std::vector<Agreement>& rows, const std::string& model) {
+    std::vector<double> ks, ks_nb, ks_z, crit_ratio, prof_phi, prof_z, prof_nb, dphi;
+    for (const auto& a : rows) {
+        if (!std::isfinite(a.ks_phi)) continue;
+        ks.push_back(a.ks_phi);
+        ks_nb.push_back(a.ks_nb);
+        ks_z.push_back(a.ks_z);
+        crit_ratio.push_back(a.ks_phi / (1.36 / std::sqrt(double(a.n_particles))));
+        prof_phi.push_back(a.profile_phi);
+        prof_z.push_back(a.profile_z);
+        prof_nb.push_back(a.profile_nb);
+        dphi.push_back(100 * (a.phi_global_model / a.phi_global_dem - 1));
+    }
+    if (ks.empty()) return "";
+    return "- **DEM against " + model + ":** the φ_local distributions are " + range_text(ks, 2) + " apart in KS distance (" +
+           range_text(crit_ratio, 2) + " times what sampling noise alone would give), n_b " + range_text(ks_nb, 2) + " and Z " +
+           range_text(ks_z, 2) + "; the size profiles differ by " + range_text(prof_phi, 2) + " (φ_local), " + range_text(prof_z, 2) +
+           " (Z) and " + range_text(prof_nb, 2) + " (n_b) standard errors rms; the model's global φ is " + signed_range(dphi) + " the DEM's.\n";
+}
+
 std::string summary(const Study& s, const std::vector<Claim>& claims) {
     std::set<std::string> sizes, ads;
     std::set<double> ad_values;   // ordered by value, not by text
@@ -65,7 +86,8 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
           (seeds_per_case.size() == 1 ? std::to_string(*seeds_per_case.begin())
                                       : std::to_string(*seeds_per_case.begin()) + "–" + std::to_string(*seeds_per_case.rbegin())) +
               " seeds per case") + ", " +
-          std::to_string(particles) + " bulk particles; " + std::to_string(s.models.size()) + " model runs.\n";
+          std::to_string(particles) + " bulk particles; " + std::to_string(s.models.size()) + " model runs" +
+          (s.variants.empty() ? std::string() : " and " + std::to_string(s.variants.size()) + " of the variant with measured ingredients") + ".\n";
     if (*seeds_per_case.rbegin() == 1)
         md += "- **Errors:** each case has one seed, so no case has an across-seed standard error; a claim at one Ad takes each run "
               "at that Ad (every σ and distribution, which the paper reads as equivalent) as one measurement.\n";
@@ -82,20 +104,8 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
     for (auto& [v, list] : by_verdict) shapes += "  - **" + verdict_text(v) + ":** " + list + ".\n";
     md += "- **The paper's claims** (table below): " + std::to_string(agree) + " agree or hold, " + std::to_string(differ) +
           " differ or do not hold, " + std::to_string(open) + " undecided; the others have no data here.\n" + numbers + shapes;
-    std::vector<double> ks, crit_ratio, prof_phi, prof_z, prof_nb, dphi;
-    for (const auto& a : s.rows) {
-        if (!std::isfinite(a.ks_phi)) continue;
-        ks.push_back(a.ks_phi);
-        crit_ratio.push_back(a.ks_phi / (1.36 / std::sqrt(double(a.n_particles))));
-        prof_phi.push_back(a.profile_phi);
-        prof_z.push_back(a.profile_z);
-        prof_nb.push_back(a.profile_nb);
-        dphi.push_back(100 * (a.phi_global_model / a.phi_global_dem - 1));
-    }
-    if (!ks.empty())
-        md += "- **DEM against the model:** the φ_local distributions are " + range_text(ks, 2) + " apart in KS distance (" +
-              range_text(crit_ratio, 2) + " times what sampling noise alone would give); the size profiles differ by " + range_text(prof_phi, 2) +
-              " (φ_local), " + range_text(prof_z, 2) + " (Z) and " + range_text(prof_nb, 2) + " (n_b) standard errors rms; the model's global φ is " + signed_range(dphi) + " the DEM's.\n";
+    md += against_model(s.rows, "the model");
+    md += against_model(s.variant_rows, "the model variant with measured ingredients");
     return md + "\n";
 }
 
@@ -115,15 +125,21 @@ std::string agreement_section(const Study& s) {
         "\"KS 5 %\"; neighbouring particles are correlated, so the true noise is somewhat larger). **W1** (Wasserstein-1) is the "
         "mean shift that turns one distribution into the other, in the quantity's own units (0.03 in φ_local; 1 neighbour in n_b). "
         "**profile** is the rms over the size bins of (model − DEM)/SE of the DEM bin mean: about 1 is agreement within the DEM's "
-        "statistical error, above 3 a real difference of shape or level.\n\n"
+        "statistical error, above 3 a real difference of shape or level.\n\n" +
+        std::string(s.variant_rows.empty() ? "" : "Rows marked **variant**: the model variant whose ingredients are measured on the "
+        "DEM cells (granocentric-mc --measured: neighbours drawn size-biased, the case's own gap histogram, z_min the fewest contacts "
+        "of any bulk particle and p_c read at it; docs/model.md), beside the paper's construction with our fitted parameters.\n\n") +
         "| case | runs | KS φ | KS 5 % | W1 φ | KS n_b | W1 n_b | KS Z | W1 Z | profile φ | profile Z | profile n_b | φ_global DEM | φ_global model | ⟨Z⟩ DEM | ⟨Z⟩ model |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& a : s.rows)
-        md += "| " + style::case_label(a.key) + " | " + std::to_string(a.n_runs) + " | " + num(a.ks_phi) + " | " +
-              num(1.36 / std::sqrt(double(std::max<size_t>(1, a.n_particles))), 2) + " | " + num(a.w1_phi) + " | " + num(a.ks_nb) + " | " +
-              num(a.w1_nb) + " | " + num(a.ks_z) + " | " + num(a.w1_z) + " | " + num(a.profile_phi, 3) + " | " + num(a.profile_z, 3) + " | " +
-              num(a.profile_nb, 3) + " | " + num(a.phi_global_dem) + " | " + num(a.phi_global_model) + " | " + num(a.z_mean_dem) + " | " +
-              num(a.z_mean_model) + " |\n";
+    std::vector<std::pair<const Agreement*, std::string>> all;
+    for (const auto& a : s.rows) all.emplace_back(&a, style::case_label(a.key));
+    for (const auto& a : s.variant_rows) all.emplace_back(&a, style::case_label(a.key) + ", **variant**");
+    for (const auto& [row, label] : all)
+        md += "| " + label + " | " + std::to_string(row->n_runs) + " | " + num(row->ks_phi) + " | " +
+              num(1.36 / std::sqrt(double(std::max<size_t>(1, row->n_particles))), 2) + " | " + num(row->w1_phi) + " | " + num(row->ks_nb) + " | " +
+              num(row->w1_nb) + " | " + num(row->ks_z) + " | " + num(row->w1_z) + " | " + num(row->profile_phi, 3) + " | " + num(row->profile_z, 3) + " | " +
+              num(row->profile_nb, 3) + " | " + num(row->phi_global_dem) + " | " + num(row->phi_global_model) + " | " + num(row->z_mean_dem) + " | " +
+              num(row->z_mean_model) + " |\n";
     // In words, per case: the worst of the three distributions.
     md += "\n";
     for (const auto& a : s.rows) {
@@ -246,6 +262,14 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
                   t.text(r, "n_particles") + " | " + col(r, "omega_tot_mean", 1 / M_PI) + " | " + col(r, "omega_tot_sem", 1 / M_PI) + " | " +
                   col(r, "p_c") + " | " + col(r, "p_c_sem") + " | " + col(r, "p_c_pooled") + " | " + (t.has("z_min") ? t.text(r, "z_min") : "–") +
                   " | " + t.text(r, "ds_model") + " | " + col(r, "ds_scale") + " | " + (t.has("sem_kind") ? t.text(r, "sem_kind") : "–") + " |\n";
+        if (t.has("neighbour_bias") && t.has("z_min_measured") && t.has("p_c_measured")) {
+            md += "\nThe measured ingredients of the variant (granocentric-mc --measured): the neighbours' size bias K (from the cells' "
+                  "linear n_b(r) = a + b r, K = b/(a + b)), the fewest contacts of any bulk particle, and p_c read at that z_min.\n\n"
+                  "| case | K | z_min measured | p_c at it |\n|---|---|---|---|\n";
+            for (size_t r = 0; r < t.rows.size(); ++r)
+                md += "| " + style::case_label({t.text(r, "distribution"), t.number(r, "sigma"), t.number(r, "ad")}) + " | " + col(r, "neighbour_bias") +
+                      " | " + t.text(r, "z_min_measured") + " | " + col(r, "p_c_measured") + " |\n";
+        }
     }
     if (s.laws) {
         const io::CsvTable& l = *s.laws;

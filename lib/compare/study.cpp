@@ -32,6 +32,11 @@ Study load_study(const CompareOptions& opt) {
         s.models.push_back(read_model(in));
         s.provenance.input(in);
     }
+    for (auto& p : opt.variant) {
+        const io::H5In in = io::H5In::open(p);
+        s.variants.push_back(read_model(in));
+        s.provenance.input(in);
+    }
     if (!opt.params.empty()) {
         s.params = io::read_csv(opt.params);
         s.provenance.input(*s.params);

@@ -19,6 +19,7 @@ namespace sizetopo::compare {
 struct CompareOptions {
     std::vector<std::string> dem;     ///< local.h5 files (any number of runs of any cases)
     std::vector<std::string> model;   ///< mc.h5 files
+    std::vector<std::string> variant; ///< mc.h5 files of a model variant shown beside the paper's (granocentric-mc --measured); optional
     std::string params, laws;         ///< fitparams outputs (optional: Fig. 5b, 5d, 6 fits, report)
     std::string packing;              ///< a packing.h5 for Fig. 1a (optional)
     std::string output = "-";         ///< agreement CSV
@@ -56,6 +57,8 @@ Agreement agree(const DemCase& dem, const ModelCase& model, double bin_width);
 /// The model run for a DEM case: same distribution, sigma and Ad; else (with a warning on stderr)
 /// the run with the same Ad, or the only one; nullptr when none fits.
 const ModelCase* match_model(const DemCase& dem, const std::vector<ModelCase>& models);
+/// The variant run of exactly this case (distribution, sigma and Ad), or nullptr.
+const ModelCase* match_variant(const DemCase& dem, const std::vector<ModelCase>& variants);
 /// The row of a case without a model run (distances NaN).
 Agreement unmatched(const DemCase& dem);
 /// Global packing fraction sum V_p / sum V_c of the pooled bulk (V_c = V_p / phi_local).
@@ -87,6 +90,9 @@ struct Study {
     std::vector<ModelCase> models;
     std::vector<const ModelCase*> matched;  ///< per case (nullptr: none)
     std::vector<Agreement> rows;            ///< per case
+    std::vector<ModelCase> variants;        ///< --variant runs
+    std::vector<const ModelCase*> matched_variant;  ///< per case: the variant run of exactly its case (nullptr: none)
+    std::vector<Agreement> variant_rows;    ///< per case with a variant run
     std::optional<io::CsvTable> params, laws;
     io::Provenance provenance;
     int unfinished = 0;                     ///< DEM runs whose packing is not at rest (--allow-unfinished)

@@ -46,6 +46,10 @@ SpreadKind parse_spread_kind(const std::string& s) {
     usage_error("--sem must be auto, particles or runs, not '" + s + "'");
 }
 
+std::string case_id(const std::string& distribution, double sigma, double ad) {
+    return distribution + "_sigma" + format_number(sigma) + "_ad" + (ad > 0 ? format_number(ad) : std::string("nonadh"));
+}
+
 std::string GroupParams::key() const {
     return "ad=" + format_number(ad) + ",sigma=" + format_number(sigma) + ",distribution=" + distribution;
 }
@@ -68,6 +72,9 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
 
         std::vector<double> omega_all, run_omega_means, run_p_c, gaps;
         double sum_z = 0, sum_nb = 0;
+        // n_b(r) = a + b r by least squares over the bulk particles (sums of the normal equations).
+        double line_n = 0, sr = 0, srr = 0, snb = 0, srnb = 0;
+        int z_fewest = std::numeric_limits<int>::max();
         for (const RunSample* run : members) {
             if (run->omega_tot.empty()) data_error(run->source, "no bulk particles (included = 0 everywhere)");
             double run_omega = 0, run_z = 0, run_nb = 0;
@@ -76,6 +83,11 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
                 run_omega += run->omega_tot[i];
                 run_z += run->z_local[i];
                 run_nb += run->n_neighbours[i];
+                z_fewest = std::min(z_fewest, run->z_local[i]);
+                if (i < run->r_over_r0.size()) {
+                    const double r = run->r_over_r0[i], nb = run->n_neighbours[i];
+                    line_n += 1; sr += r; srr += r * r; snb += nb; srnb += r * nb;
+                }
             }
             const double n = double(run->omega_tot.size());
             run_omega_means.push_back(run_omega / n);
@@ -102,6 +114,16 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
             data_error(where, "mean coordination number " + format_number(g.z_mean) + " is below z_min = " + std::to_string(g.z_min) +
                                   ": the model's forced contacts alone exceed it (use --z-min 0)");
         g.p_c = g.p_c_bernoulli;
+        // A neighbour is a particle counted once per cell it neighbours, so its radius follows
+        // n_b(r) P(r) / <n_b>: with n_b(r) = a + b r that is (1 + K(r - 1)) P(r), K = b / (a + b)
+        // (the size bias of granocentric-mc --neighbour-bias; docs/model.md).
+        const double det = line_n * srr - sr * sr;
+        if (line_n == double(g.n_particles) && det > 0) {
+            const double b = (line_n * srnb - sr * snb) / det, a = (snb - b * sr) / line_n;
+            g.neighbour_bias = a + b > 0 ? b / (a + b) : NAN;
+        }
+        g.z_min_measured = z_fewest;
+        g.p_c_measured = bernoulli_reading(sum_z, sum_nb, n, g.z_min_measured);
 
         bool by_runs = options.spread == SpreadKind::runs || (options.spread == SpreadKind::automatic && g.n_runs >= 2);
         if (options.spread == SpreadKind::runs && g.n_runs < 2)
@@ -121,6 +143,7 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
         }
         g.ds_model = g.ds_fits[best].law;
         g.ds_scale = g.ds_fits[best].parameter;
+        g.gaps = std::move(gaps);
         out.push_back(std::move(g));
     }
     return out;

@@ -1,6 +1,7 @@
 // Model parameters of the modified granocentric model from many runs' local statistics:
 // <Omega_tot>, the contact probability p_c (both readings) and the gap law, per run group.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct RunSample {
     std::vector<double> omega_tot;     ///< per included particle, sr
     std::vector<int> z_local;          ///< per included particle
     std::vector<int> n_neighbours;     ///< per included particle
+    std::vector<double> r_over_r0;     ///< per included particle (empty when the file has none: no neighbour_bias)
     std::vector<double> gaps_over_r0;  ///< d_s / r_p0 of non-contacting neighbour pairs with d_s > 0 (contact peak removed)
 };
 
@@ -56,6 +58,11 @@ struct GroupParams {
     std::vector<DistributionFitResult> ds_fits;  ///< registry order
     std::string ds_model;
     double ds_scale = 0;            ///< the chosen law's parameter, units of r_p0
+    // The measured ingredients of the model's variant (docs/model.md, "The measured-ingredient variant"):
+    double neighbour_bias = NAN;    ///< K of the neighbours' size law (1 + K(r - 1)) P(r): n_b(r) = a + b r fitted, K = b / (a + b)
+    int z_min_measured = 0;         ///< the fewest contacts any bulk particle of the group has
+    double p_c_measured = NAN;      ///< the Bernoulli reading at z_min_measured
+    std::vector<double> gaps;       ///< the pooled gap sample (d_s / r_p0 > 0), for gap_histogram_csv
     std::string key() const;        ///< "ad=12,sigma=0.4,distribution=lognormal", for granocentric-mc --row
 };
 
@@ -72,6 +79,10 @@ std::vector<std::size_t> run_order(const std::vector<RunSample>& runs);
 /// the standard errors across its particles whatever options.spread says.
 std::vector<GroupParams> fit_each_run(const std::vector<RunSample>& runs, const std::vector<std::size_t>& order,
                                       GroupFitOptions options);
+
+/// "gaussian_sigma0.4_ad12", "mono_sigma0_adnonadh": a case's name in file names, as the study
+/// pipeline names its directories and model runs (pipelines/study.mk).
+std::string case_id(const std::string& distribution, double sigma, double ad);
 
 /// Formats a number the way the keys and CSVs do (shortest round-trip form, e.g. 12, 0.4, 1e-05).
 std::string format_number(double v);

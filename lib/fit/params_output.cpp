@@ -20,7 +20,7 @@ io::CsvWriter params_csv(const std::vector<GroupParams>& groups, const std::vect
     for (const char* c : {"ad", "sigma", "distribution", "n_runs", "n_particles", "omega_tot_mean", "omega_tot_sem", "p_c",
                           "ds_model", "ds_scale", "omega_tot_over_pi", "omega_tot_sem_particles", "omega_tot_sem_runs",
                           "sem_kind", "z_mean", "nb_mean", "z_min", "p_c_pooled", "p_c_bernoulli", "p_c_sem", "ds_n",
-                          "ds_confidence"})
+                          "ds_confidence", "neighbour_bias", "z_min_measured", "p_c_measured"})
         cols.push_back(c);
     for (const auto& law : distribution_laws())
         for (const std::string& suffix : {law->parameter_name(), std::string("lo"), std::string("hi"), std::string("ks"), std::string("ks_p")})
@@ -34,12 +34,29 @@ io::CsvWriter params_csv(const std::vector<GroupParams>& groups, const std::vect
               num(g.omega_tot_mean), num(g.omega_tot_sem), num(g.p_c), g.ds_model, num(g.ds_scale), num(g.omega_tot_mean / pi),
               num(g.omega_tot_sem_particles), num(g.omega_tot_sem_runs), g.sem_kind, num(g.z_mean), num(g.nb_mean),
               std::to_string(g.z_min), num(g.p_c_pooled), num(g.p_c_bernoulli), num(g.p_c_sem),
-              std::to_string(g.ds_fits.empty() ? 0 : g.ds_fits.front().n), num(g.ds_fits.empty() ? 0 : g.ds_fits.front().confidence)})
+              std::to_string(g.ds_fits.empty() ? 0 : g.ds_fits.front().n), num(g.ds_fits.empty() ? 0 : g.ds_fits.front().confidence),
+              num(g.neighbour_bias), std::to_string(g.z_min_measured), num(g.p_c_measured)})
             row.push_back(v);
         for (const auto& f : g.ds_fits)
             for (double v : {f.parameter, f.ci_low, f.ci_high, f.ks_distance, f.ks_pvalue}) row.push_back(num(v));
         csv.row(row);
     }
+    return csv;
+}
+
+io::CsvWriter gap_histogram_csv(const GroupParams& g, double width) {
+    if (!(width > 0)) internal_error("gap_histogram_csv: bin width must be positive");
+    double top = 0;
+    for (double v : g.gaps) top = std::max(top, v);
+    const std::size_t bins = std::max<std::size_t>(1, std::size_t(std::ceil(top / width)));
+    std::vector<double> count(bins, 0.0);
+    for (double v : g.gaps) count[std::min(bins - 1, std::size_t(v / width))] += 1;
+    io::CsvWriter csv({"lo", "hi", "count", "pdf"});
+    csv.meta("quantity", "ds_over_r0");
+    csv.meta("group", g.key());
+    csv.meta("gaps", std::to_string(g.gaps.size()));
+    for (std::size_t k = 0; k < bins; ++k)
+        csv.row(std::vector<double>{double(k) * width, double(k + 1) * width, count[k], count[k] / (width * double(g.gaps.size()))});
     return csv;
 }
 

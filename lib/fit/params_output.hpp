@@ -13,6 +13,10 @@ namespace sizetopo::fit {
 io::CsvWriter params_csv(const std::vector<GroupParams>& groups, const std::vector<std::string>& extra_columns = {},
                          const std::vector<std::vector<std::string>>& extra_values = {});
 
+/// The group's pooled gaps d_s / r_p0 as a histogram (columns lo, hi, count, pdf; bins of `width`
+/// from 0 to past the largest gap), the form granocentric-mc --gap hist:FILE reads.
+io::CsvWriter gap_histogram_csv(const GroupParams& g, double width = 0.02);
+
 struct LawOptions {
     bool include_nonadhesive = true;  ///< non-adhesive groups (Ad = 0) enter at `nonadhesive_ad`
     double nonadhesive_ad = 1e-5;     ///< the paper's plotting value (Fig. 5 caption)

@@ -54,6 +54,7 @@ RunSample read_run_sample(const io::H5In& in) {
     const auto omega = in.read_doubles("/particles/omega_tot", {n});
     const auto z = in.read_ints("/particles/z_local", {n});
     const auto nb = in.read_ints("/particles/n_neighbours", {n});
+    const auto radius = in.exists("/particles/r_over_r0") ? in.read_doubles("/particles/r_over_r0", {n}) : std::vector<double>{};
     const auto offsets = in.read_ints("/pairs/offsets", {n + 1});
     const long k = offsets.empty() ? 0 : long(offsets.back());
     const auto ds = in.read_doubles("/pairs/ds_over_r0", {k});
@@ -66,6 +67,7 @@ RunSample read_run_sample(const io::H5In& in) {
         run.omega_tot.push_back(omega[i]);
         run.z_local.push_back(int(z[i]));
         run.n_neighbours.push_back(int(nb[i]));
+        if (!radius.empty()) run.r_over_r0.push_back(radius[i]);
         if (offsets[i] > offsets[i + 1] || offsets[i + 1] > k) data_error(in.where("/pairs/offsets"), "not a valid CSR offset array");
         for (auto e = offsets[i]; e < offsets[i + 1]; ++e) {
             const auto j = neighbours[e];

@@ -93,6 +93,19 @@ ParamsRow apply_params_row(const io::CsvTable& t, const std::string& key, const 
     return out;
 }
 
+void apply_measured_ingredients(const io::CsvTable& t, std::size_t r, ModelParams& p) {
+    const std::string line = "line " + std::to_string(t.line_of(r)) + ", column ";
+    for (const char* c : {"neighbour_bias", "z_min_measured", "p_c_measured"})
+        if (!t.has(c)) data_error(t.source, std::string("no column ") + c + " (--measured needs the params.csv of this version's fitparams)");
+    const double k = t.number(r, "neighbour_bias"), z = t.number(r, "z_min_measured"), pc = t.number(r, "p_c_measured");
+    if (!(k >= 0) || !std::isfinite(k)) data_error(t.source, line + "neighbour_bias: expected a number >= 0, got " + t.text(r, "neighbour_bias"));
+    if (!(z >= 0 && z == std::floor(z) && z <= 1000)) data_error(t.source, line + "z_min_measured: expected a whole number >= 0, got " + t.text(r, "z_min_measured"));
+    if (!(pc >= 0 && pc <= 1)) data_error(t.source, line + "p_c_measured: a probability in [0, 1] expected, got " + t.text(r, "p_c_measured"));
+    p.neighbour_bias = k;
+    p.z_min = int(z);
+    p.p_c = pc;
+}
+
 double parse_omega_star(const std::string& text) {
     const bool sr = text.size() > 2 && text.substr(text.size() - 2) == "sr";
     double v;
@@ -112,6 +125,10 @@ ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
         prov.param("params_row", double(row.row));
         prov.param("p_c_column", row.p_c_column);
         prov.param("z_min_source", std::string(row.z_min_from_column ? "column z_min" : "ad"));
+        if (c.measured) apply_measured_ingredients(table, row.row, p);
+        prov.param("ingredients", std::string(c.measured ? "measured (neighbour_bias, z_min_measured, p_c_measured)" : "fitted"));
+    } else if (c.measured) {
+        usage_error("--measured takes its ingredients from a --params row");
     }
     if (c.sigma) p.sizes.sigma = *c.sigma;
     // Every size distribution (uniform, bimodal, table:FILE too) through the one parser.

@@ -29,11 +29,18 @@ struct ParamsRow {
 ParamsRow apply_params_row(const io::CsvTable& table, const std::string& key, const std::string& pc_column,
                            ModelParams& p);
 
+/// The measured-ingredient variant (docs/model.md): from row `row` of fitparams' table, the
+/// neighbours' size bias K (column neighbour_bias), z_min (z_min_measured) and p_c at that z_min
+/// (p_c_measured). Bad-data errors name the file, column and line (a table from an older fitparams
+/// lacks the columns).
+void apply_measured_ingredients(const io::CsvTable& table, std::size_t row, ModelParams& p);
+
 /// The model parameters a command line gave: "" or nullopt where it gave none.
 struct ModelChoices {
     std::string preset;                    ///< --preset (presets.hpp)
     std::string params_file, row_key;      ///< --params FILE --row KEY (both or neither)
     std::string pc_column;                 ///< --pc-column ("" : p_c_model, else p_c)
+    bool measured = false;                 ///< --measured: the row's measured ingredients too
     std::optional<std::string> distribution, omega_star, gap, include_next, redistribute, gap_scaling;
     std::optional<double> sigma, r_min, r_max, p_c, neighbour_bias;
     std::optional<int> z_min, max_neighbours;

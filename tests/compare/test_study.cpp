@@ -363,6 +363,37 @@ TEST(CompareFigures, PcAgainstSigmaDrawsBothReadingsPerCase) {
     EXPECT_TRUE(p_c_sigma_figure(Study{}).series.empty()) << "no case, no figure";
 }
 
+TEST(CompareFigures, TheVariantIsDrawnAndTabledBesideThePapersModel) {
+    // A variant run for the Ad = 12 case only: its agreement row, its thin solid line in the case's
+    // colour, the caption and the report say so; the Ad = 2.4 case has none (and a warning).
+    CompareOptions o = two_case_study(1).options;
+    write_model(dir() + "/v12.h5", "gaussian", 0.4, "ad=12,sigma=0.4,distribution=gaussian");
+    o.variant = {dir() + "/v12.h5"};
+    testing::internal::CaptureStderr();
+    Study s = load_study(o);
+    compute_agreement(s);
+    EXPECT_NE(testing::internal::GetCapturedStderr().find("no variant run for DEM case N σ=0.4 Ad=2.4"), std::string::npos);
+    ASSERT_EQ(s.variant_rows.size(), 1u);
+    EXPECT_EQ(s.variant_rows[0].key.ad, 12);
+    const std::string table = agreement_table(s).str();
+    EXPECT_NE(table.find(",paper\n"), std::string::npos);
+    EXPECT_NE(table.find("v12.h5"), std::string::npos);
+    EXPECT_EQ(std::count(table.begin(), table.end(), '\n') - std::count(table.begin(), table.end(), '#'), 4) << "header, two cases, one variant row:\n" << table;
+    const style::Palette pal = style::Palette({{"gaussian", 0.4, 12}, {"gaussian", 0.4, 2.4}});
+    for (auto q : {ProfileQuantity::phi, ProfileQuantity::nb}) {
+        const Figure f = profile_figure(s, q);
+        int thin = 0;
+        for (const auto& se : f.series)
+            if (!se.key_only && se.style == SeriesStyle::lines && se.dash == 1 && se.line_width < 2) { ++thin; EXPECT_EQ(se.rgb, pal.of_ad(12)); }
+        EXPECT_EQ(thin, 1);
+        EXPECT_NE(f.caption.find("measured ingredients"), std::string::npos);
+    }
+    EXPECT_EQ(profile_figure(two_case_study(1), ProfileQuantity::phi).caption.find("measured ingredients"), std::string::npos);
+    const std::string md = report_markdown(s, {});
+    EXPECT_NE(md.find("Gaussian σ = 0.4, Ad = 12, **variant**"), std::string::npos);
+    EXPECT_NE(md.find("DEM against the model variant with measured ingredients"), std::string::npos);
+}
+
 TEST(CompareFigures, RenderedFigureCarriesTheLegend) {
     if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
     const Study s = two_case_study(1);

@@ -7,6 +7,11 @@
 #include "core/rng.hpp"
 #include "core/samplers.hpp"
 #include "fit/group_params.hpp"
+#include "fit/params_output.hpp"
+#include "model/gap_law.hpp"
+#include <filesystem>
+#include <numeric>
+#include <unistd.h>
 
 using namespace sizetopo;
 using namespace sizetopo::fit;
@@ -129,4 +134,42 @@ TEST(GroupParams, RunOrderAndPerRunFitsIgnoreTheInputOrder) {
     }
     EXPECT_EQ(each[1].ad, 0.0);  // run2 is the non-adhesive one
     EXPECT_EQ(each[1].z_min, 0);
+}
+
+TEST(GroupParams, MeasuredIngredientsOfTheVariant) {
+    // n_b(r) = 6 + 8 r exactly: K = b / (a + b) = 8 / 14 (the neighbours' size bias); the fewest
+    // contacts 1, and p_c read at z_min = 1 from the sums.
+    RunSample r = make_run(1, 12, 0.4, 1);
+    r.r_over_r0 = {0.5, 1.0, 1.5, 2.0};
+    r.n_neighbours = {10, 14, 18, 22};
+    r.z_local = {1, 3, 4, 6};
+    r.omega_tot = {7.0, 7.0, 7.0, 7.0};
+    const auto g = fit_groups({r}, GroupFitOptions{}).at(0);
+    EXPECT_NEAR(g.neighbour_bias, 8.0 / 14.0, 1e-12);
+    EXPECT_EQ(g.z_min_measured, 1);
+    EXPECT_DOUBLE_EQ(g.p_c_measured, (14.0 - 4.0) / (64.0 - 4.0));
+    EXPECT_EQ(g.z_min, 2) << "the paper's rule still sets the model's own z_min and p_c";
+    r.r_over_r0.clear();   // a local.h5 without radii: no size bias, the rest unchanged
+    const auto h = fit_groups({r}, GroupFitOptions{}).at(0);
+    EXPECT_TRUE(std::isnan(h.neighbour_bias));
+    EXPECT_EQ(h.z_min_measured, 1);
+    EXPECT_EQ(case_id("gaussian", 0.4, 12), "gaussian_sigma0.4_ad12");
+    EXPECT_EQ(case_id("mono", 0, 0), "mono_sigma0_adnonadh");
+}
+
+TEST(GroupParams, GapHistogramIsWhatTheModelReads) {
+    // The pooled gaps as a histogram of 0.02 r_p0 bins, read back by granocentric-mc's hist:FILE
+    // law: every gap counted once, the law's mean the sample's within half a bin, its CDF the
+    // sample's at a bin edge exactly.
+    std::vector<RunSample> runs{make_run(1, 12, 0.4, 3000), make_run(2, 12, 0.4, 3000)};
+    const auto g = fit_groups(runs, GroupFitOptions{}).at(0);
+    ASSERT_EQ(g.gaps.size(), 12000u);
+    const std::string path = (std::filesystem::temp_directory_path() / ("sizetopo_gaps_" + std::to_string(::getpid()) + ".csv")).string();
+    gap_histogram_csv(g).commit(path);
+    const auto law = model::make_histogram_gap(path);
+    const double mean = std::accumulate(g.gaps.begin(), g.gaps.end(), 0.0) / double(g.gaps.size());
+    EXPECT_NEAR(law->mean(), mean, 0.01);
+    const double below = double(std::count_if(g.gaps.begin(), g.gaps.end(), [](double v) { return v < 1.0; })) / double(g.gaps.size());
+    EXPECT_NEAR(law->cdf(1.0), below, 1e-9);
+    std::filesystem::remove(path);
 }

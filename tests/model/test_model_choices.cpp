@@ -70,3 +70,41 @@ TEST(ModelChoices, OmegaStarUnits) {
     EXPECT_EQ(parse_omega_star("6.5sr"), 6.5);
     EXPECT_THROW(parse_omega_star("two"), Error);
 }
+
+TEST(ModelChoices, MeasuredIngredientsFromTheRow) {
+    const auto path = std::filesystem::temp_directory_path() / ("sizetopo_measured_" + std::to_string(::getpid()) + ".csv");
+    {
+        std::ofstream f(path);
+        f << "ad,sigma,distribution,omega_tot_mean,p_c,ds_model,ds_scale,z_min,neighbour_bias,z_min_measured,p_c_measured\n"
+             "12,0.4,lognormal,7.5,0.06,rayleigh,1.3,2,0.83,1,0.13\n";
+    }
+    io::Provenance prov;
+    ModelChoices c;
+    c.params_file = path.string();
+    c.row_key = "0";
+    const ModelParams fitted = resolve_model_params(c, prov);
+    EXPECT_EQ(fitted.neighbour_bias, 0.0) << "without --measured the paper's model";
+    EXPECT_EQ(fitted.z_min, 2);
+    c.measured = true;
+    const ModelParams m = resolve_model_params(c, prov);
+    EXPECT_EQ(m.neighbour_bias, 0.83);
+    EXPECT_EQ(m.z_min, 1);
+    EXPECT_EQ(m.p_c, 0.13);
+    EXPECT_EQ(m.omega_star, 7.5) << "the rest of the row as fitted";
+    c.p_c = 0.2;   // explicit options still win
+    EXPECT_EQ(resolve_model_params(c, prov).p_c, 0.2);
+    {
+        std::ofstream f(path);   // a params.csv of an older fitparams: named, not guessed
+        f << "ad,sigma,distribution,omega_tot_mean,p_c,ds_model,ds_scale,z_min\n12,0.4,lognormal,7.5,0.06,rayleigh,1.3,2\n";
+    }
+    try {
+        resolve_model_params(c, prov);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("neighbour_bias"), std::string::npos) << e.what();
+    }
+    ModelChoices alone;
+    alone.measured = true;
+    EXPECT_THROW(resolve_model_params(alone, prov), Error);
+    std::filesystem::remove(path);
+}

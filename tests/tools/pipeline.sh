@@ -48,8 +48,17 @@ for ad in $ads; do
 done
 # compare: one agreement row per case, matched to its model run, distances in range; the report
 # lists every case with the bulk count of params.csv.
-check "agreement.csv compares each case with its model run" bash -c "
-  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '$ads ' ] &&
+for ad in $ads; do
+  check "variant ad$ad runs with the measured ingredients of its row and its own gap histogram" bash -c "
+    row=\$(paste -d, <(csvcol $root/fit/params.csv ad) <(csvcol $root/fit/params.csv p_c_measured) | awk -F, -v ad=$ad '\$1==ad') &&
+    mc=$root/mc/gaussian_sigma0.3_ad$ad.measured.h5 &&
+    near \"\$(h5attr \$mc /parameters/p_c)\" \"\$(echo \$row | cut -d, -f2)\" 1e-6 &&
+    [ \"\$(h5attr \$mc /parameters/gap)\" = hist:$root/fit/gaps/gaussian_sigma0.3_ad$ad.csv ] &&
+    [ \"\$(csvcol $root/fit/gaps/gaussian_sigma0.3_ad$ad.csv count | awk '{s+=\$1} END{print s}')\" -gt 0 ]"
+done
+check "agreement.csv compares each case with its model run, then with the variant's" bash -c "
+  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '$ads $ads ' ] &&
+  [ \"\$(csvcol $root/compare/agreement.csv model_kind | uniq -c | awk '{printf \"%s%s \", \$1, \$2}')\" = '3paper 3variant ' ] &&
   [ \"\$(csvcol $root/compare/agreement.csv distribution_matches | sort -u)\" = yes ] &&
   paste -d, <(csvcol $root/compare/agreement.csv case) <(csvcol $root/compare/agreement.csv model_case) | awk -F, '\$1!=\$2{exit 1}' &&
   for k in ks_phi ks_nb ks_z; do csvcol $root/compare/agreement.csv \$k | awk '!(\$1 >= 0 && \$1 <= 1){exit 1}' || exit 1; done"
@@ -63,20 +72,20 @@ check "claims.csv: the paper's claims, ⟨Ω_tot⟩ at Ad = 12 measured on the o
 check "the tiny study's report says it is a pipeline check (its deposits are not at rest)" \
   bash -c "k=\$(sed -n 's/^# unfinished_runs=\([1-3]\) of 3.*/\1/p' $root/fit/params.csv) && [ -n \"\$k\" ] &&
     grep -q \"^\*\*A pipeline check, not results:\*\* \$k of 3 DEM runs not at rest\" $root/compare/report.md"
-check "first run ran 3 deposits, 3 tessellations, 3 analyses, 1 fit, 3 model runs" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 1 3"
+check "first run ran 3 deposits, 3 tessellations, 3 analyses, 1 fit, 3 model runs and 3 of the variant" \
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 1 6"
 
 : > $log; m
 check "a second make runs nothing" test ! -s $log
 : > $log; m TESS_OPTS="--threads 1"
 check "changing TESS_OPTS re-runs tessellate and downstream only" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 3 3 1 3"
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 3 3 1 6"
 : > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8"
 check "changing LOCAL_OPTS re-runs localstats and downstream only" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 3 1 3"
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 3 1 6"
 : > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8" MC_OPTS="--bins 8"
 check "changing MC_OPTS re-runs only the model" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 0 0 3"
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 0 0 6"
 check "a stage can be swapped by a variable" bash -c "make -n -s tiny-study TINY_ROOT=$root TESSELLATE=/opt/other/tessellate TESS_OPTS=--x | grep -q /opt/other/tessellate"
 
 # A deposit interrupted mid-run leaves its checkpoint; the next make continues it (not a fresh
@@ -104,9 +113,9 @@ gone=$root/gaussian/sigma0.3/ad2.4/seed1
 mv $gone/packing.h5 $WORK/held.h5
 : > $log; m FINISHED_ONLY=1
 check "FINISHED_ONLY=1 fits, models and compares the finished runs only, and starts no deposit" bash -c "
-  [ \"$(count deposit) $(count fitparams) $(count granocentric-mc)\" = '0 1 2' ] && [ ! -e $gone/packing.h5 ] &&
+  [ \"$(count deposit) $(count fitparams) $(count granocentric-mc)\" = '0 1 4' ] && [ ! -e $gone/packing.h5 ] &&
   [ \"\$(csvcol $root/fit/params.csv ad | tr '\n' ' ')\" = '0.48 12 ' ] &&
-  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '0.48 12 ' ]"
+  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '0.48 12 0.48 12 ' ]"
 scripts/publish_report.sh $root $WORK/published $gone > /dev/null
 check "publish_report.sh copies the report with its figures and tables and lists the runs left" bash -c "
   cmp <(sed 's|, SVG beside it)|, SVG in $root/compare/ after a run)|' $root/compare/report.md) $WORK/published/report.md && cmp $root/fit/params.csv $WORK/published/params.csv &&
