@@ -83,7 +83,8 @@ $(1)/%: STUDY_PAIRS := $(11)
 # The laws in Ad (a + b exp(c x), three coefficients) need three Ad values; a study with fewer
 # fits the per-case parameters only.
 $(1)_LAWS := $$(if $$(word 3,$$(sort $$(foreach c,$$($(1)_CASES),$$(notdir $$(c))))),$(1)/fit/laws.csv)
-$(1)/fit/params.csv $$($(1)_LAWS) &: $$($(1)_LOCALS) $(1)/fit/fit.args
+# A new fitparams re-makes the fits (seconds; the model runs and the report follow, no deposit).
+$(1)/fit/params.csv $$($(1)_LAWS) &: $$($(1)_LOCALS) $(1)/fit/fit.args $$(FITPARAMS)
 	@mkdir -p $(1)/fit
 	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --gap-histograms $(1)/fit/gaps
 $(1)/fit/fit.args: FORCE
