@@ -79,7 +79,9 @@ Agreement agree(const DemCase& dem, const ModelCase& model, double bin_width) {
     a.profile_z = profile_error(pz.mean, pz.sem, interpolate(model.profile_r, model.profile_z, pz.r)).rms_z;
     a.profile_nb = profile_error(pn.mean, pn.sem, interpolate(model.profile_r, model.profile_nb, pn.r)).rms_z;
     a.phi_global_dem = phi_global(dem);
-    a.phi_global_model = model.phi_global;
+    // An unconverged phi_global (ModelCase::phi_global_converged) is not a measurement: NaN.
+    a.phi_global_model = model.phi_global_converged() ? model.phi_global : NAN;
+    a.model_v_c_max_share = model.v_c_max_share;
     a.z_mean_dem = mean_of(dem.z);
     a.z_mean_model = model.z_mean;
     a.nb_mean_dem = mean_of(dem.nb);
@@ -144,7 +146,7 @@ io::CsvWriter agreement_table(const Study& s) {
     io::CsvWriter table({"case", "distribution", "sigma", "ad", "n_runs", "n_particles", "model", "model_case", "distribution_matches",
                          "ks_phi", "w1_phi", "ks_nb", "w1_nb", "ks_z", "w1_z", "profile_rms_z_phi", "profile_rms_z_z",
                          "profile_rms_z_nb", "profile_bins", "phi_global_dem", "phi_global_model", "z_mean_dem", "z_mean_model",
-                         "nb_mean_dem", "nb_mean_model", "model_kind"});
+                         "nb_mean_dem", "nb_mean_model", "model_kind", "model_v_c_max_share"});
     table.meta(s.provenance.csv_metadata());
     table.meta("unfinished_runs", unfinished_note(s) + (s.unfinished ? " (--allow-unfinished): a pipeline check, not results" : ""));
     auto row = [&](const Agreement& a, const ModelCase* m, const char* kind) {
@@ -152,7 +154,7 @@ io::CsvWriter agreement_table(const Study& s) {
                    a.model_source, m ? m->key.id() : "none", a.distribution_matches ? "yes" : "no", fmt(a.ks_phi),
                    fmt(a.w1_phi), fmt(a.ks_nb), fmt(a.w1_nb), fmt(a.ks_z), fmt(a.w1_z), fmt(a.profile_phi), fmt(a.profile_z),
                    fmt(a.profile_nb), std::to_string(a.profile_bins), fmt(a.phi_global_dem), fmt(a.phi_global_model),
-                   fmt(a.z_mean_dem), fmt(a.z_mean_model), fmt(a.nb_mean_dem), fmt(a.nb_mean_model), kind});
+                   fmt(a.z_mean_dem), fmt(a.z_mean_model), fmt(a.nb_mean_dem), fmt(a.nb_mean_model), kind, fmt(a.model_v_c_max_share)});
     };
     // The paper's model (its construction, our fitted parameters), then the variant's rows.
     for (size_t i = 0; i < s.rows.size(); ++i) row(s.rows[i], s.matched[i], "paper");

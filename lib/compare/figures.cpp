@@ -75,8 +75,9 @@ Series variant_line(std::vector<double> x, std::vector<double> y, const style::C
 const char* variant_words = "the model variant with measured ingredients (granocentric-mc --measured: size-biased neighbours, the "
                             "measured gap histogram, z_min and p_c; thin solid line)";
 
-// Key entries explaining the DEM marker and, per size distribution, the dash of its model lines.
-void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, const std::string& dem_text) {
+// Key entries explaining the DEM marker, per size distribution the dash of its model lines, and
+// the variant's line where the figure draws it.
+void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, const std::string& dem_text, bool variant_drawn = true) {
     if (!dem_text.empty()) f.series.push_back(key_entry(dem_text, dem_style, 1, 6));
     const style::Palette pal = palette(s);
     std::set<std::pair<std::string, double>> sizes;
@@ -84,7 +85,7 @@ void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, 
         if (s.matched[i]) sizes.insert({s.cases[i].key.distribution, s.cases[i].key.sigma});
     for (const auto& [d, sigma] : sizes)
         f.series.push_back(key_entry("model, " + style::size_label(d, sigma), SeriesStyle::lines, pal.of({d, sigma, 0}).dash));
-    if (any_variant(s)) {
+    if (variant_drawn && any_variant(s)) {
         Series v = key_entry("model variant, measured ingredients", SeriesStyle::lines, 1);
         v.line_width = 1.2;
         f.series.push_back(v);
@@ -177,7 +178,7 @@ Figure omega_cdf_figure(const Study& s) {
         f.series.push_back(label);
     }
     f.series.push_back(key_entry("DEM (solid steps)", SeriesStyle::lines, 1));
-    explain_points_and_lines(f, s, SeriesStyle::lines, "");
+    explain_points_and_lines(f, s, SeriesStyle::lines, "", false);   // its DEM is solid: no variant line here
     f.series.push_back(key_entry("paper's ⟨Ω_tot⟩ (dotted)", SeriesStyle::lines, 3));
     f.caption = "Cumulative distribution of the total solid angle Ω_tot occupied by each bulk particle's neighbours, in units of π: DEM "
                 "(solid steps) and the model (broken line of the same colour, its dash by size distribution). Dotted black lines: the paper's ⟨Ω_tot⟩, 2.2π at Ad = 12 and 3.2π for "

@@ -167,6 +167,7 @@ ModelCase read_model(const io::H5In& in) {
     m.profile_z = required(in, {"/profiles/z_mean"}, bins);
     m.profile_nb = required(in, {"/profiles/nb_mean"}, bins);
     m.phi_global = in.attr_double("/summary", "phi_global").value_or(NAN);
+    m.v_c_max_share = in.attr_double("/summary", "v_c_max_share").value_or(NAN);
     m.z_mean = in.attr_double("/summary", "z_mean").value_or(NAN);
     m.nb_mean = in.attr_double("/summary", "nb_mean").value_or(NAN);
     return m;

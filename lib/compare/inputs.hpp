@@ -1,6 +1,7 @@
 // What `compare` reads: the DEM runs' local statistics (local.h5, pooled per case) and the model
 // runs (mc.h5), each labelled by its case (size distribution, sigma, Ad).
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 #include "compare/distance.hpp"
@@ -37,6 +38,14 @@ struct ModelCase {
     std::vector<double> phi_edges, phi_density;
     std::vector<double> profile_r, profile_phi, profile_z, profile_nb;
     double phi_global = 0, z_mean = 0, nb_mean = 0;
+    double v_c_max_share = NAN;      ///< the largest cell's share of the run's sum V_c (NaN: not recorded)
+    /// phi_global has converged: no one cell holds max_cell_share or more of the cells' volume (a
+    /// run that does not record the share counts as converged).
+    bool phi_global_converged() const { return !(v_c_max_share >= max_cell_share); }
+    /// 0.1 %: 100 times the largest share of the paper's model at Ad = 12 (1.3e-5 at 10^7 cells),
+    /// and below the 0.2 % at which the variant's phi_global moved 1.7 % between 10^6 and 10^7
+    /// cells (docs/model.md, "phi_global").
+    static constexpr double max_cell_share = 0.001;
 };
 
 /// Reads one local.h5 (bulk particles and gaps) and the case it belongs to (from its parameters

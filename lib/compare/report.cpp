@@ -55,13 +55,19 @@ std::string against_model(const std::vector<Agreement>& rows, const std::string&
         prof_phi.push_back(a.profile_phi);
         prof_z.push_back(a.profile_z);
         prof_nb.push_back(a.profile_nb);
-        dphi.push_back(100 * (a.phi_global_model / a.phi_global_dem - 1));
+        if (std::isfinite(a.phi_global_model)) dphi.push_back(100 * (a.phi_global_model / a.phi_global_dem - 1));
     }
     if (ks.empty()) return "";
+    const size_t unconverged = ks.size() - dphi.size();
+    const std::string phi_text = dphi.empty() ? "the model's global φ has not converged in any case"
+                                              : "the model's global φ is " + signed_range(dphi) + " the DEM's";
     return "- **DEM against " + model + ":** the φ_local distributions are " + range_text(ks, 2) + " apart in KS distance (" +
            range_text(crit_ratio, 2) + " times what sampling noise alone would give), n_b " + range_text(ks_nb, 2) + " and Z " +
            range_text(ks_z, 2) + "; the size profiles differ by " + range_text(prof_phi, 2) + " (φ_local), " + range_text(prof_z, 2) +
-           " (Z) and " + range_text(prof_nb, 2) + " (n_b) standard errors rms; the model's global φ is " + signed_range(dphi) + " the DEM's.\n";
+           " (Z) and " + range_text(prof_nb, 2) + " (n_b) standard errors rms; " + phi_text +
+           (unconverged && !dphi.empty() ? " (" + std::to_string(unconverged) + " case" + (unconverged > 1 ? "s" : "") +
+                                               " left out: one model cell holds ≥ " + num(100 * ModelCase::max_cell_share) + " % of the volume, so the ratio ΣV_p/ΣV_c depends on the seed; docs/model.md)"
+                                         : std::string()) + ".\n";
 }
 
 std::string summary(const Study& s, const std::vector<Claim>& claims) {
@@ -146,9 +152,11 @@ std::string agreement_section(const Study& s) {
         if (!std::isfinite(a.ks_phi)) { md += "- " + style::case_label(a.key) + ": no model run.\n"; continue; }
         const double crit = 1.36 / std::sqrt(double(a.n_particles));
         auto word = [&](double ks) { return ks <= crit ? "within sampling noise" : ks <= 3 * crit ? "close, beyond sampling noise" : "clearly different"; };
-        md += "- " + style::case_label(a.key) + ": φ_local " + word(a.ks_phi) + " (the model's φ_global " +
-              (a.phi_global_model > a.phi_global_dem ? "above" : "below") + " the DEM's by " + num(std::abs(a.phi_global_model - a.phi_global_dem), 2) +
-              "), n_b " + word(a.ks_nb) + ", Z " + word(a.ks_z) + "; size profiles off by " + num(a.profile_phi, 2) + " (φ), " +
+        const std::string global = std::isfinite(a.phi_global_model)
+            ? std::string("the model's φ_global ") + (a.phi_global_model > a.phi_global_dem ? "above" : "below") + " the DEM's by " +
+                  num(std::abs(a.phi_global_model - a.phi_global_dem), 2)
+            : "the model's φ_global not converged: one cell holds " + num(100 * a.model_v_c_max_share, 2) + " % of its volume";
+        md += "- " + style::case_label(a.key) + ": φ_local " + word(a.ks_phi) + " (" + global + "), n_b " + word(a.ks_nb) + ", Z " + word(a.ks_z) + "; size profiles off by " + num(a.profile_phi, 2) + " (φ), " +
               num(a.profile_z, 2) + " (Z), " + num(a.profile_nb, 2) + " (n_b) SE rms.\n";
     }
     return md + "\n";

@@ -159,6 +159,7 @@ void McStatistics::add_one(const Cell& c, double log10_v_c) {
     v_c_pdf.add_on_axis(log10_v_c);
     sum_particle_volume += 4.0 / 3.0 * std::numbers::pi * c.r_c * c.r_c * c.r_c;
     sum_cell_volume += c.v_c;
+    max_cell_volume = std::max(max_cell_volume, c.v_c);
     if (p) p->phi.add(c.phi_local);
 }
 
@@ -169,6 +170,7 @@ void McStatistics::merge(const McStatistics& o) {
     r_c.merge(o.r_c); nb.merge(o.nb); z.merge(o.z); phi.merge(o.phi); omega_tot.merge(o.omega_tot); v_c.merge(o.v_c);
     sum_particle_volume += o.sum_particle_volume;
     sum_cell_volume += o.sum_cell_volume;
+    max_cell_volume = std::max(max_cell_volume, o.max_cell_volume);
     nb_vs_r.merge(o.nb_vs_r);
     nb_pdf.merge(o.nb_pdf); z_pdf.merge(o.z_pdf);
     phi_pdf.merge(o.phi_pdf); omega_pdf.merge(o.omega_pdf); v_c_pdf.merge(o.v_c_pdf);
@@ -184,7 +186,7 @@ void McStatistics::clear() {
     // Reset in place (no reallocation: clear() runs once per block).
     cells = flagged = saturated = 0;
     r_c = nb = z = phi = omega_tot = v_c = Moments{};
-    sum_particle_volume = sum_cell_volume = 0;
+    sum_particle_volume = sum_cell_volume = max_cell_volume = 0;
     nb_vs_r = LinearFit{};
     std::fill(nb_pdf.counts.begin(), nb_pdf.counts.end(), 0);
     std::fill(z_pdf.counts.begin(), z_pdf.counts.end(), 0);

@@ -124,6 +124,7 @@ struct McStatistics {
     std::uint64_t cells = 0, flagged = 0, saturated = 0;
     Moments r_c, nb, z, phi, omega_tot, v_c;
     double sum_particle_volume = 0, sum_cell_volume = 0;  ///< over cells in the volume statistics
+    double max_cell_volume = 0;                           ///< the largest V_c among them
     LinearFit nb_vs_r;
     CountHistogram nb_pdf, z_pdf;
     BinnedHistogram phi_pdf;       ///< phi_local on [0, 1), 200 bins
@@ -146,6 +147,10 @@ public:
     void clear();
     /// phi_global = sum V_p / sum V_c (docs/model.md, open choice 13).
     double phi_global() const { return sum_cell_volume > 0 ? sum_particle_volume / sum_cell_volume : 0.0; }
+    /// The largest cell's share of sum V_c. Near the sheet's asymptote Eq. 7's V_c grows as
+    /// 1/den^2, a tail of infinite mean: where one cell holds a visible share, phi_global has not
+    /// converged and depends on the seed (docs/model.md, "phi_global").
+    double max_cell_share() const { return sum_cell_volume > 0 ? max_cell_volume / sum_cell_volume : 0.0; }
     double flagged_fraction() const { return cells ? double(flagged) / double(cells) : 0.0; }
 };
 

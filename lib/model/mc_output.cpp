@@ -53,7 +53,8 @@ std::vector<std::pair<std::string, std::string>> summary_fields(const McStatisti
             {"flagged_fraction", format_double(s.flagged_fraction())},
             {"saturated_fraction", format_double(s.cells ? double(s.saturated) / double(s.cells) : 0.0)},
             {"nb_slope", format_double(s.nb_vs_r.slope())},
-            {"nb_intercept", format_double(s.nb_vs_r.intercept())}};
+            {"nb_intercept", format_double(s.nb_vs_r.intercept())},
+            {"v_c_max_share", format_double(s.max_cell_share())}};
 }
 
 void write_binned(io::H5Out& out, const std::string& group, const BinnedHistogram& h, const std::string& unit,

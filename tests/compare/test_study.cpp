@@ -71,7 +71,7 @@ void write_local(const std::string& path, const std::string& distribution, doubl
 }
 
 // An mc.h5 with phi uniform on [0.3, 0.5], n_b in {10, 12}, Z in {4, 6} (equal weights), run for `row`.
-void write_model(const std::string& path, const std::string& distribution, double sigma, const std::string& row) {
+void write_model(const std::string& path, const std::string& distribution, double sigma, const std::string& row, double v_c_max_share = NAN) {
     io::H5Out out;
     std::vector<double> edges, count, density;
     for (int k = 0; k <= 20; ++k) edges.push_back(0.3 + 0.01 * k);
@@ -93,6 +93,7 @@ void write_model(const std::string& path, const std::string& distribution, doubl
     out.attr("/summary", "phi_global", 0.4);
     out.attr("/summary", "z_mean", 5.0);
     out.attr("/summary", "nb_mean", 11.0);
+    if (std::isfinite(v_c_max_share)) out.attr("/summary", "v_c_max_share", v_c_max_share);
     out.group("/parameters");
     out.attr("/parameters", "distribution", distribution);
     out.attr("/parameters", "sigma", sigma);
@@ -376,7 +377,7 @@ TEST(CompareFigures, TheVariantIsDrawnAndTabledBesideThePapersModel) {
     ASSERT_EQ(s.variant_rows.size(), 1u);
     EXPECT_EQ(s.variant_rows[0].key.ad, 12);
     const std::string table = agreement_table(s).str();
-    EXPECT_NE(table.find(",paper\n"), std::string::npos);
+    EXPECT_NE(table.find(",paper,nan\n"), std::string::npos) << "a run that does not record its largest cell: nan";
     EXPECT_NE(table.find("v12.h5"), std::string::npos);
     EXPECT_EQ(std::count(table.begin(), table.end(), '\n') - std::count(table.begin(), table.end(), '#'), 4) << "header, two cases, one variant row:\n" << table;
     const style::Palette pal = style::Palette({{"gaussian", 0.4, 12}, {"gaussian", 0.4, 2.4}});
@@ -392,6 +393,27 @@ TEST(CompareFigures, TheVariantIsDrawnAndTabledBesideThePapersModel) {
     const std::string md = report_markdown(s, {});
     EXPECT_NE(md.find("Gaussian σ = 0.4, Ad = 12, **variant**"), std::string::npos);
     EXPECT_NE(md.find("DEM against the model variant with measured ingredients"), std::string::npos);
+}
+
+TEST(CompareReport, AModelPhiGlobalHeldByOneCellIsNotUsed) {
+    // The variant's run records that one cell holds 5 % of its volume: its phi_global is left out
+    // (NaN in the table, named in the report); the paper's model (0.02 %) keeps its value.
+    CompareOptions o = two_case_study(1).options;
+    write_model(dir() + "/m12.h5", "gaussian", 0.4, "ad=12,sigma=0.4,distribution=gaussian", 0.0002);
+    write_model(dir() + "/v12.h5", "gaussian", 0.4, "ad=12,sigma=0.4,distribution=gaussian", 0.05);
+    o.variant = {dir() + "/v12.h5"};
+    testing::internal::CaptureStderr();
+    Study s = load_study(o);
+    compute_agreement(s);
+    testing::internal::GetCapturedStderr();
+    EXPECT_EQ(s.rows[0].key.ad, 2.4);
+    EXPECT_EQ(s.rows[1].phi_global_model, 0.4);
+    EXPECT_EQ(s.rows[1].model_v_c_max_share, 0.0002);
+    ASSERT_EQ(s.variant_rows.size(), 1u);
+    EXPECT_TRUE(std::isnan(s.variant_rows[0].phi_global_model));
+    const std::string md = report_markdown(s, {});
+    EXPECT_NE(md.find("the model's global φ has not converged in any case"), std::string::npos) << "the variant's summary line";
+    EXPECT_NE(agreement_table(s).str().find(",variant,0.05\n"), std::string::npos);
 }
 
 TEST(CompareFigures, RenderedFigureCarriesTheLegend) {

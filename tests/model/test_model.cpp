@@ -263,3 +263,28 @@ TEST(Model, AgreesWithTheIndependentReferenceImplementation) {
     const McStatistics g = run(preset("ad12", SizeKind::gaussian, 0.4), 300000, 32, 2).stats;
     EXPECT_NEAR(g.flagged_fraction(), 0.0038, 0.0005 + 4 * std::sqrt(0.0038 / 3e5));
 }
+
+TEST(Model, LargestCellShareOfTheVolume) {
+    // Cells of volume 1, 1, 2 and a flagged one (infinite, out of the volume statistics): the
+    // largest holds 2/4 of sum V_c, whatever the order of adding and merging.
+    auto cell = [](double v, bool valid) {
+        Cell c;
+        c.r_c = 1;
+        c.n_b = 10;
+        c.v_c = valid ? v : INFINITY;
+        c.phi_local = valid ? 4.18879 / v : 0;
+        c.valid = valid;
+        return c;
+    };
+    const ProfileBinning binning = default_binning(SizeDistribution{});
+    McStatistics a(binning, FlaggedPolicy::exclude_volume), b(binning, FlaggedPolicy::exclude_volume);
+    a.add(cell(1, true));
+    a.add(cell(2, true));
+    b.add(cell(1, true));
+    b.add(cell(5, false));
+    EXPECT_DOUBLE_EQ(a.max_cell_share(), 2.0 / 3.0);
+    b.merge(a);
+    EXPECT_DOUBLE_EQ(b.max_cell_share(), 0.5);
+    b.clear();
+    EXPECT_EQ(b.max_cell_share(), 0.0);
+}
