@@ -75,7 +75,7 @@ check "hist: gap law reproduces the equivalent uniform law" bash -c "
   $MC --preset non-adhesive --gap hist:ds_pdf.csv --cells 100000 --seed 3 --summary h.csv -q &&
   $MC --preset non-adhesive --cells 100000 --seed 4 --summary u.csv -q &&
   paste -d, <(data h.csv | tail -1) <(data u.csv | tail -1) | awk -F, '{
-    n = 13; ok = 1
+    n = NF / 2; ok = 1
     for (c = 2; c <= 6; c += 2) { d = \$c - \$(c+n); s = sqrt(\$(c+1)^2 + \$(c+1+n)^2); if (d > 4*s || -d > 4*s) ok = 0 }
     exit !ok }'"
 
