@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
             app.add_flag("--force-dt", p.force_dt, "run with a --dt above the stability bound")->group(n);
             app.add_option("--skin", p.skin, "Verlet skin, units of r0 (default 0.3)")->group(n);
             app.add_option("--check-every", p.check_every, "steps between rest checks and observable samples (default 1000)")->group(n);
+            app.add_option("--observable-samples", p.observable_samples, "the packing keeps at most this many samples of the observables' series, every k-th and the last (default 2000; 0: every check; the checkpoint keeps all)")->group(n);
             app.add_option("--rest-checks", p.rest_checks, "consecutive passing checks meaning rest (default 10)")->group(n);
             app.add_option("--rest-kinetic", p.rest_kinetic, "rest: KE < this x N 1/2 m U0^2 (default 1e-8)")->group(n);
             app.add_option("--rest-speed", p.rest_speed, "rest: max|v| < this x U0 (default 1e-4)")->group(n);

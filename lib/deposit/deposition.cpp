@@ -563,16 +563,24 @@ io::Packing Deposition::packing() const {
     q.set("floor_contacts", double(floor_contacts));
     q.set("max_overlap_over_delta0", max_overlap_ratio);
     q.set("contact_model", dem::describe(params_.contact));
+    // The observables are sampled at every rest check: a study run has tens of thousands of
+    // samples, which were half of its packing file. The packing keeps every k-th of them (at most
+    // --observable-samples) and the last, the state at rest; the checkpoint keeps them all.
+    const std::size_t n_obs = obs_time_.size(), most = std::size_t(params_.observable_samples);
+    // stride s keeps floor((n - 1)/s) + 1 samples and perhaps the last: s = ceil((n - 1)/(most - 2)).
+    const std::size_t stride = most > 0 && n_obs > most ? (n_obs - 1 + most - 3) / (most - 2) : 1;
+    q.set("observables_every", double(stride * std::size_t(params_.check_every)));
     auto series = [&](const std::vector<double>& v, double unit) {
         std::vector<double> s;
-        for (double x : v) s.push_back(x * unit);
+        for (std::size_t i = 0; i < v.size(); i += stride) s.push_back(v[i] * unit);
+        if (!v.empty() && (v.size() - 1) % stride) s.push_back(v.back() * unit);
         return s;
     };
     out.observables["time"] = series(obs_time_, units_.time());
     out.observables["kinetic_energy"] = series(obs_kinetic_, units_.energy());
-    out.observables["inserted"] = obs_inserted_;
-    out.observables["contacts"] = obs_contacts_;
-    out.observables["asleep"] = obs_asleep_;
+    out.observables["inserted"] = series(obs_inserted_, 1.0);
+    out.observables["contacts"] = series(obs_contacts_, 1.0);
+    out.observables["asleep"] = series(obs_asleep_, 1.0);
     out.observables["bed_height"] = series(obs_bed_, L);
     return out;
 }

@@ -92,6 +92,7 @@ void Parameters::validate() const {
     require(std::isfinite(feed_rate) && feed_rate >= 0, "--feed-rate must be >= 0 per s, got " + num(feed_rate));
     require(!feed_one_at_a_time || sleeping, "--feed-one-at-a-time needs --sleeping on (it waits for the bed to fall asleep)");
     require(check_every > 0, "--check-every must be > 0 steps");
+    require(observable_samples == 0 || observable_samples >= 3, "--observable-samples must be 0 (all) or >= 3");
     require(rest_checks > 0, "--rest-checks must be > 0");
     require(rest_kinetic > 0 && rest_speed > 0, "rest thresholds must be > 0");
     require(settling_damping >= 0 && settling_damping < 1, "--settling-damping must lie in [0, 1), got " + num(settling_damping));
@@ -143,6 +144,7 @@ void Parameters::record(io::ParameterSet& out) const {
     out.set("feed_rate", feed_rate);
     out.set("feed_one_at_a_time", feed_one_at_a_time ? "true" : "false");
     out.set("check_every", double(check_every));
+    out.set("observable_samples", double(observable_samples));
     out.set("rest_checks", double(rest_checks));
     out.set("rest_kinetic", rest_kinetic);
     out.set("rest_speed", rest_speed);
@@ -216,6 +218,7 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.feed_rate = number("feed_rate", p.feed_rate);
     p.feed_one_at_a_time = text("feed_one_at_a_time", "false") == "true";
     p.check_every = int(number("check_every", p.check_every));
+    p.observable_samples = int(number("observable_samples", 0));  // records older than the option kept every sample
     p.rest_checks = int(number("rest_checks", p.rest_checks));
     p.rest_kinetic = number("rest_kinetic", p.rest_kinetic);
     p.rest_speed = number("rest_speed", p.rest_speed);

@@ -52,6 +52,7 @@ struct Parameters {
     /// feed_fraction and feed_rate.
     bool feed_one_at_a_time = false;
     int check_every = 1000;                ///< steps between rest checks and observable samples
+    int observable_samples = 2000;         ///< at most this many samples of the observables in the packing (every k-th and the last; 0: all)
     int rest_checks = 10;                  ///< consecutive passing checks that mean "at rest" (§4.5)
     double rest_kinetic = 1e-8;            ///< KE < this × N ½ m̄ U0²
     double rest_speed = 1e-4;              ///< max |v| < this × U0

@@ -151,6 +151,7 @@ TEST(Deposit, TheFeedKeepsItsTimesWhenIdleTimeIsSkipped) {
     auto p = small_adhesive(12, 8);
     p.feed_fraction = 0.002;
     p.max_steps = 3000000;
+    p.observable_samples = 0;   // every check's sample, compared one by one
     Deposition fast(p);
     fast.run(RunControl{});
     auto q = p;
@@ -267,4 +268,27 @@ TEST(Deposit, OneAtATimeReleasesASphereOnlyWhenTheBedIsAsleep) {
     ASSERT_EQ(resumed->step(), whole.step());
     const auto c = resumed->spheres();
     for (std::size_t i = 0; i < a.radius.size(); ++i) EXPECT_EQ(a.position[i], c.position[i]) << i;
+}
+
+TEST(Deposit, ThePackingKeepsAThinnedSeriesOfTheObservablesAndTheLast) {
+    // Every check's samples with --observable-samples 0; at most 20 with 20: every k-th of the
+    // same samples and the last (the state at rest), the stride recorded in steps.
+    auto p = small_adhesive(12, 8);
+    p.observable_samples = 0;
+    Deposition all(p);
+    all.run(RunControl{});
+    p.observable_samples = 20;
+    Deposition thin(p);
+    thin.run(RunControl{});
+    const auto t = all.packing().observables.at("time"), s = thin.packing().observables.at("time");
+    ASSERT_GT(t.size(), 60u);
+    ASSERT_LE(s.size(), 20u);
+    ASSERT_GE(s.size(), 15u);
+    const double every = thin.packing().parameters.number("observables_every").value_or(0);
+    const std::size_t k = std::size_t(every) / std::size_t(p.check_every);
+    EXPECT_EQ(all.packing().parameters.number("observables_every").value_or(0), double(p.check_every));
+    for (std::size_t i = 0; i + 1 < s.size(); ++i) EXPECT_EQ(s[i], t[i * k]) << i;
+    EXPECT_EQ(s.back(), t.back());
+    EXPECT_EQ(thin.packing().observables.at("kinetic_energy").size(), s.size());
+    EXPECT_EQ(thin.packing().position, all.packing().position) << "the run itself is the same";
 }
