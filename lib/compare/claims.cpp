@@ -468,13 +468,14 @@ std::vector<Claim> evaluate_claims(const Study& s) {
     // 2015, the paper's ref. Liu15) and random loose packing (Onoda & Liniger 1990: 0.555; Song,
     // Wang & Makse 2008: 0.536).
     out.push_back(monotone_claim(s, "global φ falls towards 1/8 (ALP) as Ad grows", "φ → 1/8 as Ad grows", &RunStats::phi_global,
-                                 "; and the largest Ad's φ > 1/8", [](double last) { return last > 0.125; }));
+                                 "; and the largest Ad's φ > 1/8", [](double last) { return last > literature::alp_phi; }));
     out.push_back(monotone_claim(s, "⟨Z⟩ falls towards 2 (ALP) as Ad grows", "Z → 2 as Ad grows", &RunStats::z_mean,
-                                 "; and the largest Ad's ⟨Z⟩ > 2", [](double last) { return last > 2; }));
+                                 "; and the largest Ad's ⟨Z⟩ > 2", [](double last) { return last > literature::alp_z; }));
     {
-        Claim c = numeric_claim(s, "global φ, non-adhesive, vs random loose packing", "near RLP, 0.536–0.555", 0.5455, 0.0095, nonadh,
+        constexpr double mid = 0.5 * (literature::rlp_phi_lo + literature::rlp_phi_hi), half = 0.5 * (literature::rlp_phi_hi - literature::rlp_phi_lo);
+        Claim c = numeric_claim(s, "global φ, non-adhesive, vs random loose packing", "near RLP, 0.536–0.555", mid, half, nonadh,
                                 &RunStats::phi_global);
-        c.rule = "agrees if |ours − 0.5455| ≤ 2 SE + 0.0095 (the span of the two RLP values)";
+        c.rule = "agrees if |ours − " + num(mid, 4) + "| ≤ 2 SE + " + num(half, 2) + " (half the span of the two RLP values)";
         out.push_back(c);
     }
     // Model against DEM, per quantity: the KS distance against its 5 % value for n independent particles.

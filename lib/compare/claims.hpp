@@ -17,6 +17,15 @@ inline constexpr double p_c_ad12 = 0.3;                   ///< "around 0.3 for t
 inline constexpr double rayleigh_ad12 = 1.28;             ///< Rayleigh scale of d_s / r_p0 at Ad = 12
 }  // namespace paper
 
+/// Literature values the paper's claims are read against (its "adhesive loose packing" and
+/// "random loose packing"): drawn on the figures and used by the claims.
+namespace literature {
+inline constexpr double alp_phi = 0.125;  ///< adhesive loose packing, phi -> 1/8 (Liu et al. 2015, the paper's ref. Liu15)
+inline constexpr double alp_z = 2.0;      ///< adhesive loose packing, Z -> 2 (ibid.)
+inline constexpr double rlp_phi_lo = 0.536, rlp_phi_hi = 0.555;  ///< random loose packing: Song, Wang & Makse 2008; Onoda & Liniger 1990
+inline constexpr double rlp_z = 4.0;      ///< random loose packing of frictional spheres, isostatic Z = 4 (Song, Wang & Makse 2008)
+}  // namespace literature
+
 /// Mean and standard error over independent runs (SE = sample SD / sqrt(n); NaN below 2 runs).
 struct Estimate {
     double mean = NAN, se = NAN;

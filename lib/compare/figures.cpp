@@ -504,6 +504,65 @@ Figure p_c_sigma_figure(const Study& s) {
     return f;
 }
 
+Figure global_vs_ad_figure(const Study& s, GlobalQuantity q) {
+    Figure f;
+    const std::vector<CaseOverSeeds> cases = cases_over_seeds(s);
+    if (cases.empty()) return f;
+    const bool phi = q == GlobalQuantity::phi;
+    const style::Palette pal = palette(s);
+    f.xlabel = "Ad  (adhesion number; non-adhesive placed at 10^{-5})";
+    f.ylabel = phi ? "φ  (global packing fraction, ΣV_p/ΣV_c)" : "⟨Z⟩  (contacts per particle)";
+    f.log_x = true;
+    std::set<std::pair<std::string, double>> sizes;
+    for (const auto& c : cases) {
+        const Estimate& e = phi ? c.phi_global : c.z_mean;
+        const auto look = pal.of(c.key);
+        // The two size distributions at one sigma a little apart, so that their error bars do not overlap.
+        const double x = style::plot_ad(c.key.ad) * (c.key.distribution == "lognormal" ? 1.15 : c.key.distribution == "gaussian" ? 0.87 : 1.0);
+        Series p = Series::of("", SeriesStyle::errorbars, {x}, {e.mean}, {std::isfinite(e.se) ? e.se : 0.0});
+        p.rgb = look.rgb;
+        p.point_type = look.point_type;
+        f.series.push_back(p);
+        sizes.insert({c.key.distribution, c.key.sigma});
+    }
+    for (const auto& [d, sigma] : sizes)
+        f.series.push_back(key_entry(style::size_label(d, sigma) + " (± SE)", SeriesStyle::points, 1, pal.point_type_of(d, sigma), "#555555"));
+    const double x0 = 3e-6, x1 = 40;
+    auto reference = [&](double y, const std::string& text, int dash) {
+        Series r = Series::of(text, SeriesStyle::lines, {x0, x1}, {y, y});
+        r.rgb = style::reference_colour;
+        r.dash = dash;
+        r.line_width = 1.5;
+        f.series.push_back(r);
+    };
+    if (phi) {
+        reference(literature::alp_phi, "adhesive loose packing, 1/8", 3);
+        reference(literature::rlp_phi_lo, "random loose packing, 0.536–0.555", 4);
+        Series hi = Series::of("", SeriesStyle::lines, {x0, x1}, {literature::rlp_phi_hi, literature::rlp_phi_hi});
+        hi.rgb = style::reference_colour;
+        hi.dash = 4;
+        hi.line_width = 1.5;
+        f.series.push_back(hi);
+        f.y_range = std::make_pair(0.0, 0.7);
+    } else {
+        reference(literature::alp_z, "adhesive loose packing, 2", 3);
+        reference(literature::rlp_z, "random loose packing (frictional), 4", 4);
+        f.y_range = std::make_pair(0.0, NAN);
+    }
+    f.x_range = std::make_pair(x0, x1);
+    f.key = "outside below center vertical maxcols 1 box";
+    f.caption = std::string(phi ? "The global packing fraction ΣV_p/ΣV_c of the bulk" : "The mean contact number ⟨Z⟩ of the bulk") +
+                " against Ad (not a figure of the paper; its claims about global φ and Z read best here): one point per case, mean ± "
+                "SE over its seeds, coloured by Ad, marker by size distribution and σ (Gaussian and log-normal set a little apart in "
+                "Ad), the non-adhesive case at Ad = 10⁻⁵. Black lines: " +
+                (phi ? "the adhesive loose packing limit 1/8 (dotted; Liu et al. 2015) and random loose packing, 0.536–0.555 "
+                       "(dash-dot; Song, Wang & Makse 2008; Onoda & Liniger 1990)"
+                     : "the adhesive loose packing limit 2 (dotted; Liu et al. 2015) and the isostatic random loose packing of "
+                       "frictional spheres, 4 (dash-dot; Song, Wang & Makse 2008)") +
+                ". " + cases_sentence(s) + ".";
+    return f;
+}
+
 std::vector<DrawnFigure> draw_figures(const Study& s, const std::string& directory) {
     std::vector<DrawnFigure> made;
     const std::string dir = directory + "/";
@@ -519,6 +578,8 @@ std::vector<DrawnFigure> draw_figures(const Study& s, const std::string& directo
     draw(vs_ad_figure(s, AdPanel::p_c), "fig5d_p_c_vs_ad");
     draw(ds_pdf_figure(s), "fig6_ds_pdf");
     draw(phi_pdf_figure(s), "fig7_phi_local_pdf");
+    draw(global_vs_ad_figure(s, GlobalQuantity::phi), "extra_phi_global_vs_ad");
+    draw(global_vs_ad_figure(s, GlobalQuantity::z), "extra_z_vs_ad");
     if (!s.options.packing.empty()) {   // Fig. 1a: the packing ray-traced, coloured by r / r_p0 (lib/render).
         const io::Packing pk = io::read_packing(s.options.packing);
         io::Provenance provenance = s.provenance;

@@ -27,6 +27,11 @@ Figure vs_ad_figure(const Study& s, AdPanel panel);
 /// sum Z / sum n_b and the Bernoulli one the model draws with), mean ± SE over seeds, one line per
 /// (Ad, size distribution) through sigma, the paper's 0.41 and 0.3 marked.
 Figure p_c_sigma_figure(const Study& s);
+enum class GlobalQuantity { phi, z };
+/// Beyond the paper: the global phi = sum V_p / sum V_c of the bulk and <Z> of every case against
+/// Ad (mean ± SE over seeds), with the adhesive loose packing limits (phi -> 1/8, Z -> 2) and
+/// random loose packing (phi 0.536-0.555, Z = 4) the paper reads its trends against.
+Figure global_vs_ad_figure(const Study& s, GlobalQuantity q);
 /// y of a law row of laws.csv at Ad, through the fit library's form (fit::law_forms()); NaN for
 /// an unknown form.
 double law_value(const std::string& form, double a, double b, double c, double ad);

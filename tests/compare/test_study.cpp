@@ -416,6 +416,24 @@ TEST(CompareReport, AModelPhiGlobalHeldByOneCellIsNotUsed) {
     EXPECT_NE(agreement_table(s).str().find(",variant,0.05\n"), std::string::npos);
 }
 
+TEST(CompareFigures, GlobalValuesAgainstAdWithTheLiteraturesLimits) {
+    // Two cases: Ad = 12 (two seeds) and 2.4; Z alternates 4/6 and 5/7 in write_local: <Z> 5 and 6.
+    const Study s = two_case_study(2);
+    const Figure z = global_vs_ad_figure(s, GlobalQuantity::z);
+    std::map<long, double> z_at;   // Ad (x 10, Gaussian set left by 0.87) -> <Z>
+    std::set<double> refs;
+    for (const auto& se : z.series) {
+        if (se.style == SeriesStyle::errorbars) z_at[std::lround(10 * se.x[0] / 0.87)] = se.y[0];
+        if (se.rgb == style::reference_colour && !se.key_only && !se.y.empty()) refs.insert(se.y[0]);
+    }
+    EXPECT_EQ(z_at, (std::map<long, double>{{24, 6.0}, {120, 5.0}}));
+    EXPECT_EQ(refs, (std::set<double>{2.0, 4.0}));
+    refs.clear();
+    for (const auto& se : global_vs_ad_figure(s, GlobalQuantity::phi).series)
+        if (se.rgb == style::reference_colour && !se.key_only && !se.y.empty()) refs.insert(se.y[0]);
+    EXPECT_EQ(refs, (std::set<double>{0.125, 0.536, 0.555}));
+}
+
 TEST(CompareFigures, RenderedFigureCarriesTheLegend) {
     if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
     const Study s = two_case_study(1);
