@@ -72,6 +72,7 @@ $(1)_LOCALS := $$(addsuffix /local.h5,$$($(1)_RUNS))
 $(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
 # The model variant with measured ingredients beside the paper's (granocentric-mc --measured).
 $(1)_VARIANT := $$(patsubst %.summary.csv,%.measured.h5,$$($(1)_MC))
+$(1)_GAPS := $$(foreach c,$$($(1)_CASES),$(1)/fit/gaps/$$(subst /,_,$$(c)).csv)
 # Keep every per-run file (they are intermediate to Make's pattern chains, not temporary).
 .SECONDARY: $$(foreach r,$$($(1)_RUNS),$$(addprefix $$(r)/,deposit.args packing.h5 tess.args tess.h5 local.args profiles.csv))
 $(1)/%: STUDY_N := $(6)
@@ -84,7 +85,7 @@ $(1)/%: STUDY_PAIRS := $(11)
 # fits the per-case parameters only.
 $(1)_LAWS := $$(if $$(word 3,$$(sort $$(foreach c,$$($(1)_CASES),$$(notdir $$(c))))),$(1)/fit/laws.csv)
 # A new fitparams re-makes the fits (seconds; the model runs and the report follow, no deposit).
-$(1)/fit/params.csv $$($(1)_LAWS) &: $$($(1)_LOCALS) $(1)/fit/fit.args $$(FITPARAMS)
+$(1)/fit/params.csv $$($(1)_LAWS) $$($(1)_GAPS) &: $$($(1)_LOCALS) $(1)/fit/fit.args $$(FITPARAMS)
 	@mkdir -p $(1)/fit
 	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --gap-histograms $(1)/fit/gaps
 $(1)/fit/fit.args: FORCE
@@ -94,7 +95,7 @@ $(1)/mc/mc.args: FORCE
 $(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/params.csv $(1)/mc/mc.args
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
 # The variant: the case's row with its measured ingredients and its own gap histogram (written with params.csv).
-$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/params.csv $(1)/mc/mc.args
+$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/params.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
 $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
