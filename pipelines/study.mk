@@ -84,18 +84,21 @@ $(1)/%: STUDY_PAIRS := $(11)
 # The laws in Ad (a + b exp(c x), three coefficients) need three Ad values; a study with fewer
 # fits the per-case parameters only.
 $(1)_LAWS := $$(if $$(word 3,$$(sort $$(foreach c,$$($(1)_CASES),$$(notdir $$(c))))),$(1)/fit/laws.csv)
-# A new fitparams re-makes the fits (seconds; the model runs and the report follow, no deposit).
+# A new fitparams re-makes the fits, a new granocentric-mc the model runs (seconds each; about
+# three minutes for the paper's 90 model runs of 10^7 cells), a new compare the report; no deposit,
+# tessellation or statistics (hours) is re-made for a new binary.
 $(1)/fit/params.csv $$($(1)_LAWS) $$($(1)_GAPS) &: $$($(1)_LOCALS) $(1)/fit/fit.args $$(FITPARAMS)
 	@mkdir -p $(1)/fit
 	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --gap-histograms $(1)/fit/gaps
+	@for f in $$($(1)_GAPS); do [ -f $$$$f ] || { echo "study: fitparams wrote no $$$$f: write the study's sigma and Ad as fitparams prints numbers (0.1, not 0.10)" >&2; exit 1; }; done
 $(1)/fit/fit.args: FORCE
 	@echo '$$(FIT_OPTS)' | $$(UPDATE) $$@
 $(1)/mc/mc.args: FORCE
 	@echo '$$(STUDY_MC_CELLS) $$(MC_OPTS)' | $$(UPDATE) $$@
-$(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/params.csv $(1)/mc/mc.args
+$(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/params.csv $(1)/mc/mc.args $$(GRANOCENTRIC_MC)
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
 # The variant: the case's row with its measured ingredients and its own gap histogram (written with params.csv).
-$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/params.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args
+$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/params.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args $$(GRANOCENTRIC_MC)
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
 $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@

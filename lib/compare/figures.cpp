@@ -61,6 +61,15 @@ std::string cases_sentence(const Study& s) {
 
 std::string bin_text(double w) { return num(w) + " r_p0"; }
 
+// A horizontal reference line of the literature or the paper, black, from x0 to x1.
+Series reference_line(double x0, double x1, double y, std::string title, int dash) {
+    Series r = Series::of(std::move(title), SeriesStyle::lines, {x0, x1}, {y, y});
+    r.rgb = style::reference_colour;
+    r.dash = dash;
+    r.line_width = 1.5;
+    return r;
+}
+
 // The variant run of case i (compute_agreement's match), or nullptr.
 const ModelCase* variant_of(const Study& s, size_t i) { return i < s.matched_variant.size() ? s.matched_variant[i] : nullptr; }
 bool any_variant(const Study& s) { return std::any_of(s.matched_variant.begin(), s.matched_variant.end(), [](auto* v) { return v != nullptr; }); }
@@ -117,25 +126,20 @@ Figure profile_figure(const Study& s, ProfileQuantity q) {
         for (size_t k = 0; k < all.r.size(); ++k)
             if (all.count[k] >= 5) { p.r.push_back(all.r[k]); p.count.push_back(all.count[k]); p.mean.push_back(all.mean[k]); p.sem.push_back(all.sem[k]); }
         f.series.push_back(styled(Series::of(style::case_label(s.cases[i].key), SeriesStyle::errorbars, p.r, p.mean, p.sem), look, false));
-        if (s.matched[i] && !(s.matched[i]->*model_field).empty()) {
-            // The model line over the DEM's size range only (the model's own tails have few cells).
-            std::vector<double> x, y;
-            const auto& mr = s.matched[i]->profile_r;
-            for (size_t k = 0; k < mr.size(); ++k)
-                if (!p.r.empty() && mr[k] >= p.r.front() - s.options.bin_width && mr[k] <= p.r.back() + s.options.bin_width) {
-                    x.push_back(mr[k]);
-                    y.push_back((s.matched[i]->*model_field)[k]);
+        // A model's line over the DEM's size range only (the model's own tails have few cells).
+        auto clipped = [&](const ModelCase& m) {
+            Series line = Series::of("", SeriesStyle::lines, {}, {});
+            for (size_t k = 0; k < m.profile_r.size(); ++k)
+                if (!p.r.empty() && m.profile_r[k] >= p.r.front() - s.options.bin_width && m.profile_r[k] <= p.r.back() + s.options.bin_width) {
+                    line.x.push_back(m.profile_r[k]);
+                    line.y.push_back((m.*model_field)[k]);
                 }
-            f.series.push_back(styled(Series::of("", SeriesStyle::lines, x, y), look, true));
-        }
+            return line;
+        };
+        if (s.matched[i] && !(s.matched[i]->*model_field).empty()) f.series.push_back(styled(clipped(*s.matched[i]), look, true));
         if (const ModelCase* v = variant_of(s, i); v && !(v->*model_field).empty()) {
-            std::vector<double> x, y;
-            for (size_t k = 0; k < v->profile_r.size(); ++k)
-                if (!p.r.empty() && v->profile_r[k] >= p.r.front() - s.options.bin_width && v->profile_r[k] <= p.r.back() + s.options.bin_width) {
-                    x.push_back(v->profile_r[k]);
-                    y.push_back((v->*model_field)[k]);
-                }
-            f.series.push_back(variant_line(x, y, look));
+            const Series line = clipped(*v);
+            f.series.push_back(variant_line(line.x, line.y, look));
         }
     }
     explain_points_and_lines(f, s, SeriesStyle::errorbars, "DEM mean ± SE (bins of " + bin_text(s.options.bin_width) + ")");
@@ -465,6 +469,8 @@ Figure p_c_sigma_figure(const Study& s) {
                 y.push_back(e.mean);
                 lo = std::min(lo, at);
                 hi = std::max(hi, at);
+                // The monodisperse point ends every distribution's line; drawn once.
+                if (c->key.distribution == "mono" && line.second != *distributions.begin()) continue;
                 Series p = Series::of("", SeriesStyle::errorbars, {at}, {e.mean}, {std::isfinite(e.se) ? e.se : 0.0});
                 p.rgb = colour;
                 p.point_type = marker(c->key.distribution, bernoulli);
@@ -486,13 +492,8 @@ Figure p_c_sigma_figure(const Study& s) {
         f.series.push_back(key_entry(style::distribution_name(d) + ": ΣZ/Σn_b (filled)" + (any_bernoulli ? ", Bernoulli (open)" : ""),
                                      SeriesStyle::points, 1, marker(d, false), "#555555"));
     const double x0 = std::min(lo, 0.0) - 0.03, x1 = std::max(hi, 0.4) + 0.03;
-    for (const auto& [value, text] : {std::pair{paper::p_c_nonadhesive, "paper: ≈ 0.41 non-adhesive"}, std::pair{paper::p_c_ad12, "paper: ≈ 0.3 adhesive"}}) {
-        Series ref = Series::of(text, SeriesStyle::lines, {x0, x1}, {value, value});
-        ref.rgb = style::reference_colour;
-        ref.dash = value == paper::p_c_ad12 ? 3 : 4;
-        ref.line_width = 1.5;
-        f.series.push_back(ref);
-    }
+    f.series.push_back(reference_line(x0, x1, paper::p_c_nonadhesive, "paper: ≈ 0.41 non-adhesive", 4));
+    f.series.push_back(reference_line(x0, x1, paper::p_c_ad12, "paper: ≈ 0.3 adhesive", 3));
     f.x_range = std::make_pair(x0, x1);
     f.key = "outside below center vertical maxcols 1 box";
     f.caption = "The contact probability p_c of each case against its size variance σ (the paper's Fig. 5c), mean ± SE over seeds, in "
@@ -528,25 +529,14 @@ Figure global_vs_ad_figure(const Study& s, GlobalQuantity q) {
     for (const auto& [d, sigma] : sizes)
         f.series.push_back(key_entry(style::size_label(d, sigma) + " (± SE)", SeriesStyle::points, 1, pal.point_type_of(d, sigma), "#555555"));
     const double x0 = 3e-6, x1 = 40;
-    auto reference = [&](double y, const std::string& text, int dash) {
-        Series r = Series::of(text, SeriesStyle::lines, {x0, x1}, {y, y});
-        r.rgb = style::reference_colour;
-        r.dash = dash;
-        r.line_width = 1.5;
-        f.series.push_back(r);
-    };
     if (phi) {
-        reference(literature::alp_phi, "adhesive loose packing, 1/8", 3);
-        reference(literature::rlp_phi_lo, "random loose packing, 0.536–0.555", 4);
-        Series hi = Series::of("", SeriesStyle::lines, {x0, x1}, {literature::rlp_phi_hi, literature::rlp_phi_hi});
-        hi.rgb = style::reference_colour;
-        hi.dash = 4;
-        hi.line_width = 1.5;
-        f.series.push_back(hi);
+        f.series.push_back(reference_line(x0, x1, literature::alp_phi, "adhesive loose packing, 1/8", 3));
+        f.series.push_back(reference_line(x0, x1, literature::rlp_phi_lo, "random loose packing, 0.536–0.555", 4));
+        f.series.push_back(reference_line(x0, x1, literature::rlp_phi_hi, "", 4));
         f.y_range = std::make_pair(0.0, 0.7);
     } else {
-        reference(literature::alp_z, "adhesive loose packing, 2", 3);
-        reference(literature::rlp_z, "random loose packing (frictional), 4", 4);
+        f.series.push_back(reference_line(x0, x1, literature::alp_z, "adhesive loose packing, 2", 3));
+        f.series.push_back(reference_line(x0, x1, literature::rlp_z, "random loose packing (frictional), 4", 4));
         f.y_range = std::make_pair(0.0, NAN);
     }
     f.x_range = std::make_pair(x0, x1);

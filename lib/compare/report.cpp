@@ -46,6 +46,7 @@ bool is_under(const fs::path& p, const fs::path& dir) {
 // "- **DEM against the model:** ..." over agreement rows (nothing without rows with a model).
 std::string against_model(const std::vector<Agreement>& rows, const std::string& model) {
     std::vector<double> ks, ks_nb, ks_z, crit_ratio, prof_phi, prof_z, prof_nb, dphi;
+    size_t unconverged = 0;   // model runs whose phi_global one cell holds (ModelCase::phi_global_converged)
     for (const auto& a : rows) {
         if (!std::isfinite(a.ks_phi)) continue;
         ks.push_back(a.ks_phi);
@@ -56,10 +57,10 @@ std::string against_model(const std::vector<Agreement>& rows, const std::string&
         prof_z.push_back(a.profile_z);
         prof_nb.push_back(a.profile_nb);
         if (std::isfinite(a.phi_global_model)) dphi.push_back(100 * (a.phi_global_model / a.phi_global_dem - 1));
+        unconverged += a.model_v_c_max_share >= ModelCase::max_cell_share;
     }
     if (ks.empty()) return "";
-    const size_t unconverged = ks.size() - dphi.size();
-    const std::string phi_text = dphi.empty() ? "the model's global φ has not converged in any case"
+    const std::string phi_text = dphi.empty() ? (unconverged ? "the model's global φ has not converged in any case" : "no global φ of the model")
                                               : "the model's global φ is " + signed_range(dphi) + " the DEM's";
     return "- **DEM against " + model + ":** the φ_local distributions are " + range_text(ks, 2) + " apart in KS distance (" +
            range_text(crit_ratio, 2) + " times what sampling noise alone would give), n_b " + range_text(ks_nb, 2) + " and Z " +
@@ -155,7 +156,9 @@ std::string agreement_section(const Study& s) {
         const std::string global = std::isfinite(a.phi_global_model)
             ? std::string("the model's φ_global ") + (a.phi_global_model > a.phi_global_dem ? "above" : "below") + " the DEM's by " +
                   num(std::abs(a.phi_global_model - a.phi_global_dem), 2)
-            : "the model's φ_global not converged: one cell holds " + num(100 * a.model_v_c_max_share, 2) + " % of its volume";
+            : a.model_v_c_max_share >= ModelCase::max_cell_share
+                ? "the model's φ_global not converged: one cell holds " + num(100 * a.model_v_c_max_share, 2) + " % of its volume"
+                : std::string("no φ_global of the model");
         md += "- " + style::case_label(a.key) + ": φ_local " + word(a.ks_phi) + " (" + global + "), n_b " + word(a.ks_nb) + ", Z " + word(a.ks_z) + "; size profiles off by " + num(a.profile_phi, 2) + " (φ), " +
               num(a.profile_z, 2) + " (Z), " + num(a.profile_nb, 2) + " (n_b) SE rms.\n";
     }

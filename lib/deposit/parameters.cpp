@@ -218,7 +218,9 @@ Parameters Parameters::from_record(const io::ParameterSet& in, const std::string
     p.feed_rate = number("feed_rate", p.feed_rate);
     p.feed_one_at_a_time = text("feed_one_at_a_time", "false") == "true";
     p.check_every = int(number("check_every", p.check_every));
-    p.observable_samples = int(number("observable_samples", 0));  // records older than the option kept every sample
+    // Records older than the option kept every sample; thinning changes no trajectory, so they
+    // are resumed with the default and write the same packing as a run started now.
+    p.observable_samples = int(number("observable_samples", p.observable_samples));
     p.rest_checks = int(number("rest_checks", p.rest_checks));
     p.rest_kinetic = number("rest_kinetic", p.rest_kinetic);
     p.rest_speed = number("rest_speed", p.rest_speed);

@@ -8,6 +8,7 @@
 #include <map>
 #include <tuple>
 #include "core/error.hpp"
+#include "core/linear_fit.hpp"
 
 namespace sizetopo::fit {
 
@@ -72,8 +73,7 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
 
         std::vector<double> omega_all, run_omega_means, run_p_c, gaps;
         double sum_z = 0, sum_nb = 0;
-        // n_b(r) = a + b r by least squares over the bulk particles (sums of the normal equations).
-        double line_n = 0, sr = 0, srr = 0, snb = 0, srnb = 0;
+        LinearFit nb_of_r;   // n_b(r) = a + b r over the bulk particles
         int z_fewest = std::numeric_limits<int>::max();
         for (const RunSample* run : members) {
             if (run->omega_tot.empty()) data_error(run->source, "no bulk particles (included = 0 everywhere)");
@@ -84,10 +84,7 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
                 run_z += run->z_local[i];
                 run_nb += run->n_neighbours[i];
                 z_fewest = std::min(z_fewest, run->z_local[i]);
-                if (i < run->r_over_r0.size()) {
-                    const double r = run->r_over_r0[i], nb = run->n_neighbours[i];
-                    line_n += 1; sr += r; srr += r * r; snb += nb; srnb += r * nb;
-                }
+                if (i < run->r_over_r0.size()) nb_of_r.add(run->r_over_r0[i], run->n_neighbours[i]);
             }
             const double n = double(run->omega_tot.size());
             run_omega_means.push_back(run_omega / n);
@@ -116,10 +113,10 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
         g.p_c = g.p_c_bernoulli;
         // A neighbour is a particle counted once per cell it neighbours, so its radius follows
         // n_b(r) P(r) / <n_b>: with n_b(r) = a + b r that is (1 + K(r - 1)) P(r), K = b / (a + b)
-        // (the size bias of granocentric-mc --neighbour-bias; docs/model.md).
-        const double det = line_n * srr - sr * sr;
-        if (line_n == double(g.n_particles) && det > 0) {
-            const double b = (line_n * srnb - sr * snb) / det, a = (snb - b * sr) / line_n;
+        // (the size bias of granocentric-mc --neighbour-bias; docs/model.md). One size: no
+        // line to fit and nothing to bias, K = 0 (LinearFit's slope of a single x).
+        if (nb_of_r.n == double(g.n_particles)) {
+            const double b = nb_of_r.slope(), a = nb_of_r.intercept();
             g.neighbour_bias = a + b > 0 ? b / (a + b) : NAN;
         }
         g.z_min_measured = z_fewest;

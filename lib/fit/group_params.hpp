@@ -59,7 +59,7 @@ struct GroupParams {
     std::string ds_model;
     double ds_scale = 0;            ///< the chosen law's parameter, units of r_p0
     // The measured ingredients of the model's variant (docs/model.md, "The measured-ingredient variant"):
-    double neighbour_bias = NAN;    ///< K of the neighbours' size law (1 + K(r - 1)) P(r): n_b(r) = a + b r fitted, K = b / (a + b)
+    double neighbour_bias = NAN;    ///< K of the neighbours' size law (1 + K(r - 1)) P(r): n_b(r) = a + b r fitted, K = b / (a + b); 0 for one size
     int z_min_measured = 0;         ///< the fewest contacts any bulk particle of the group has
     double p_c_measured = NAN;      ///< the Bernoulli reading at z_min_measured
     std::vector<double> gaps;       ///< the pooled gap sample (d_s / r_p0 > 0), for gap_histogram_csv

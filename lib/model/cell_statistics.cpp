@@ -22,19 +22,6 @@ void Moments::merge(const Moments& o) {
 double Moments::sd() const { return std::sqrt(variance()); }
 double Moments::sem() const { return n > 1 ? std::sqrt(variance() / n) : 0.0; }
 
-void LinearFit::merge(const LinearFit& o) {
-    if (o.n == 0) return;
-    if (n == 0) { *this = o; return; }
-    const double total = n + o.n, dx = o.mean_x() - mean_x(), dy = o.mean_y() - mean_y();
-    const double cxx_total = cxx() + o.cxx() + dx * dx * n * o.n / total;
-    const double cxy_total = cxy() + o.cxy() + dx * dy * n * o.n / total;
-    shift_x = mean_x() + dx * o.n / total;
-    shift_y = mean_y() + dy * o.n / total;
-    sx = sy = 0;
-    sxx = cxx_total;
-    sxy = cxy_total;
-    n = total;
-}
 
 void CountHistogram::merge(const CountHistogram& o) {
     if (o.counts.size() > counts.size()) counts.resize(o.counts.size(), 0);

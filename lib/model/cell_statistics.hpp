@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <vector>
+#include "core/linear_fit.hpp"
 #include "core/size_distribution.hpp"
 #include "model/granocentric.hpp"
 
@@ -30,29 +31,6 @@ struct Moments {
     double variance() const { return n > 1 ? m2() / (n - 1) : 0.0; }  ///< sample variance
     double sd() const;
     double sem() const;  ///< standard error of the mean, sd / sqrt(n); 0 for n < 2
-};
-
-/// Ordinary least squares of y on x, streamed like Moments: sums of x - shift_x, y - shift_y and
-/// their products (shifts = the first point; no division per point), Chan-merged.
-struct LinearFit {
-    double n = 0, shift_x = 0, shift_y = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    void add(double x, double y) {
-        if (n == 0) { shift_x = x; shift_y = y; }
-        const double dx = x - shift_x, dy = y - shift_y;
-        n += 1;
-        sx += dx;
-        sy += dy;
-        sxx += dx * dx;
-        sxy += dx * dy;
-    }
-    void merge(const LinearFit& o);
-    double mean_x() const { return n > 0 ? shift_x + sx / n : 0.0; }
-    double mean_y() const { return n > 0 ? shift_y + sy / n : 0.0; }
-    /// Sums of squared deviations of x, and of products of deviations.
-    double cxx() const { return n > 0 ? std::max(0.0, sxx - sx * sx / n) : 0.0; }
-    double cxy() const { return n > 0 ? sxy - sx * sy / n : 0.0; }
-    double slope() const { return cxx() > 0 ? cxy() / cxx() : 0.0; }
-    double intercept() const { return mean_y() - slope() * mean_x(); }
 };
 
 /// Histogram of a non-negative integer (n_b, Z); grows to the largest value seen.

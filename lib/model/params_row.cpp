@@ -121,10 +121,13 @@ ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
         if (c.params_file.empty() || c.row_key.empty()) usage_error("--params and --row go together");
         const io::CsvTable table = io::read_csv(c.params_file);
         prov.input(table);
+        // p_c_measured is p_c read at z_min_measured: another column or z_min would unpair them.
+        if (c.measured && !c.pc_column.empty()) usage_error("--measured takes p_c from the row's p_c_measured: drop --pc-column");
+        if (c.measured && c.z_min && !c.p_c) usage_error("--measured with --z-min needs --pc too (p_c_measured belongs to z_min_measured)");
         const ParamsRow row = apply_params_row(table, c.row_key, c.pc_column, p);
         prov.param("params_row", double(row.row));
-        prov.param("p_c_column", row.p_c_column);
-        prov.param("z_min_source", std::string(row.z_min_from_column ? "column z_min" : "ad"));
+        prov.param("p_c_column", c.measured ? std::string("p_c_measured") : row.p_c_column);
+        prov.param("z_min_source", std::string(c.measured ? "column z_min_measured" : row.z_min_from_column ? "column z_min" : "ad"));
         if (c.measured) apply_measured_ingredients(table, row.row, p);
         prov.param("ingredients", std::string(c.measured ? "measured (neighbour_bias, z_min_measured, p_c_measured)" : "fitted"));
     } else if (c.measured) {

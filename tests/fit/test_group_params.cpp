@@ -153,6 +153,8 @@ TEST(GroupParams, MeasuredIngredientsOfTheVariant) {
     const auto h = fit_groups({r}, GroupFitOptions{}).at(0);
     EXPECT_TRUE(std::isnan(h.neighbour_bias));
     EXPECT_EQ(h.z_min_measured, 1);
+    r.r_over_r0 = {1, 1, 1, 1};   // one size: no line, no bias
+    EXPECT_EQ(fit_groups({r}, GroupFitOptions{}).at(0).neighbour_bias, 0.0);
     EXPECT_EQ(case_id("gaussian", 0.4, 12), "gaussian_sigma0.4_ad12");
     EXPECT_EQ(case_id("mono", 0, 0), "mono_sigma0_adnonadh");
 }

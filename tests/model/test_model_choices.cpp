@@ -93,6 +93,13 @@ TEST(ModelChoices, MeasuredIngredientsFromTheRow) {
     EXPECT_EQ(m.omega_star, 7.5) << "the rest of the row as fitted";
     c.p_c = 0.2;   // explicit options still win
     EXPECT_EQ(resolve_model_params(c, prov).p_c, 0.2);
+    c.p_c.reset();
+    c.z_min = 2;   // a z_min without its p_c would unpair p_c_measured from z_min_measured
+    EXPECT_THROW(resolve_model_params(c, prov), Error);
+    c.z_min.reset();
+    c.pc_column = "p_c_pooled";
+    EXPECT_THROW(resolve_model_params(c, prov), Error);
+    c.pc_column.clear();
     {
         std::ofstream f(path);   // a params.csv of an older fitparams: named, not guessed
         f << "ad,sigma,distribution,omega_tot_mean,p_c,ds_model,ds_scale,z_min\n12,0.4,lognormal,7.5,0.06,rayleigh,1.3,2\n";
