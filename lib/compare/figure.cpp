@@ -1,4 +1,5 @@
 // gnuplot rendering.
+#include <algorithm>
 #include "compare/figure.hpp"
 #include "compare/style.hpp"
 #include <cmath>
@@ -36,11 +37,23 @@ int titled(const Figure& f) {
     for (const auto& se : f.series) n += !se.title.empty();
     return n;
 }
-// A two-column key below the axes with few entries becomes one column (two would not fit the width).
+// The longest key entry, in characters (UTF-8 code points).
+std::size_t longest_title(const Figure& f) {
+    std::size_t most = 0;
+    for (const auto& se : f.series) {
+        std::size_t n = 0;
+        for (unsigned char c : se.title) n += (c & 0xC0) != 0x80;
+        most = std::max(most, n);
+    }
+    return most;
+}
+// A two-column key below the axes becomes one column with few entries, or with entries too long
+// for half the width (26 characters at the key's font; gnuplot would fall back to one column
+// itself, and the canvas, sized for two, would squeeze the axes).
 std::string key_of(const Figure& f) {
     std::string k = f.key;
     const auto at = k.find("maxcols 2");
-    if (at != std::string::npos && titled(f) <= 10) k.replace(at, 9, "maxcols 1");
+    if (at != std::string::npos && (titled(f) <= 10 || longest_title(f) > 26)) k.replace(at, 9, "maxcols 1");
     return k;
 }
 }  // namespace

@@ -54,3 +54,15 @@ TEST(Figure, LooksLikeRejectsOtherFiles) {
     EXPECT_FALSE(looks_like_png(p));
     EXPECT_FALSE(looks_like_svg(p));
 }
+
+TEST(Figure, AKeyOfLongEntriesTakesOneColumn) {
+    // Twelve entries: two columns when they are short, one when an entry is too long for half the
+    // width (the canvas is then sized for twelve rows, not six).
+    Figure f;
+    for (int k = 0; k < 12; ++k) f.series.push_back(Series::of("case " + std::to_string(k), SeriesStyle::points, {1.0}, {1.0}));
+    EXPECT_NE(gnuplot_script(f, "svg", "x.svg").find("maxcols 2"), std::string::npos);
+    f.series[3].title = "log-normal σ = 0.4, non-adhesive";
+    const std::string s = gnuplot_script(f, "svg", "x.svg");
+    EXPECT_NE(s.find("maxcols 1"), std::string::npos);
+    EXPECT_EQ(s.find("maxcols 2"), std::string::npos);
+}
