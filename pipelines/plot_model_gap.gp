@@ -36,12 +36,13 @@ plot dem u 1:7:8 every ::1 w yerrorbars lc rgb cd pt 7 notitle, paper u 1:5 ever
 set ylabel "⟨φ_{local}⟩  (local packing fraction)"
 plot dem u 1:5:6 every ::1 w yerrorbars lc rgb cd pt 7 notitle, paper u 1:3 every ::1 w l lc rgb cp dt 2 notitle, \
      fitted u 1:3 every ::1 w l lc rgb cf notitle, best u 1:3 every ::1 w l lc rgb cb lw 2 notitle
-# particles CSV: 3 phi_local, 9 phi_cone, 10 included
+# particles CSV, by column name (its columns depend on the inputs: z_dem, phi_cone_faces)
+set datafile columnheaders
 set xlabel "φ_{local} of the DEM cell (tessellated volume)"
 set ylabel "φ_{cone}: the model's cones on the cell's own neighbours"
 set key top left box opaque
 set size ratio -1
 set xrange [0:0.7]; set yrange [0:0.7]
-plot dir.'/particles.csv' u ($10 == 1 ? $3 : 1/0):9 every ::1 w p pt 7 ps 0.4 lc rgb '#80000000' t "bulk cells", \
+plot dir.'/particles.csv' u (column("included") == 1 ? column("phi_local") : 1/0):(column("phi_cone")) w p pt 7 ps 0.4 lc rgb '#80000000' t "bulk cells", \
      x w l lc rgb cp lw 2 t "φ_{cone} = φ_{local}"
 unset multiplot

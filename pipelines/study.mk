@@ -27,6 +27,9 @@ TESS_OPTS ?=
 LOCAL_OPTS ?=
 FIT_OPTS ?=
 MC_OPTS ?=
+# The model variant run beside the paper's in every study: the measured ingredients (--measured,
+# always) and these options; the default is our occlusion geometry (docs/model.md).
+VARIANT_OPTS ?= --redistribute occlusion
 COMPARE_OPTS ?=
 STUDY_ARGS := scripts/study_args.sh
 UPDATE := scripts/update_if_changed.sh
@@ -97,9 +100,12 @@ $(1)/mc/mc.args: FORCE
 	@echo '$$(STUDY_MC_CELLS) $$(MC_OPTS)' | $$(UPDATE) $$@
 $(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/params.csv $(1)/mc/mc.args $$(GRANOCENTRIC_MC)
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
-# The variant: the case's row with its measured ingredients and its own gap histogram (written with params.csv).
-$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/params.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args $$(GRANOCENTRIC_MC)
-	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
+# The variant: the case's row with its measured ingredients and its own gap histogram (written
+# with params.csv), and VARIANT_OPTS.
+$(1)/mc/variant.args: FORCE
+	@echo '$$(VARIANT_OPTS)' | $$(UPDATE) $$@
+$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/params.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args $(1)/mc/variant.args $$(GRANOCENTRIC_MC)
+	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) $$$$(cat $(1)/mc/variant.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
 $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
 # The report, its figures, agreement.csv and the claims table (claims.csv) are made together; a new

@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
             app.add_option("--cells", cells_text, "number of cells (default 1e6)");
             o_max_neighbours = app.add_option("--max-neighbours", max_neighbours, "the paper's m: at most M potential neighbours, saturated cells counted (default 0: unlimited)");
             app.add_option("--include-next", include_next, "step (v), the neighbour that crosses Omega*: random (default, Bernoulli 1/2 per cell), never, always");
-            app.add_option("--redistribute", redistribute, "step (vi), 4pi - Omega_tot: proportional (default, the paper), equal, none");
+            app.add_option("--redistribute", redistribute, "step (vi), 4pi - Omega_tot: proportional (default, the paper), equal, none, occlusion (nearer caps shadow farther ones; our variant)");
             o_bias = app.add_option("--neighbour-bias", neighbour_bias, "step (i) for the neighbours: 0 (default, the paper) draws them from the size law P(r); K > 0 from (1 + K(r - 1)) P(r), the law of a neighbour when n_b(r) is linear (docs/model.md)");
             app.add_option("--gap-scaling", gap_scaling, "d_s absolute in r_p0 (absolute, default) or times (r_c + r_p)/2 (pair)");
             app.add_option("--flagged", flagged, "cells past the asymptote: exclude-volume (default: kept in n_b, Z, Omega) or exclude-all");

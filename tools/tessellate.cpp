@@ -31,6 +31,8 @@ io::Tessellation to_file_layout(const io::Packing& packing, const tess::Result& 
     t.radius = packing.radius;
     t.max_distance = r.max_distance;
     t.wall_area = r.wall_area;
+    t.face_solid_angle = r.face_solid_angle;
+    t.face_volume = r.face_volume;
     t.method = opt.method;
     t.floor = opt.floor == tess::Floor::clip ? "clip" : "object";
     t.top_clip = opt.top_clip;
@@ -51,14 +53,17 @@ void write_csvs(const io::Packing& packing, const tess::Result& r, const io::Pro
         csv.commit(cells_csv);
     }
     if (!faces_csv.empty()) {
-        io::CsvWriter csv({"i", "j", "area", "gap"});
+        io::CsvWriter csv({"i", "j", "area", "gap", "solid_angle", "volume"});
         csv.meta(prov.csv_metadata());
         csv.meta("unit.area", "m^2");
         csv.meta("unit.gap", "m");
+        csv.meta("unit.solid_angle", "sr");
+        csv.meta("unit.volume", "m^3");
         for (std::size_t i = 0; i < r.size(); ++i)
             for (auto k = r.neighbour_offsets[i]; k < r.neighbour_offsets[i + 1]; ++k) {
                 const std::size_t f = static_cast<std::size_t>(k);
-                csv.row({std::to_string(i), std::to_string(r.neighbours[f]), io::format_double(r.face_area[f]), io::format_double(r.gap[f])});
+                csv.row({std::to_string(i), std::to_string(r.neighbours[f]), io::format_double(r.face_area[f]), io::format_double(r.gap[f]),
+                         io::format_double(r.face_solid_angle[f]), io::format_double(r.face_volume[f])});
             }
         csv.commit(faces_csv);
     }

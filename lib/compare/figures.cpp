@@ -81,8 +81,10 @@ Series variant_line(std::vector<double> x, std::vector<double> y, const style::C
     v.line_width = 1.2;
     return v;
 }
-const char* variant_words = "the model variant with measured ingredients (granocentric-mc --measured: size-biased neighbours, the "
-                            "measured gap histogram, z_min and p_c; thin solid line)";
+std::string variant_words(const Study& s) {
+    return "the model variant with " + variant_name(s) + " (granocentric-mc --measured: size-biased neighbours, the measured gap histogram, "
+           "z_min and p_c" + (variant_name(s) == "measured ingredients" ? "" : "; docs/model.md") + "; thin solid line)";
+}
 
 // Key entries explaining the DEM marker, per size distribution the dash of its model lines, and
 // the variant's line where the figure draws it.
@@ -95,7 +97,7 @@ void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, 
     for (const auto& [d, sigma] : sizes)
         f.series.push_back(key_entry("model, " + style::size_label(d, sigma), SeriesStyle::lines, pal.of({d, sigma, 0}).dash));
     if (variant_drawn && any_variant(s)) {
-        Series v = key_entry("model variant, measured ingredients", SeriesStyle::lines, 1);
+        Series v = key_entry("model variant, " + variant_name(s), SeriesStyle::lines, 1);
         v.line_width = 1.2;
         f.series.push_back(v);
     }
@@ -145,7 +147,7 @@ Figure profile_figure(const Study& s, ProfileQuantity q) {
     explain_points_and_lines(f, s, SeriesStyle::errorbars, "DEM mean ± SE (bins of " + bin_text(s.options.bin_width) + ")");
     f.caption = what + " against the radius r_p / r_p0: DEM (points, mean ± standard error over the bulk particles in bins of " +
                 bin_text(s.options.bin_width) + "; bins of fewer than 5 particles not drawn) and the model run for each case (broken line of the same colour, its dash by size distribution)" +
-                (any_variant(s) ? std::string(" and ") + variant_words : std::string()) + ". Colour: Ad; marker: size "
+                (any_variant(s) ? " and " + variant_words(s) : std::string()) + ". Colour: Ad; marker: size "
                 "distribution and σ. " + cases_sentence(s) + ".";
     return f;
 }
@@ -222,7 +224,7 @@ Figure phi_pdf_figure(const Study& s) {
     explain_points_and_lines(f, s, SeriesStyle::points, "DEM (histogram, bins of 0.02)");
     f.caption = "Probability density of the local packing fraction φ_local: DEM (points, histogram of the bulk particles in bins of "
                 "0.02) and the model (broken line of the same colour, its dash by size distribution)" +
-                (any_variant(s) ? std::string(" and ") + variant_words : std::string()) + ". " + cases_sentence(s) + ".";
+                (any_variant(s) ? " and " + variant_words(s) : std::string()) + ". " + cases_sentence(s) + ".";
     return f;
 }
 

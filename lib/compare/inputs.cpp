@@ -141,6 +141,7 @@ ModelCase read_model(const io::H5In& in) {
     if (m.key.distribution.empty() || !in.exists("/pdf/phi_local/edges"))
         data_error(in.name(), "not a granocentric-mc output (no /parameters distribution or /pdf/phi_local)");
     m.key.sigma = ps.number("sigma").value_or(0.0);
+    if (const std::string r = ps.as_text("redistribute"); !r.empty()) m.redistribution = r;
     // Ad is not a model parameter: it is the case the parameters were fitted for (--row ad=...).
     for (const auto& rec : io::read_provenance(in)) {
         if (rec.get("tool") != "granocentric-mc") continue;

@@ -39,6 +39,7 @@ struct ModelCase {
     std::vector<double> profile_r, profile_phi, profile_z, profile_nb;
     double phi_global = 0, z_mean = 0, nb_mean = 0;
     double v_c_max_share = NAN;      ///< the largest cell's share of the run's sum V_c (NaN: not recorded)
+    std::string redistribution = "proportional";  ///< step (vi) of the run (/parameters redistribute)
     /// phi_global has converged: no one cell holds max_cell_share or more of the cells' volume (a
     /// run that does not record the share counts as converged).
     bool phi_global_converged() const { return !(v_c_max_share >= max_cell_share); }

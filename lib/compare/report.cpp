@@ -94,7 +94,7 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
                                       : std::to_string(*seeds_per_case.begin()) + "–" + std::to_string(*seeds_per_case.rbegin())) +
               " seeds per case") + ", " +
           std::to_string(particles) + " bulk particles; " + std::to_string(s.models.size()) + " model runs" +
-          (s.variants.empty() ? std::string() : " and " + std::to_string(s.variants.size()) + " of the variant with measured ingredients") + ".\n";
+          (s.variants.empty() ? std::string() : " and " + std::to_string(s.variants.size()) + " of the variant with " + variant_name(s)) + ".\n";
     if (*seeds_per_case.rbegin() == 1)
         md += "- **Errors:** each case has one seed, so no case has an across-seed standard error; a claim at one Ad takes each run "
               "at that Ad (every σ and distribution, which the paper reads as equivalent) as one measurement.\n";
@@ -112,7 +112,7 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
     md += "- **The paper's claims** (table below): " + std::to_string(agree) + " agree or hold, " + std::to_string(differ) +
           " differ or do not hold, " + std::to_string(open) + " undecided; the others have no data here.\n" + numbers + shapes;
     md += against_model(s.rows, "the model");
-    md += against_model(s.variant_rows, "the model variant with measured ingredients");
+    md += against_model(s.variant_rows, "the model variant with " + variant_name(s));
     return md + "\n";
 }
 

@@ -1,6 +1,7 @@
 // compare's inputs and its sequence: read, pool, match, agree, draw, report.
 #include "compare/study.hpp"
 #include <filesystem>
+#include <set>
 #include "compare/claims.hpp"
 #include "compare/figures.hpp"
 #include "compare/report.hpp"
@@ -48,6 +49,15 @@ Study load_study(const CompareOptions& opt) {
     s.provenance.param("bin_width", opt.bin_width);
     s.cases = pool_by_case(std::move(runs));
     return s;
+}
+
+std::string variant_name(const Study& s) {
+    std::set<std::string> steps;
+    for (const ModelCase& v : s.variants) steps.insert(v.redistribution);
+    std::string name = "measured ingredients";
+    if (steps.size() == 1 && *steps.begin() != "proportional") name += " and " + *steps.begin() + " shares";
+    else if (steps.size() > 1) name += " (several redistributions)";
+    return name;
 }
 
 std::string unfinished_note(const Study& s) {

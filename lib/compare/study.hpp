@@ -98,6 +98,9 @@ struct Study {
     io::Provenance provenance;
     int unfinished = 0;                     ///< DEM runs whose packing is not at rest (--allow-unfinished)
 };
+/// What the --variant runs are, for keys and sentences: "measured ingredients", and "occlusion
+/// shares" (or another step (vi)) when their redistribution is not the paper's.
+std::string variant_name(const Study& study);
 /// "K of N DEM runs not at rest".
 std::string unfinished_note(const Study& study);
 

@@ -31,6 +31,8 @@ void Tessellation::validate(const std::string& where) const {
     need(image_shift.size(), k, "/cells/image_shift");
     need(face_area.size(), k, "/faces/area");
     need(gap.size(), k, "/faces/gap");
+    if (!face_solid_angle.empty()) need(face_solid_angle.size(), k, "/faces/solid_angle");
+    if (!face_volume.empty()) need(face_volume.size(), k, "/faces/volume");
     for (std::size_t f = 0; f < k; ++f)
         if (neighbours[f] < 0 || static_cast<std::size_t>(neighbours[f]) >= n)
             data_error(where + ": /cells/neighbours", "entry " + std::to_string(f) + " names particle " + std::to_string(neighbours[f]) +
@@ -63,6 +65,8 @@ void write_tessellation(const Tessellation& t, const std::string& target, const 
     if (!t.radius.empty()) out.write("/cells/radius", t.radius, "m");
     if (!t.max_distance.empty()) out.write("/cells/max_distance", t.max_distance, "m");
     if (!t.wall_area.empty()) out.write("/cells/wall_area", t.wall_area, "m^2");
+    if (!t.face_solid_angle.empty()) out.write("/faces/solid_angle", t.face_solid_angle, "sr");
+    if (!t.face_volume.empty()) out.write("/faces/volume", t.face_volume, "m^3");
     out.group("/parameters");
     out.attr("/parameters", "method", t.method);
     out.attr("/parameters", "floor", t.floor);
@@ -103,6 +107,8 @@ Tessellation read_tessellation(const H5In& in) {
     if (in.exists("/cells/radius")) t.radius = in.read_doubles("/cells/radius", {n});
     if (in.exists("/cells/max_distance")) t.max_distance = in.read_doubles("/cells/max_distance", {n});
     if (in.exists("/cells/wall_area")) t.wall_area = in.read_doubles("/cells/wall_area", {n});
+    if (in.exists("/faces/solid_angle")) t.face_solid_angle = in.read_doubles("/faces/solid_angle", {k});
+    if (in.exists("/faces/volume")) t.face_volume = in.read_doubles("/faces/volume", {k});
     if (auto m = in.attr_string("/parameters", "method")) t.method = *m;
     if (auto f = in.attr_string("/parameters", "floor")) t.floor = *f;
     if (auto h = in.attr_double("/parameters", "top_clip")) t.top_clip = *h;

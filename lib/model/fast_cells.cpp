@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <vector>
 #include "core/simd.hpp"
 #include "core/vector_math.hpp"
 #include "model/geometry.hpp"
@@ -90,10 +91,20 @@ SIZETOPO_KERNEL void close_body(const FastParams& p, Cell& c, const double* r_p,
         // Omega_i + Delta Omega_i = mul * Omega_i + add; proportional (the paper's step (vi)):
         // Delta Omega_i = (4 pi - Omega_tot) Omega_i / Omega_tot, i.e. mul = 4 pi / Omega_tot.
         double mul = 1.0, add = 0.0;
+        const double* cones = omega;
         if (p.redistribution == Redistribution::proportional) mul = 4.0 * pi / omega_tot;
         else if (p.redistribution == Redistribution::equal) add = (4.0 * pi - omega_tot) / n;
+        else if (p.redistribution == Redistribution::occlusion) {
+            // the shadowed caps, then scaled to fill 4 pi; padded to a multiple of 8 like the input
+            thread_local std::vector<double> visible;
+            const int rounded = (n + 7) / 8 * 8;
+            if (visible.size() < std::size_t(rounded)) visible.resize(std::size_t(rounded));
+            mul = 4.0 * pi / occluded_solid_angles(n, d_s, omega, visible.data());
+            for (int k = n; k < rounded; ++k) visible[std::size_t(k)] = padded ? omega[k] : 0.0;
+            cones = visible.data();
+        }
         bool inside = true;
-        v_c = capped_cone_volumes<W, padded>(c.r_c, r_p, d_s, omega, n, mul, add, inside);  // (vii), Eqs. 5 and 7
+        v_c = capped_cone_volumes<W, padded>(c.r_c, r_p, d_s, cones, n, mul, add, inside);  // (vii), Eqs. 5 and 7
         c.valid = inside && std::isfinite(v_c);
     }
     c.v_c = c.valid ? v_c : INFINITY;

@@ -56,6 +56,27 @@ inline double capped_cone_volume(double r_c, double r_p, double d_s, double omeg
     return std::numbers::pi * a * a * a * b * w * (b + den) / (24.0 * den * den);
 }
 
+/// Our occlusion variant of step (vi) (docs/model.md, "The occlusion variant"; not the paper).
+/// A neighbour's interface passes closest to the centre along the line of centres, at r_c + d_s/2,
+/// so the neighbours shadow one another in the order of their gaps: each keeps the part of its
+/// own cap (Eq. 4's Omega_i) that the nearer ones do not cover, were their directions independent
+/// and uniform, visible_i = Omega_i prod_{j nearer} (1 - Omega_j / (4 pi)), "nearer" being
+/// d_s,j < d_s,i or, on a tie (contacts), j < i. Writes visible[0, n) and returns its sum; the caller
+/// then scales the cones to fill 4 pi. O(n^2) without sorting: one fixed order of products, so
+/// every SIMD level computes the same bits.
+inline double occluded_solid_angles(int n, const double* d_s, const double* omega, double* visible) {
+    constexpr double inv_four_pi = 1.0 / (4.0 * std::numbers::pi);
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        double open = 1.0;
+        for (int j = 0; j < n; ++j)
+            if (d_s[j] < d_s[i] || (d_s[j] == d_s[i] && j < i)) open *= 1.0 - omega[j] * inv_four_pi;
+        visible[i] = omega[i] * open;
+        sum += visible[i];
+    }
+    return sum;
+}
+
 /// Eq. 7 exactly as printed (with theta_c), for tests and documentation; no validity check.
 inline double capped_cone_volume_eq7(double r_c, double r_p, double d_s, double theta_c) {
     const double D = r_c + r_p + d_s;

@@ -23,13 +23,21 @@ IncludeNext parse_include_next(const std::string& s) {
     return parse_choice<IncludeNext>(s, "--include-next", {{"random", IncludeNext::random}, {"never", IncludeNext::never}, {"always", IncludeNext::always}});
 }
 Redistribution parse_redistribution(const std::string& s) {
-    return parse_choice<Redistribution>(s, "--redistribute", {{"proportional", Redistribution::proportional}, {"equal", Redistribution::equal}, {"none", Redistribution::none}});
+    return parse_choice<Redistribution>(s, "--redistribute", {{"proportional", Redistribution::proportional}, {"equal", Redistribution::equal}, {"none", Redistribution::none}, {"occlusion", Redistribution::occlusion}});
 }
 GapScaling parse_gap_scaling(const std::string& s) {
     return parse_choice<GapScaling>(s, "--gap-scaling", {{"absolute", GapScaling::absolute}, {"pair", GapScaling::pair}});
 }
 std::string to_string(IncludeNext v) { return v == IncludeNext::random ? "random" : v == IncludeNext::never ? "never" : "always"; }
-std::string to_string(Redistribution v) { return v == Redistribution::proportional ? "proportional" : v == Redistribution::equal ? "equal" : "none"; }
+std::string to_string(Redistribution v) {
+    switch (v) {
+        case Redistribution::proportional: return "proportional";
+        case Redistribution::equal: return "equal";
+        case Redistribution::none: return "none";
+        case Redistribution::occlusion: return "occlusion";
+    }
+    return "?";
+}
 std::string to_string(GapScaling v) { return v == GapScaling::absolute ? "absolute" : "pair"; }
 
 void ModelParams::validate() const {

@@ -17,8 +17,9 @@ namespace sizetopo::model {
 
 /// Step (v), "half the time, the next potential neighbour is also included" (docs/model.md, open choice 8).
 enum class IncludeNext { random, never, always };
-/// Step (vi), how 4 pi - Omega_tot is given to the cones (§5, item 10).
-enum class Redistribution { proportional, equal, none };
+/// Step (vi), how 4 pi - Omega_tot is given to the cones (§5, item 10); occlusion is our variant
+/// (docs/model.md, "The occlusion variant"): nearer neighbours' caps first shadow farther ones.
+enum class Redistribution { proportional, equal, none, occlusion };
 /// Step (iii), whether d_s is absolute or scales with the pair's mean radius (§5, item 3).
 enum class GapScaling { absolute, pair };
 

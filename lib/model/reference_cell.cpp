@@ -1,8 +1,10 @@
 // The plain reference loop of the granocentric model: steps (i)-(vii) of the paper taken
 // literally (arrays of m potential neighbours, Eq. 4 as printed, Eq. 5's arccos, Eq. 7 as
 // printed), to check the fast path in Granocentric::cell().
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 #include "core/error.hpp"
 #include "model/geometry.hpp"
 #include "model/granocentric.hpp"
@@ -59,6 +61,23 @@ Cell reference_cell(const ModelParams& p, const GapLaw& gap, Rng& rng, SizeSampl
     for (std::size_t i = 0; i < n_b; ++i) omega_tot += omega[i];
     c.omega_tot = omega_tot;
 
+    // The occlusion variant: walk the neighbours nearest first (stable in d_s), each keeping the
+    // part of its cap the sphere's still-uncovered fraction leaves it, then scale to 4 pi.
+    std::vector<double> visible(omega.begin(), omega.begin() + std::ptrdiff_t(n_b));
+    double visible_tot = omega_tot;
+    if (p.redistribution == Redistribution::occlusion) {
+        std::vector<std::size_t> order(n_b);
+        for (std::size_t i = 0; i < n_b; ++i) order[i] = i;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d_s[a] < d_s[b]; });
+        double uncovered = 1.0;
+        visible_tot = 0;
+        for (std::size_t i : order) {
+            visible[i] = omega[i] * uncovered;
+            uncovered *= 1 - omega[i] / (4 * pi);
+            visible_tot += visible[i];
+        }
+    }
+
     // (vii) Eq. 5 then Eq. 7 per neighbour; a cone past the asymptote makes the cell invalid.
     c.valid = n_b >= 1;
     double v_c = 0;
@@ -66,6 +85,7 @@ Cell reference_cell(const ModelParams& p, const GapLaw& gap, Rng& rng, SizeSampl
         double delta = 0;
         if (p.redistribution == Redistribution::proportional) delta = (4 * pi - omega_tot) * omega[i] / omega_tot;
         if (p.redistribution == Redistribution::equal) delta = (4 * pi - omega_tot) / double(n_b);
+        if (p.redistribution == Redistribution::occlusion) delta = 4 * pi * visible[i] / visible_tot - omega[i];
         const double real_angle = omega[i] + delta;
         const double theta_c = std::acos(std::max(-1.0, 1 - real_angle / (2 * pi)));
         const double D = c.r_c + r_p[i] + d_s[i];

@@ -32,6 +32,7 @@ struct CellComplex {
     std::vector<std::int64_t> neighbours;        ///< [K] particle indices
     std::vector<double> gap;                     ///< [K] d_s, m
     std::vector<double> face_area;               ///< [K] m^2
+    std::vector<double> face_solid_angle;        ///< [K] sr, seen from the cell's centre (empty: the tess.h5 has none)
     double tess_area_threshold = 0;              ///< relative face-area threshold tessellate applied (0 = none)
     bool has_dem_contacts = false;
     std::vector<std::array<std::int64_t, 2>> dem_contacts;  ///< DEM contact list (JKR necks included)

@@ -47,6 +47,8 @@ std::unique_ptr<ParticleStatistic> make_stat_omega_tot();
 std::unique_ptr<ParticleStatistic> make_stat_z_geometric();
 std::unique_ptr<ParticleStatistic> make_stat_z_dem();
 std::unique_ptr<ParticleStatistic> make_stat_phi_cone();
+std::unique_ptr<ParticleStatistic> make_stat_phi_cone_faces();
+std::unique_ptr<ParticleStatistic> make_stat_phi_cone_occlusion();
 
 /// Sum over each particle's CSR entries of value(k) where keep(k).
 template <class Value, class Keep>

@@ -3,12 +3,8 @@
 // proportional redistribution of 4 pi - Omega_tot and Eqs. 5 and 7), with each counted
 // neighbour's actual r_p, d_s and Omega (Eq. 4). Against phi_local it isolates the model's
 // geometry from its statistics (docs/notes/2026-12-21-model-gap.md). The same code as the model:
-// model::Granocentric::close_cell.
-#include <cmath>
-#include <limits>
-#include <vector>
-#include "model/granocentric.hpp"
-#include "stats/stat.hpp"
+// model::Granocentric::close_cell, through stats/model_cones.
+#include "stats/model_cones.hpp"
 
 namespace sizetopo::stats {
 namespace {
@@ -20,25 +16,7 @@ public:
     }
     std::vector<double> compute(const StatsContext& ctx) const override {
         static const model::Granocentric paper{model::ModelParams{}};  // its redistribution: proportional (the paper)
-        const auto& cells = ctx.cells;
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        std::vector<double> out(cells.size(), nan), r_p, d_s, omega;
-        for (std::size_t i = 0; i < cells.size(); ++i) {
-            if (cells.status[i] & cell_unbounded) continue;
-            r_p.clear(); d_s.clear(); omega.clear();
-            for (auto k = cells.offsets[i]; k < cells.offsets[i + 1]; ++k) {
-                if (!ctx.pairs.counted[k]) continue;
-                r_p.push_back(cells.radius[std::size_t(cells.neighbours[k])] / cells.r0);
-                d_s.push_back(ctx.pairs.ds_over_r0[k]);
-                omega.push_back(ctx.pairs.omega[k]);
-            }
-            model::Cell c;
-            c.r_c = cells.radius[i] / cells.r0;
-            c.n_b = int(r_p.size());
-            paper.close_cell(c, r_p.data(), d_s.data(), omega.data());
-            if (c.valid) out[i] = c.phi_local;
-        }
-        return out;
+        return model_cones(ctx, paper, [&](std::int64_t k) { return ctx.pairs.omega[std::size_t(k)]; });
     }
 };
 }  // namespace

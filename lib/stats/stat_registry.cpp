@@ -15,6 +15,8 @@ const std::vector<std::unique_ptr<ParticleStatistic>>& particle_statistics() {
         v.push_back(make_stat_z_geometric());
         v.push_back(make_stat_z_dem());
         v.push_back(make_stat_phi_cone());
+        v.push_back(make_stat_phi_cone_faces());
+        v.push_back(make_stat_phi_cone_occlusion());
         return v;
     }();
     return stats;

@@ -50,6 +50,7 @@ CellComplex read_cells(const io::Packing& packing, const io::Tessellation& tess,
     c.neighbours = tess.neighbours;
     c.gap = tess.gap;
     c.face_area = tess.face_area;
+    c.face_solid_angle = tess.face_solid_angle;
     info.tess_method = tess.method;
     info.tess_area_threshold = tess.area_threshold;
     c.tess_area_threshold = info.tess_area_threshold;

@@ -132,6 +132,7 @@ double mean_area_density(double alpha, double b, double h) { return AreaDensity(
 void CellAccumulator::reset(std::size_t n_sites) {
     cone_volume.assign(n_sites, 0.0);
     area.assign(n_sites, 0.0);
+    solid_angle.assign(n_sites, 0.0);
     has_arc.assign(n_sites, 0);
     h_min = std::numeric_limits<double>::infinity();
     open = false;
@@ -145,6 +146,8 @@ void CellAccumulator::finalize() {
         cone_volume[static_cast<std::size_t>(p.v)] += p.volume_v;
         area[static_cast<std::size_t>(p.u)] += p.area_u;
         area[static_cast<std::size_t>(p.v)] += p.area_v;
+        solid_angle[static_cast<std::size_t>(p.u)] += p.solid_u;
+        solid_angle[static_cast<std::size_t>(p.v)] += p.solid_v;
     }
 }
 
@@ -230,8 +233,13 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
     //   volume: G dφ with G = (h^-2 - h0^-2)/(2|a|) and dφ = â·(w × dw)/(1 - u^2), u = â·w;
     //           (1 - u) cancels analytically, leaving (h0 + h) / (2 h^2 h0^2) · a·(w × w') / (|a| + a·w).
     //   area:   Ā dφ with Ā(u) = ∫_u^1 g, i.e. mean_area_density · a·(w × w') / (|a| + a·w).
+    //   solid angle: (1 - u) dφ (dΩ = du dφ integrated from the pole), i.e. a·(w × w') / (|a| + a·w).
     // a·(w × w') = rho^2 a·n - c rho a·E(psi), E = cos psi e1 + sin psi e2.
-    using Values = std::array<double, 4>;  // volume_u, volume_v, area_u, area_v
+    // The adaptive subdivision is driven by the volume and area alone (n_checked): the solid
+    // angle's integrand is the area's without its h factor, smoother, and leaving it out keeps
+    // the volumes and areas bit for bit those of tessellations made before it was added.
+    using Values = std::array<double, 6>;  // volume_u, volume_v, area_u, area_v, solid_u, solid_v
+    constexpr int n_values = 6, n_checked = 4;
     auto integrand = [&](double psi, Values& out, Values& abs_out) {
         const double cs = std::cos(psi), sn = std::sin(psi);
         for (int s = 0; s < 2; ++s) {
@@ -244,19 +252,22 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
             const double sign = s == 0 ? 1.0 : -1.0;
             const double vol = sign * (sd.h0 + h) / (2.0 * h * h * sd.h0 * sd.h0) * cross / denom;
             const double area = sign * sd.area.mean(h) * cross / denom;
+            const double solid = sign * cross / denom;
             out[s] = vol;
             out[2 + s] = area;
+            out[4 + s] = solid;
             abs_out[s] = std::abs(vol);
             abs_out[2 + s] = std::abs(area);
+            abs_out[4 + s] = std::abs(solid);
         }
     };
-    Values total{0.0, 0.0, 0.0, 0.0};
+    Values total{};
     auto kronrod = [&](double lo, double hi, Values& k15, Values& g7, Values& k_abs) {
         const double mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
         Values f, fa, f2, fa2;
         k15.fill(0.0); g7.fill(0.0); k_abs.fill(0.0);
         integrand(mid, f, fa);
-        for (int j = 0; j < 4; ++j) {
+        for (int j = 0; j < n_values; ++j) {
             k15[j] = GaussKronrod15::kronrod_weights[7] * f[j];
             g7[j] = GaussKronrod15::gauss_weights[3] * f[j];
             k_abs[j] = GaussKronrod15::kronrod_weights[7] * fa[j];
@@ -265,21 +276,21 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
             const double x = half * GaussKronrod15::nodes[i];
             integrand(mid - x, f, fa);
             integrand(mid + x, f2, fa2);
-            for (int j = 0; j < 4; ++j) {
+            for (int j = 0; j < n_values; ++j) {
                 k15[j] += GaussKronrod15::kronrod_weights[i] * (f[j] + f2[j]);
                 k_abs[j] += GaussKronrod15::kronrod_weights[i] * (fa[j] + fa2[j]);
                 if (i % 2 == 1) g7[j] += GaussKronrod15::gauss_weights[i / 2] * (f[j] + f2[j]);
             }
         }
-        for (int j = 0; j < 4; ++j) { k15[j] *= half; g7[j] *= half; k_abs[j] *= half; }
+        for (int j = 0; j < n_values; ++j) { k15[j] *= half; g7[j] *= half; k_abs[j] *= half; }
     };
     auto adaptive = [&](auto&& self, double lo, double hi, int depth) -> void {
         Values k15, g7, k_abs;
         kronrod(lo, hi, k15, g7, k_abs);
         double err = 0.0;
-        for (int j = 0; j < 4; ++j) err = std::max(err, std::abs(k15[j] - g7[j]) / (k_abs[j] + 1e-300));
+        for (int j = 0; j < n_checked; ++j) err = std::max(err, std::abs(k15[j] - g7[j]) / (k_abs[j] + 1e-300));
         if (err <= quadrature_tolerance || depth >= max_bisection_depth) {
-            for (int j = 0; j < 4; ++j) total[j] += k15[j];
+            for (int j = 0; j < n_values; ++j) total[j] += k15[j];
             return;
         }
         const double mid = 0.5 * (lo + hi);
@@ -317,7 +328,7 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
     }
     if (!any) return outcome;
     acc.has_arc[u] = acc.has_arc[v] = 1;
-    acc.pairs.push_back({u, v, total[0] / 3.0, total[1] / 3.0, total[2], total[3]});
+    acc.pairs.push_back({u, v, total[0] / 3.0, total[1] / 3.0, total[2], total[3], total[4], total[5]});
     return outcome;
 }
 

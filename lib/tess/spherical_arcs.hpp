@@ -12,16 +12,17 @@ namespace sizetopo::tess {
 struct CellAccumulator {
     std::vector<double> cone_volume;  ///< (1/3) ∫_{F_k} h_k^-3 dΩ: the part of the cell volume seen through face k
     std::vector<double> area;         ///< area of face k
+    std::vector<double> solid_angle;  ///< ∫_{F_k} dΩ: the solid angle face k subtends at the centre
     std::vector<unsigned char> has_arc;  ///< face k has at least one arc of positive length
     double h_min = 0.0;               ///< smallest h on any arc: the farthest cell point is at 1 / h_min
     bool open = false;                ///< an arc of the infinity site was found: the cell is not closed
     /// Integrals of one pair's arcs, kept apart until finalize() so that the sums do not depend
     /// on the order in which pairs were found (the triangulation's memory layout varies with
     /// what the thread solved before; results must not depend on the thread count).
-    struct PairSums { int u, v; double volume_u, volume_v, area_u, area_v; };
+    struct PairSums { int u, v; double volume_u, volume_v, area_u, area_v, solid_u, solid_v; };
     std::vector<PairSums> pairs;
     void reset(std::size_t n_sites);
-    /// Adds the pair sums in (u, v) order into cone_volume and area.
+    /// Adds the pair sums in (u, v) order into cone_volume, area and solid_angle.
     void finalize();
 };
 
@@ -42,7 +43,7 @@ struct SiteCache {
 
 /// The arc of the circle h_u = h_v on the unit sphere where h_u >= h_k for every constraint k
 /// (every site when all_sites is true). Integrates the Stokes boundary
-/// forms of the volume and the area of faces u and v along it (adaptive Gauss-Kronrod 7/15) and
+/// forms of the volume, the area and the solid angle of faces u and v along it (adaptive Gauss-Kronrod 7/15) and
 /// adds them to `acc`. Never uses constructed vertices, only the sites' (a, b), so lattice
 /// degeneracies cannot produce inconsistent polygons.
 PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, int u, int v,

@@ -68,7 +68,7 @@ struct Worker {
 struct FaceOut {
     std::int64_t neighbour;
     std::array<std::int32_t, 3> shift;
-    double area, gap;
+    double area, gap, solid_angle, volume;
 };
 
 struct CellOut {
@@ -454,6 +454,8 @@ private:
                     f.neighbour = meta.particle;
                     for (int ax = 0; ax < 3; ++ax) f.shift[ax] = wrap_[j][ax] + meta.shift[ax] - wrap_i[ax];
                     f.area = acc.area[k] * s2;
+                    f.solid_angle = acc.solid_angle[k];
+                    f.volume = acc.cone_volume[k] * s3;
                     f.gap = (meta.centre_distance - rad_[static_cast<std::size_t>(i)] - rad_[j]) * scale_;
                     out.faces.push_back(f);
                     break;
@@ -481,6 +483,8 @@ private:
         res.image_shift.reserve(k_total);
         res.face_area.reserve(k_total);
         res.gap.reserve(k_total);
+        res.face_solid_angle.reserve(k_total);
+        res.face_volume.reserve(k_total);
         for (std::size_t i = 0; i < n; ++i) {
             const CellOut& c = cells[i];
             res.volume[i] = c.volume;
@@ -494,6 +498,8 @@ private:
                 res.image_shift.push_back(f.shift);
                 res.face_area.push_back(f.area);
                 res.gap.push_back(f.gap);
+                res.face_solid_angle.push_back(f.solid_angle);
+                res.face_volume.push_back(f.volume);
             }
         }
         if (!top_is_clip_ && !periodic_[2]) res.open_top_height = top_ * scale_;

@@ -64,6 +64,8 @@ struct Result {
     std::vector<std::array<std::int32_t, 3>> image_shift;  ///< [K] neighbour centre = position + shift * box
     std::vector<double> face_area;    ///< [K]
     std::vector<double> gap;          ///< [K] surface-to-surface distance |x_i - x_j'| - r_i - r_j
+    std::vector<double> face_solid_angle;  ///< [K] solid angle the face subtends at the cell's centre (sr)
+    std::vector<double> face_volume;  ///< [K] the part of the cell's volume seen through the face (its cone)
     std::vector<double> wall_area;    ///< [N] total area of the cell's faces on floor, walls and clip planes
     /// Height of the internal plane that bounds the free top (NaN with a top clip).
     double open_top_height = std::numeric_limits<double>::quiet_NaN();

@@ -10,9 +10,11 @@
 #include "model/geometry.hpp"
 #include "model/monte_carlo.hpp"
 #include "model/presets.hpp"
+#include "model_runs.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::model;
+using namespace sizetopo::model::testing;
 constexpr double pi = std::numbers::pi;
 
 namespace {
@@ -22,18 +24,6 @@ ModelParams preset(const char* name, SizeKind kind = SizeKind::mono, double sigm
     p.sizes.kind = kind;
     p.sizes.sigma = sigma;
     return p;
-}
-RunResult run(const ModelParams& p, std::uint64_t cells, std::uint64_t seed, int threads = 1, bool keep = false) {
-    Granocentric model(p);
-    RunSettings s;
-    s.cells = cells; s.seed = seed; s.threads = threads; s.keep_cells = keep;
-    s.binning = default_binning(p.sizes);
-    return run_monte_carlo(model, s);
-}
-// |a - b| in units of their combined standard error
-double z_score(const Moments& a, const Moments& b) {
-    const double d = std::fabs(a.mean() - b.mean()), se = std::hypot(a.sem(), b.sem());
-    return d == 0 ? 0.0 : d / se;  // 0/0 for a constant quantity (r_c of a monodisperse run)
 }
 }  // namespace
 
@@ -114,6 +104,9 @@ TEST(Model, IdenticalOnEverySimdLevel) {
         std::fclose(f);
     }
     cases.push_back(hist);
+    ModelParams occlusion = preset("ad12", SizeKind::lognormal, 0.4);
+    occlusion.redistribution = Redistribution::occlusion;
+    cases.push_back(occlusion);
     for (const ModelParams& p : cases) {
         std::vector<Cell> reference;
         for (int l = 0; l <= int(simd::detected()); ++l) {
@@ -140,11 +133,7 @@ TEST(Model, FastPathAgreesWithThePlainReferenceLoop) {
                                  preset("ad12", SizeKind::mono)}) {
         const std::uint64_t n = 100000;
         const RunResult fast = run(p, n, 11);
-        const Granocentric model(p);
-        Rng rng(12, 0);
-        SizeSampler size(p.sizes);
-        McStatistics ref(default_binning(p.sizes), FlaggedPolicy::exclude_volume);
-        for (std::uint64_t i = 0; i < n; ++i) ref.add(reference_cell(p, model.gap_law(), rng, size));
+        const McStatistics ref = reference_statistics(p, n, 12);
         const McStatistics& f = fast.stats;
         EXPECT_LT(z_score(f.nb, ref.nb), 4.5) << p.describe();
         EXPECT_LT(z_score(f.z, ref.z), 4.5) << p.describe();

@@ -1,4 +1,5 @@
-// Statistic "phi_cone" (the model's cones over a cell's own neighbours) on lattices of equal
+// Statistics "phi_cone", "phi_cone_faces" and "phi_cone_occlusion" (the model's cones over a
+// cell's own neighbours: the paper's shares, the true faces' shares, the occlusion variant's) on lattices of equal
 // spheres, where the navigation-map sheet between two spheres is the bisecting plane at h = D/2
 // from the centre: a cone of half-angle theta capped by it holds (pi/3) h^3 tan^2 theta, and the
 // proportional redistribution gives each of n equal neighbours 4 pi / n, cos theta = 1 - 2/n.
@@ -17,8 +18,8 @@ double phi_of_planar_cones(int n, double D) {
     const double c = 1.0 - 2.0 / n, tan2 = (1 - c * c) / (c * c), h = D / 2;
     return (4.0 / 3.0) * pi / (n * pi / 3.0 * h * h * h * tan2);
 }
-void expect_phi_cone(const LocalStats& s, double value) {
-    const auto v = s.bulk_values("phi_cone");
+void expect_phi_cone(const LocalStats& s, double value, const char* name = "phi_cone") {
+    const auto v = s.bulk_values(name);
     ASSERT_FALSE(v.empty());
     for (double x : v) ASSERT_NEAR(x, value, 1e-11);
 }
@@ -41,4 +42,37 @@ TEST(PhiCone, SeparatedLatticeUsesTheActualGaps) {
     const LocalStats s = compute_local_stats(lattice::simple_cubic(5, 5, 14, 2.5, 1.0, 1.0), o, "sc");
     expect_phi_cone(s, phi_of_planar_cones(6, 2.5));  // 0.27307, d_s = 0.5
     EXPECT_NEAR(phi_of_planar_cones(6, 2.5), (4.0 / 3.0) / (2 * std::pow(1.25, 4)), 1e-14);  // tan^2 = 5/4, h = 1.25
+}
+
+TEST(PhiCone, TrueFaceSharesOfALatticeAreItsEqualShares) {
+    // Every face of a simple cubic cell subtends 4 pi / 6 (a cube seen from its centre), so the
+    // true-face cones are the proportional ones; without face solid angles the column is absent.
+    LocalStatsOptions o;
+    o.bulk.margin_over_r0 = 4;
+    CellComplex c = lattice::simple_cubic(5, 5, 14, 2.5, 1.0, 1.0);
+    EXPECT_THROW(compute_local_stats(c, o, "sc").bulk_values("phi_cone_faces"), std::exception);
+    c.face_solid_angle.assign(c.neighbours.size(), 4 * pi / 6);
+    expect_phi_cone(compute_local_stats(c, o, "sc"), phi_of_planar_cones(6, 2.5), "phi_cone_faces");
+    // a face of another solid angle changes the cell's cones
+    c.face_solid_angle.assign(c.neighbours.size(), 1.0);
+    for (std::size_t i = 0; i < c.size(); ++i) c.face_solid_angle[std::size_t(c.offsets[i])] = 3.0;
+    const auto v = compute_local_stats(c, o, "sc").bulk_values("phi_cone_faces");
+    ASSERT_FALSE(v.empty());
+    EXPECT_LT(v.front(), phi_of_planar_cones(6, 2.5) - 0.01);
+}
+
+TEST(PhiCone, OcclusionSharesOfALatticeAreGeometric) {
+    // Six equal neighbours at one gap tie: in entry order each keeps q = 1 - Omega_0 / (4 pi) of
+    // what the previous one kept, scaled to 4 pi: w_k = Omega'_k / (2 pi) = 2 q^k (1 - q) / (1 - q^6);
+    // each cone is capped by the bisecting plane at h = D/2: (pi/3) h^3 tan^2 theta_k, cos theta_k = 1 - w_k.
+    LocalStatsOptions o;
+    o.bulk.margin_over_r0 = 4;
+    const double D = 2.5, h = D / 2, omega0 = 2 * pi * (1 - std::sqrt(D * D - 1) / D), q = 1 - omega0 / (4 * pi);
+    double v = 0;
+    for (int k = 0; k < 6; ++k) {
+        const double c = 1 - 2 * std::pow(q, k) * (1 - q) / (1 - std::pow(q, 6));
+        v += pi / 3 * h * h * h * (1 - c * c) / (c * c);
+    }
+    expect_phi_cone(compute_local_stats(lattice::simple_cubic(5, 5, 14, D, 1.0, 1.0), o, "sc"), (4.0 / 3.0) * pi / v, "phi_cone_occlusion");
+    EXPECT_LT((4.0 / 3.0) * pi / v, phi_of_planar_cones(6, D));  // unequal shares: a larger cell
 }

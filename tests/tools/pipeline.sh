@@ -54,6 +54,7 @@ for ad in $ads; do
     mc=$root/mc/gaussian_sigma0.3_ad$ad.measured.h5 &&
     near \"\$(h5attr \$mc /parameters/p_c)\" \"\$(echo \$row | cut -d, -f2)\" 1e-6 &&
     [ \"\$(h5attr \$mc /parameters/gap)\" = hist:$root/fit/gaps/gaussian_sigma0.3_ad$ad.csv ] &&
+    [ \"\$(h5attr \$mc /parameters/redistribute)\" = occlusion ] &&
     [ \"\$(csvcol $root/fit/gaps/gaussian_sigma0.3_ad$ad.csv count | awk '{s+=\$1} END{print s}')\" -gt 0 ]"
 done
 check "agreement.csv compares each case with its model run, then with the variant's" bash -c "
@@ -86,6 +87,10 @@ check "changing LOCAL_OPTS re-runs localstats and downstream only" \
 : > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8" MC_OPTS="--bins 8"
 check "changing MC_OPTS re-runs only the model" \
   test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 0 0 6"
+: > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8" MC_OPTS="--bins 8" VARIANT_OPTS="--redistribute proportional"
+check "changing VARIANT_OPTS re-runs only the variant, which then has the paper's shares" bash -c "
+  test '$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)' = '0 0 0 0 3' &&
+  [ \"\$(h5attr $root/mc/gaussian_sigma0.3_ad12.measured.h5 /parameters/redistribute)\" = proportional ]"
 check "a stage can be swapped by a variable" bash -c "make -n -s tiny-study TINY_ROOT=$root TESSELLATE=/opt/other/tessellate TESS_OPTS=--x | grep -q /opt/other/tessellate"
 
 # A deposit interrupted mid-run leaves its checkpoint; the next make continues it (not a fresh
