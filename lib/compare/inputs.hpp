@@ -40,14 +40,17 @@ struct ModelCase {
     double phi_global = 0, z_mean = 0, nb_mean = 0;
     double v_c_max_share = NAN;      ///< the largest cell's share of the run's sum V_c (NaN: not recorded)
     std::string redistribution = "proportional";  ///< step (vi) of the run (/parameters redistribute)
-    /// phi_global has converged: no one cell holds max_cell_share or more of the cells' volume (a
-    /// run that does not record the share counts as converged).
-    bool phi_global_converged() const { return !(v_c_max_share >= max_cell_share); }
-    /// 0.1 %: 100 times the largest share of the paper's model at Ad = 12 (1.3e-5 at 10^7 cells),
-    /// and below the 0.2 % at which the variant's phi_global moved 1.7 % between 10^6 and 10^7
-    /// cells (docs/model.md, "phi_global").
-    static constexpr double max_cell_share = 0.001;
+    bool phi_global_converged() const;
 };
+
+/// 0.1 %: 100 times the largest share of the paper's model at Ad = 12 (1.3e-5 at 10^7 cells),
+/// and below the 0.2 % at which the variant's phi_global moved 1.7 % between 10^6 and 10^7
+/// cells (docs/model.md, "phi_global").
+inline constexpr double max_cell_share = 0.001;
+/// A model run's phi_global has converged: no one cell holds max_cell_share or more of the
+/// cells' volume (a run that does not record the share, NaN, counts as converged).
+inline bool phi_global_converged(double v_c_max_share) { return !(v_c_max_share >= max_cell_share); }
+inline bool ModelCase::phi_global_converged() const { return compare::phi_global_converged(v_c_max_share); }
 
 /// Reads one local.h5 (bulk particles and gaps) and the case it belongs to (from its parameters
 /// or provenance). Bad-data errors name the file and dataset.

@@ -57,7 +57,7 @@ std::string against_model(const std::vector<Agreement>& rows, const std::string&
         prof_z.push_back(a.profile_z);
         prof_nb.push_back(a.profile_nb);
         if (std::isfinite(a.phi_global_model)) dphi.push_back(100 * (a.phi_global_model / a.phi_global_dem - 1));
-        unconverged += a.model_v_c_max_share >= ModelCase::max_cell_share;
+        unconverged += !phi_global_converged(a.model_v_c_max_share);
     }
     if (ks.empty()) return "";
     const std::string phi_text = dphi.empty() ? (unconverged ? "the model's global φ has not converged in any case" : "no global φ of the model")
@@ -67,7 +67,7 @@ std::string against_model(const std::vector<Agreement>& rows, const std::string&
            range_text(ks_z, 2) + "; the size profiles differ by " + range_text(prof_phi, 2) + " (φ_local), " + range_text(prof_z, 2) +
            " (Z) and " + range_text(prof_nb, 2) + " (n_b) standard errors rms; " + phi_text +
            (unconverged && !dphi.empty() ? " (" + std::to_string(unconverged) + " case" + (unconverged > 1 ? "s" : "") +
-                                               " left out: one model cell holds ≥ " + num(100 * ModelCase::max_cell_share) + " % of the volume, so the ratio ΣV_p/ΣV_c depends on the seed; docs/model.md)"
+                                               " left out: one model cell holds ≥ " + num(100 * max_cell_share) + " % of the volume, so the ratio ΣV_p/ΣV_c depends on the seed; docs/model.md)"
                                          : std::string()) + ".\n";
 }
 
@@ -156,7 +156,7 @@ std::string agreement_section(const Study& s) {
         const std::string global = std::isfinite(a.phi_global_model)
             ? std::string("the model's φ_global ") + (a.phi_global_model > a.phi_global_dem ? "above" : "below") + " the DEM's by " +
                   num(std::abs(a.phi_global_model - a.phi_global_dem), 2)
-            : a.model_v_c_max_share >= ModelCase::max_cell_share
+            : !phi_global_converged(a.model_v_c_max_share)
                 ? "the model's φ_global not converged: one cell holds " + num(100 * a.model_v_c_max_share, 2) + " % of its volume"
                 : std::string("no φ_global of the model");
         md += "- " + style::case_label(a.key) + ": φ_local " + word(a.ks_phi) + " (" + global + "), n_b " + word(a.ks_nb) + ", Z " + word(a.ks_z) + "; size profiles off by " + num(a.profile_phi, 2) + " (φ), " +

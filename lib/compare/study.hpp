@@ -41,7 +41,7 @@ struct Agreement {
     double ks_phi = 0, w1_phi = 0, ks_nb = 0, w1_nb = 0, ks_z = 0, w1_z = 0;
     double profile_phi = 0, profile_z = 0, profile_nb = 0;  ///< rms of (model - DEM)/sem over size bins
     int profile_bins = 0;
-    double model_v_c_max_share = NAN;   ///< the model run's largest cell's share of its sum V_c; phi_global_model is NaN from ModelCase::max_cell_share
+    double model_v_c_max_share = NAN;   ///< the model run's largest cell's share of its sum V_c; phi_global_model is NaN from max_cell_share (inputs.hpp)
     double phi_global_dem = 0, phi_global_model = 0, z_mean_dem = 0, z_mean_model = 0, nb_mean_dem = 0, nb_mean_model = 0;
 };
 
