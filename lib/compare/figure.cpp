@@ -63,6 +63,7 @@ std::string gnuplot_script(const Figure& f, const std::string& terminal, const s
     s += "set terminal " + terminal + "\n";
     s += "set output " + gp_quoted(output) + "\n";
     s += "set encoding utf8\nset datafile missing 'NaN'\n";
+    s += style::custom_dash_definitions();
     if (!f.title.empty()) s += "set title " + gp_quoted(f.title) + "\n";
     s += "set xlabel " + gp_quoted(f.xlabel) + "\nset ylabel " + gp_quoted(f.ylabel) + "\n";
     bool three_d = false;

@@ -57,12 +57,35 @@ int Palette::point_type_of(const std::string& distribution, double sigma) const 
     return types[size_t(it - sizes_.begin()) % (sizeof types / sizeof types[0])];
 }
 
+namespace {
+// Custom dash patterns (segment, gap, ... in units of the line width): long-short, long gaps,
+// dash-dot-dot-dot, short dashes, long dash-dot.
+const std::pair<int, const char*> custom_dashes[] = {
+    {11, "(16,4,4,4)"}, {12, "(10,10)"}, {13, "(10,4,2,4,2,4,2,4)"}, {14, "(4,4)"}, {15, "(24,6,2,6)"}};
+}  // namespace
+
+const std::vector<int>& model_dashes() {
+    // gnuplot's dashed, dash-dot, dash-dot-dot, dotted (its type 6 is solid again on cairo),
+    // then the custom ones
+    static const std::vector<int> d = [] {
+        std::vector<int> v = {2, 4, 5, 3};
+        for (const auto& c : custom_dashes) v.push_back(c.first);
+        return v;
+    }();
+    return d;
+}
+
+std::string custom_dash_definitions() {
+    std::string s;
+    for (const auto& [type, pattern] : custom_dashes) s += "set dashtype " + std::to_string(type) + " " + pattern + "\n";
+    return s;
+}
+
 CaseLook Palette::of(const CaseKey& key) const {
     const auto it = std::lower_bound(sizes_.begin(), sizes_.end(), std::make_pair(key.distribution, key.sigma));
-    const int index = int(it - sizes_.begin());
-    // Model lines are never solid (solid is the DEM's): dashed, dash-dot, dash-dot-dot, dotted, long dash.
-    static const int dashes[] = {2, 4, 5, 3, 6};
-    return {of_ad(key.ad), point_type_of(key.distribution, key.sigma), dashes[index % 5]};
+    const size_t index = size_t(it - sizes_.begin());
+    const std::vector<int>& dashes = model_dashes();
+    return {of_ad(key.ad), point_type_of(key.distribution, key.sigma), dashes[index % dashes.size()]};
 }
 
 std::string shown(double v, int digits) {

@@ -19,6 +19,13 @@ const std::vector<std::string>& case_colours();
 /// `n` colours sampled evenly from viridis (for more ordered values than case_colours()).
 std::vector<std::string> viridis(int n);
 
+/// The dash types of model lines, one per size distribution in order (never 1, solid: the
+/// DEM's): gnuplot's own 2-5, then custom patterns the figure script defines as types 11-15 with
+/// custom_dash_definitions(), so that nine size distributions (a full study) get nine dashes.
+const std::vector<int>& model_dashes();
+/// "set dashtype 11 (...)" lines for the custom types of model_dashes().
+std::string custom_dash_definitions();
+
 /// How one case is drawn.
 struct CaseLook {
     std::string rgb;   ///< by Ad
