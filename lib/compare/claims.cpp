@@ -18,6 +18,15 @@ namespace sizetopo::compare {
 
 RunStats run_stats(const io::H5In& in, const DemCase& run) {
     RunStats s;
+    auto finite_mean = [](const std::vector<double>& v) {
+        double sum = 0;
+        int n = 0;
+        for (double x : v) if (std::isfinite(x)) { sum += x; ++n; }
+        return n ? sum / n : NAN;
+    };
+    s.cone_paper = finite_mean(run.cone_paper);
+    s.cone_faces = finite_mean(run.cone_faces);
+    s.cone_occlusion = finite_mean(run.cone_occlusion);
     s.key = run.key;
     s.source = run.sources.empty() ? std::string() : run.sources.front();
     s.n_particles = run.r.size();
@@ -312,6 +321,9 @@ std::vector<CaseOverSeeds> cases_over_seeds(const Study& s) {
         c.rayleigh_scale = est(&RunStats::rayleigh_scale);
         c.phi_global = est(&RunStats::phi_global);
         c.z_mean = est(&RunStats::z_mean);
+        c.cone_paper = est(&RunStats::cone_paper);
+        c.cone_faces = est(&RunStats::cone_faces);
+        c.cone_occlusion = est(&RunStats::cone_occlusion);
         out.push_back(c);
     }
     return out;

@@ -61,6 +61,7 @@ struct CaseOverSeeds {
     CaseKey key;
     int seeds = 0;
     Estimate omega_over_pi, p_c_pooled, p_c_bernoulli, rayleigh_scale, phi_global, z_mean;
+    Estimate cone_paper, cone_faces, cone_occlusion;
 };
 std::vector<CaseOverSeeds> cases_over_seeds(const Study& study);
 

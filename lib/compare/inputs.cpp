@@ -97,6 +97,13 @@ DemCase read_dem_run(const io::H5In& in) {
         if (included[i] == 0) continue;
         c.r.push_back(r[i]); c.phi.push_back(phi[i]); c.z.push_back(z[i]); c.nb.push_back(nb[i]); c.omega.push_back(omega[i]);
     }
+    for (auto [name, to] : {std::pair{"/particles/phi_cone", &c.cone_paper}, std::pair{"/particles/phi_cone_faces", &c.cone_faces},
+                            std::pair{"/particles/phi_cone_occlusion", &c.cone_occlusion}}) {
+        if (!in.exists(name)) continue;
+        const auto cone = required(in, {name}, n);
+        for (long i = 0; i < n; ++i)
+            if (included[i] != 0) to->push_back(cone[i] / phi[i]);
+    }
     if (c.r.empty()) data_error(in.name(), "no bulk particles (/particles/included is all 0)");
     // Gaps of the bulk particles' non-contacting neighbours (the contact peak at 0 removed, Fig. 6).
     if (in.exists("/pairs/ds_over_r0")) {
@@ -128,6 +135,7 @@ std::vector<DemCase> pool_by_case(std::vector<DemCase> runs) {
         DemCase& p = pooled.back();
         auto append = [](std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); };
         append(p.r, run.r); append(p.phi, run.phi); append(p.z, run.z); append(p.nb, run.nb); append(p.omega, run.omega); append(p.gaps, run.gaps);
+        append(p.cone_paper, run.cone_paper); append(p.cone_faces, run.cone_faces); append(p.cone_occlusion, run.cone_occlusion);
         p.sources.insert(p.sources.end(), run.sources.begin(), run.sources.end());
     }
     return pooled;

@@ -27,6 +27,10 @@ struct DemCase {
     std::vector<std::string> sources;
     std::vector<double> r, phi, z, nb, omega;  ///< per bulk particle; r = r_p / r_p0, omega in sr
     std::vector<double> gaps;                  ///< d_s / r_p0 of non-contacting neighbours, d_s > 0
+    /// Per bulk particle, localstats' phi_cone, phi_cone_faces, phi_cone_occlusion over its
+    /// phi_local (the model's cones on the cell's own neighbours; NaN where undefined); empty
+    /// when the local.h5 has no such column.
+    std::vector<double> cone_paper, cone_faces, cone_occlusion;
 };
 
 /// One model run (mc.h5).

@@ -260,6 +260,19 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
         for (const auto& c : cases_over_seeds(s))
             md += "| " + style::case_label(c.key) + " | " + std::to_string(c.seeds) + " | " + pm(c.omega_over_pi) + " | " + pm(c.p_c_pooled) + " | " +
                   pm(c.p_c_bernoulli) + " | " + pm(c.rayleigh_scale) + " | " + pm(c.phi_global) + " | " + pm(c.z_mean) + " |\n";
+        const auto cases = cases_over_seeds(s);
+        if (std::any_of(cases.begin(), cases.end(), [](const CaseOverSeeds& c) { return c.cone_paper.n > 0; })) {
+            md += "\n## The model's cone geometry on the DEM cells\n\nSteps (vi)–(vii) (Eqs. 5 and 7) applied to each bulk cell's own "
+                  "neighbours, with their actual sizes and gaps, over the cell's tessellated φ_local (mean over the cells, then ± SE across "
+                  "seeds): the model's geometry alone, free of its statistics. The paper's shares 4π Ω_i/Ω_tot; the true faces' solid "
+                  "angles with the same circular caps (needs a tess.h5 with face solid angles); the occlusion variant's shares "
+                  "(docs/model.md, \"The occlusion variant\"). 1 would be exact.\n\n"
+                  "| case | seeds | paper's shares | true faces' shares | occlusion shares |\n|---|---|---|---|---|\n";
+            auto cell = [&](const Estimate& e) { return e.n > 0 ? pm(e) : std::string("–"); };
+            for (const auto& c : cases)
+                md += "| " + style::case_label(c.key) + " | " + std::to_string(c.seeds) + " | " + cell(c.cone_paper) + " | " + cell(c.cone_faces) +
+                      " | " + cell(c.cone_occlusion) + " |\n";
+        }
     }
     if (s.params) {
         const io::CsvTable& t = *s.params;

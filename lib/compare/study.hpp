@@ -79,6 +79,10 @@ struct RunStats {
     double rayleigh_scale = NAN;            ///< maximum-likelihood Rayleigh scale of d_s, r_p0
     double phi_global = NAN, z_mean = NAN, nb_mean = NAN;
     std::vector<double> gaps;               ///< d_s / r_p0 > 0 of non-contacting neighbour pairs, each pair once (Fig. 6)
+    /// Mean over the bulk cells of the model's cones on the cell's own neighbours over its
+    /// tessellated phi_local (localstats' phi_cone, phi_cone_faces, phi_cone_occlusion; NaN when
+    /// the local.h5 has no such column): the model's geometry alone (docs/model.md).
+    double cone_paper = NAN, cone_faces = NAN, cone_occlusion = NAN;
 };
 /// `in` is the run's local.h5, `run` what compare read from it.
 RunStats run_stats(const io::H5In& in, const DemCase& run);

@@ -41,6 +41,13 @@ void write_local(const std::string& path, const std::string& distribution, doubl
     r.push_back(1); phi.push_back(0.99); nb.push_back(99); z.push_back(99); om.push_back(0); included.push_back(0);
     out.write("/particles/r_over_r0", r);
     out.write("/particles/phi_local", phi);
+    // the model's cones on the cells' own neighbours: 0.9 phi (paper's shares) and 1.02 phi
+    // (occlusion); no true-face column (an old tess.h5); the excluded particle's must not count
+    std::vector<double> cone, occlusion;
+    for (std::size_t i = 0; i < phi.size(); ++i) { cone.push_back(0.9 * phi[i]); occlusion.push_back(1.02 * phi[i]); }
+    cone.back() = occlusion.back() = 5.0;
+    out.write("/particles/phi_cone", cone);
+    out.write("/particles/phi_cone_occlusion", occlusion);
     // integers, as localstats writes them (fitparams' reader, which compare uses per run, insists)
     std::vector<std::int32_t> zi(z.begin(), z.end()), nbi(nb.begin(), nb.end());
     out.write("/particles/z_local", zi);
@@ -514,6 +521,15 @@ TEST(CompareClaims, CasesOverSeedsAndTheClaimsCsv) {
     EXPECT_EQ(cases[1].seeds, 3);
     EXPECT_NEAR(cases[1].p_c_pooled.mean, 5.0 / 11, 1e-12);
     EXPECT_NEAR(cases[1].p_c_pooled.se, 0, 1e-12);
+    // the cone geometry: per run the mean of phi_cone / phi_local over the bulk cells
+    EXPECT_NEAR(cases[1].cone_paper.mean, 0.9, 1e-12);
+    EXPECT_NEAR(cases[1].cone_occlusion.mean, 1.02, 1e-12);
+    EXPECT_EQ(cases[1].cone_faces.n, 0);
+    const std::string md = report_markdown(s, {});
+    const auto section = md.find("## The model's cone geometry on the DEM cells");
+    ASSERT_NE(section, std::string::npos);
+    EXPECT_NE(md.find("| Gaussian σ = 0.4, Ad = 2.4 | 1 | 0.9 | – | 1.02 |", section), std::string::npos) << md.substr(section, 1200);
+    EXPECT_NE(md.find("| Gaussian σ = 0.4, Ad = 12 | 3 | 0.9 ± ", section), std::string::npos) << md.substr(section, 1200);
 
     CompareOptions o = s.options;
     o.output = dir() + "/agreement_claims.csv";
