@@ -451,7 +451,7 @@ Figure p_c_sigma_figure(const Study& s) {
         const int filled = d == "gaussian" ? 7 : d == "lognormal" ? 5 : 13;
         return bernoulli ? filled - 1 : filled;
     };
-    auto shift = [](const std::string& d) { return d == "gaussian" ? -0.004 : d == "lognormal" ? 0.004 : 0.0; };
+    auto shift = [](const std::string& d) { return 0.004 * style::distribution_side(d); };
     double lo = INFINITY, hi = -INFINITY;
     bool any_bernoulli = false;
     for (auto& [line, members] : lines) {
@@ -521,7 +521,7 @@ Figure global_vs_ad_figure(const Study& s, GlobalQuantity q) {
         const Estimate& e = phi ? c.phi_global : c.z_mean;
         const auto look = pal.of(c.key);
         // The two size distributions at one sigma a little apart, so that their error bars do not overlap.
-        const double x = style::plot_ad(c.key.ad) * (c.key.distribution == "lognormal" ? 1.15 : c.key.distribution == "gaussian" ? 0.87 : 1.0);
+        const double x = style::plot_ad(c.key.ad) * std::pow(1.15, style::distribution_side(c.key.distribution));
         Series p = Series::of("", SeriesStyle::errorbars, {x}, {e.mean}, {std::isfinite(e.se) ? e.se : 0.0});
         p.rgb = look.rgb;
         p.point_type = look.point_type;

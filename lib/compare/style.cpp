@@ -112,12 +112,15 @@ std::string case_label(const CaseKey& key) { return size_label(key.distribution,
 
 double plot_ad(double ad) { return ad > 0 ? ad : 1e-5; }
 
+int distribution_side(const std::string& distribution) { return distribution == "gaussian" ? -1 : distribution == "lognormal" ? 1 : 0; }
+
 namespace {
 int canvas_height(int key_rows) { return 640 + 32 * std::max(key_rows, 6); }
 }  // namespace
 std::string png_terminal(int key_rows) {
     return "pngcairo size 1050," + std::to_string(canvas_height(key_rows)) + " font 'sans,21' linewidth 1.5";
 }
+
 std::string svg_terminal(int key_rows) {
     return "svg size 1050," + std::to_string(canvas_height(key_rows)) + " dynamic font 'sans,21' linewidth 1.5";
 }

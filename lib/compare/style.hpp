@@ -58,6 +58,9 @@ std::string size_label(const std::string& distribution, double sigma);
 std::string case_label(const CaseKey& key);
 /// The paper's placement of the non-adhesive case on a log Ad axis (Fig. 5 caption): 1e-5.
 double plot_ad(double ad);
+/// The side of a shared x on which a size distribution's points are set, so that the error bars
+/// of the two distributions at one x do not overlap: -1 Gaussian, +1 log-normal, 0 otherwise.
+int distribution_side(const std::string& distribution);
 
 /// gnuplot terminals: a figure one journal column wide (8.5 cm) at 300 dpi for the PNG, the
 /// same size for the SVG; fonts sized to stay readable at that width.
