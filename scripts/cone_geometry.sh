@@ -32,21 +32,22 @@ for local in sorted(glob.glob(f'{out}/*/sigma*/ad*/seed*/local.h5')):
     with h5py.File(local) as h, h5py.File(local.replace('local.h5', 'tess.h5')) as t:
         p = h['particles']; inc = p['included'][:].astype(bool); phi = p['phi_local'][:]
         cases.setdefault(case, []).append([np.nanmean(p[k][:][inc] / phi[inc]) for k in ('phi_cone', 'phi_cone_faces', 'phi_cone_occlusion')])
-        # per face of an included cell: the true solid angle over the proportional share of Eq. 4's
-        r = t['cells/radius'][:]; r0 = (r / p['r_over_r0'][:])[0]
-        off = t['cells/neighbour_offsets'][:]; cell = np.repeat(np.arange(len(r)), np.diff(off))
-        rc, rp = r[cell] / r0, r[t['cells/neighbours'][:]] / r0
-        ds = np.maximum(t['faces/gap'][:] / r0, 0.0); D = rc + rp + ds
-        om = 2 * np.pi * (1 - np.sqrt(D * D - rp * rp) / D)
-        prop = 4 * np.pi * om / np.bincount(cell, om, len(r))[cell]
-        keep = inc[cell]
-        shares.append(np.column_stack([ds[keep], t['faces/solid_angle'][:][keep] / prop[keep]]))
+        # per counted face of a bulk cell (localstats' /pairs, in the tess.h5's face order): its
+        # true solid angle over the proportional share of Eq. 4's, both scaled to 4 pi over the
+        # counted faces as phi_cone_faces and phi_cone do
+        pr = h['pairs']; off = pr['offsets'][:]; cell = np.repeat(np.arange(len(off) - 1), np.diff(off))
+        om, counted, ds = pr['omega'][:], pr['counted'][:].astype(bool), pr['ds_over_r0'][:]
+        sa = t['faces/solid_angle'][:]
+        per_cell = lambda v: np.bincount(cell[counted], v[counted], len(off) - 1)[cell]
+        ratio = (sa / per_cell(sa)) / (om / per_cell(om))
+        keep = inc[cell] & counted
+        shares.append(np.column_stack([ds[keep], ratio[keep]]))
 print('| case | seeds | φ_cone / φ_local (paper) | φ_cone_faces / φ_local (true shares) | φ_cone_occlusion / φ_local |')
 print('|---|---|---|---|---|')
 for case, v in cases.items():
     v = np.array(v); m = v.mean(0); se = v.std(0, ddof=1) / np.sqrt(len(v)) if len(v) > 1 else np.full(3, np.nan)
     print(f'| {case} | {len(v)} | ' + ' | '.join(f'{a:.3f}' + (f' ± {b:.3f}' if np.isfinite(b) else '') for a, b in zip(m, se)) + ' |')
-s = np.vstack(shares); edges = [0, 1e-9, 0.1, 0.2, 0.4, 0.7, 1.0, 1.5, 10]
+s = np.vstack(shares); edges = [-np.inf, 1e-9, 0.1, 0.2, 0.4, 0.7, 1.0, 1.5, np.inf]  # the first: contacts (d_s <= 0, overlaps)
 with open(f'{out}/shares.csv', 'w') as f:
     f.write('ds_lo,ds_hi,faces,face_over_proportional_mean,face_over_proportional_sd\n')
     for lo, hi in zip(edges[:-1], edges[1:]):

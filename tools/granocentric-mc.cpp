@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
     bool per_cell = false;
     return cli::run_tool(argc, argv, info, cli::seed | cli::threads | cli::progress, common,
         [&](CLI::App& app) {
+            // An option given twice: the last one wins, so that later options override earlier
+            // ones (the pipeline's VARIANT_OPTS follow its MC_OPTS).
+            app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
             app.add_option("--preset", choices.preset, "ad12 (Omega*=2.2pi, p_c=0.3, z_min=2, rayleigh:1.28) or non-adhesive (3.2pi, 0.41, z_min=0, uniform:1)");
             app.add_option("--distribution", distribution, "size distribution: mono (default), gaussian, lognormal (moment-matched), uniform, bimodal[:RATIO,FRACTION], table:FILE (docs/size-distributions.md)");
             o_sigma = app.add_option("--sigma", sigma, "relative standard deviation sigma_r/r_p0 (default 0)");

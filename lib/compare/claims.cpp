@@ -18,15 +18,11 @@ namespace sizetopo::compare {
 
 RunStats run_stats(const io::H5In& in, const DemCase& run) {
     RunStats s;
-    auto finite_mean = [](const std::vector<double>& v) {
-        double sum = 0;
-        int n = 0;
-        for (double x : v) if (std::isfinite(x)) { sum += x; ++n; }
-        return n ? sum / n : NAN;
-    };
-    s.cone_paper = finite_mean(run.cone_paper);
-    s.cone_faces = finite_mean(run.cone_faces);
-    s.cone_occlusion = finite_mean(run.cone_occlusion);
+    // over the cells whose cones close (NaN: a cone past the sheet's asymptote), as the model
+    // leaves flagged cells out of its phi statistics (docs/model.md, "Validity")
+    s.cone_paper = across_runs(run.cone_paper).mean;
+    s.cone_faces = across_runs(run.cone_faces).mean;
+    s.cone_occlusion = across_runs(run.cone_occlusion).mean;
     s.key = run.key;
     s.source = run.sources.empty() ? std::string() : run.sources.front();
     s.n_particles = run.r.size();

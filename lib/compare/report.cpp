@@ -257,21 +257,25 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
               "mean ± standard error across the case's seeds (no SE with one seed).\n\n"
               "| case | seeds | ⟨Ω_tot⟩/π | p_c pooled | p_c Bernoulli | Rayleigh scale/r_p0 | φ_global | ⟨Z⟩ |\n|---|---|---|---|---|---|---|---|\n";
         auto pm = [](const Estimate& e) { return num(e.mean) + (std::isfinite(e.se) ? " ± " + num(e.se, 2) : std::string()); };
-        for (const auto& c : cases_over_seeds(s))
+        const auto cases = cases_over_seeds(s);
+        for (const auto& c : cases)
             md += "| " + style::case_label(c.key) + " | " + std::to_string(c.seeds) + " | " + pm(c.omega_over_pi) + " | " + pm(c.p_c_pooled) + " | " +
                   pm(c.p_c_bernoulli) + " | " + pm(c.rayleigh_scale) + " | " + pm(c.phi_global) + " | " + pm(c.z_mean) + " |\n";
-        const auto cases = cases_over_seeds(s);
         if (std::any_of(cases.begin(), cases.end(), [](const CaseOverSeeds& c) { return c.cone_paper.n > 0; })) {
             md += "\n## The model's cone geometry on the DEM cells\n\nSteps (vi)–(vii) (Eqs. 5 and 7) applied to each bulk cell's own "
                   "neighbours, with their actual sizes and gaps, over the cell's tessellated φ_local (mean over the cells, then ± SE across "
                   "seeds): the model's geometry alone, free of its statistics. The paper's shares 4π Ω_i/Ω_tot; the true faces' solid "
                   "angles with the same circular caps (needs a tess.h5 with face solid angles); the occlusion variant's shares "
-                  "(docs/model.md, \"The occlusion variant\"). 1 would be exact.\n\n"
+                  "(docs/model.md, \"The occlusion variant\"). 1 would be exact. Cells whose cones pass the sheet's asymptote are left out, as the model leaves them out of its φ; "
+                  "\"(k runs)\" where fewer of the case's runs have the column.\n\n"
                   "| case | seeds | paper's shares | true faces' shares | occlusion shares |\n|---|---|---|---|---|\n";
-            auto cell = [&](const Estimate& e) { return e.n > 0 ? pm(e) : std::string("–"); };
-            for (const auto& c : cases)
+            for (const auto& c : cases) {
+                auto cell = [&](const Estimate& e) {
+                    return e.n == 0 ? std::string("–") : pm(e) + (e.n < c.seeds ? " (" + std::to_string(e.n) + " runs)" : std::string());
+                };
                 md += "| " + style::case_label(c.key) + " | " + std::to_string(c.seeds) + " | " + cell(c.cone_paper) + " | " + cell(c.cone_faces) +
                       " | " + cell(c.cone_occlusion) + " |\n";
+            }
         }
     }
     if (s.params) {

@@ -28,7 +28,7 @@ struct Tessellation {
     std::vector<double> max_distance;  ///< [N] m, centre to farthest cell point (inf if unbounded)
     std::vector<double> wall_area;     ///< [N] m^2, area of the cell's faces on walls and clip planes
     std::vector<double> face_solid_angle;  ///< [K] sr, solid angle of the face seen from the cell's centre
-    std::vector<double> face_volume;   ///< [K] m^3, the cell's volume seen through the face (sums to the cell's)
+    std::vector<double> face_volume;   ///< [K] m^3, the cell's volume seen through the face (an interior cell's sum to its volume)
     // /parameters attributes
     std::string method = "navigation";
     std::string floor = "clip";

@@ -20,6 +20,7 @@ void CellScratch::grow(std::size_t n) {
     r_p.resize(size);
     d_s.resize(size);
     omega.resize(size);
+    visible.resize(size);
     contact.resize(size);
 }
 
@@ -82,7 +83,7 @@ SIZETOPO_VARIANTS(refill_kernel, refill_body, (CellStream& st, const FastParams&
 // the arrays are readable up to n_b rounded up to 8 (the scratch, written in chunks of 8).
 template <int W, bool padded>
 SIZETOPO_KERNEL void close_body(const FastParams& p, Cell& c, const double* r_p, const double* d_s, const double* omega,
-                                double omega_tot) {
+                                double omega_tot, double* visible) {
     const int n = c.n_b;
     c.omega_tot = omega_tot;                                                // (vi)
     c.valid = n >= 2;  // one cone of 4 pi (or none) always passes the asymptote (docs/model.md, "Validity")
@@ -95,13 +96,10 @@ SIZETOPO_KERNEL void close_body(const FastParams& p, Cell& c, const double* r_p,
         if (p.redistribution == Redistribution::proportional) mul = 4.0 * pi / omega_tot;
         else if (p.redistribution == Redistribution::equal) add = (4.0 * pi - omega_tot) / n;
         else if (p.redistribution == Redistribution::occlusion) {
-            // the shadowed caps, then scaled to fill 4 pi; padded to a multiple of 8 like the input
-            thread_local std::vector<double> visible;
-            const int rounded = (n + 7) / 8 * 8;
-            if (visible.size() < std::size_t(rounded)) visible.resize(std::size_t(rounded));
-            mul = 4.0 * pi / occluded_solid_angles(n, d_s, omega, visible.data());
-            for (int k = n; k < rounded; ++k) visible[std::size_t(k)] = padded ? omega[k] : 0.0;
-            cones = visible.data();
+            // the shadowed caps, then scaled to fill 4 pi (`visible` is as long as the other
+            // arrays: padded, its entries past n are finite leftovers, and masked)
+            mul = 4.0 * pi / occluded_solid_angles(n, d_s, omega, visible);
+            cones = visible;
         }
         bool inside = true;
         v_c = capped_cone_volumes<W, padded>(c.r_c, r_p, d_s, cones, n, mul, add, inside);  // (vii), Eqs. 5 and 7
@@ -187,7 +185,7 @@ SIZETOPO_KERNEL void cells_body(const FastParams& p, CellStream& st, CellScratch
             c.z += crossing_is_contact;
             omega_tot = running_with_crossing;
         }
-        close_body<W, true>(p, c, sc.r_p.data(), sc.d_s.data(), sc.omega.data(), omega_tot);
+        close_body<W, true>(p, c, sc.r_p.data(), sc.d_s.data(), sc.omega.data(), omega_tot, sc.visible.data());
     }
 }
 // (W: the lanes of one register, for the Pack<W> code of Eq. 7)
@@ -222,7 +220,8 @@ Cell Granocentric::cell(CellStream& stream, CellScratch& scratch) const {
 void Granocentric::close_cell(Cell& c, const double* r_p, const double* d_s, const double* omega) const {
     double omega_tot = 0;
     for (int i = 0; i < c.n_b; ++i) omega_tot += omega[i];
-    close_body<1, false>(fast_params(p_, *gap_), c, r_p, d_s, omega, omega_tot);
+    std::vector<double> visible(p_.redistribution == Redistribution::occlusion ? std::size_t(std::max(c.n_b, 0)) : 0);
+    close_body<1, false>(fast_params(p_, *gap_), c, r_p, d_s, omega, omega_tot, visible.data());
 }
 
 }  // namespace sizetopo::model

@@ -73,6 +73,7 @@ struct Cell {
 /// seen, then stays).
 struct CellScratch {
     std::vector<double> r_p, d_s, omega;
+    std::vector<double> visible;         ///< the occlusion variant's shadowed solid angles (step vi)
     std::vector<std::uint64_t> contact;  ///< 0 or 1 (64-bit, like the doubles, for the vectoriser)
     void grow(std::size_t n);
 };

@@ -23,7 +23,8 @@ void CellComplex::validate(const std::string& where) const {
     need(face_solid_angle.empty() || face_solid_angle.size() == neighbours.size(),
          "/faces/solid_angle has " + std::to_string(face_solid_angle.size()) + " values for " + std::to_string(neighbours.size()) + " neighbours");
     for (std::size_t k = 0; k < face_solid_angle.size(); ++k)
-        need(std::isfinite(face_solid_angle[k]) && face_solid_angle[k] >= 0, "/faces/solid_angle[" + std::to_string(k) + "] is negative or not finite");
+        // a sliver face may integrate to a rounding error below 0
+        need(std::isfinite(face_solid_angle[k]) && face_solid_angle[k] >= -1e-12, "/faces/solid_angle[" + std::to_string(k) + "] is negative or not finite");
     for (std::size_t k = 0; k < neighbours.size(); ++k) {
         need(neighbours[k] >= 0 && std::size_t(neighbours[k]) < n, "/cells/neighbours[" + std::to_string(k) + "] = " + std::to_string(neighbours[k]) + " is not a particle index");
         need(std::isfinite(gap[k]), "/faces/gap[" + std::to_string(k) + "] is not finite");

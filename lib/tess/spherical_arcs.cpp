@@ -258,7 +258,7 @@ PairOutcome integrate_pair(std::span<const Site> sites, const SiteCache& cache, 
             out[4 + s] = solid;
             abs_out[s] = std::abs(vol);
             abs_out[2 + s] = std::abs(area);
-            abs_out[4 + s] = std::abs(solid);
+            abs_out[4 + s] = std::abs(solid);  // kept defined, though only n_checked values are checked
         }
     };
     Values total{};

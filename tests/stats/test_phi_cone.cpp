@@ -62,8 +62,9 @@ TEST(PhiCone, TrueFaceSharesOfALatticeAreItsEqualShares) {
 }
 
 TEST(PhiCone, OcclusionSharesOfALatticeAreGeometric) {
-    // Six equal neighbours at one gap tie: in entry order each keeps q = 1 - Omega_0 / (4 pi) of
-    // what the previous one kept, scaled to 4 pi: w_k = Omega'_k / (2 pi) = 2 q^k (1 - q) / (1 - q^6);
+    // Six equal neighbours at one gap tie: whatever their order (their caps are equal), the k-th
+    // keeps q = 1 - Omega_0 / (4 pi) of what the one before kept, scaled to 4 pi (the order of
+    // unequal neighbours: tests/model/test_occlusion.cpp): w_k = Omega'_k / (2 pi) = 2 q^k (1 - q) / (1 - q^6);
     // each cone is capped by the bisecting plane at h = D/2: (pi/3) h^3 tan^2 theta_k, cos theta_k = 1 - w_k.
     LocalStatsOptions o;
     o.bulk.margin_over_r0 = 4;

@@ -45,6 +45,10 @@ void expect_closed_cells_sum_up(const Result& r) {
 
 }  // namespace
 
+// The solid angles close independently of how they were integrated; the face volumes add up to
+// the cell's volume by construction (the solver sums them), so that half only checks that no face
+// is lost between the solver and the output. The volumes are validated against voro++ and the
+// census below.
 TEST(FaceIntegrals, InteriorCellsCloseInSolidAngleAndVolume) {
     const Input in = rsa(300, 0.4, 0.35, 21);
     Options opt;
