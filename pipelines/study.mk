@@ -153,7 +153,7 @@ $(eval $(call study,$(SMALL_ROOT),$(SMALL_DISTS),$(SMALL_SIGMAS),$(SMALL_ADS),$(
 $(SMALL_ROOT)/%: FIT_OPTS := --allow-unfinished $(FIT_OPTS)
 $(SMALL_ROOT)/%: COMPARE_OPTS := --allow-unfinished $(COMPARE_OPTS)
 
-.PHONY: paper paper-small paper-runs paper-small-runs reproduction
+.PHONY: paper paper-small paper-runs paper-subset paper-small-runs reproduction
 paper: tools $(PAPER_ROOT)/compare/report.md
 	@echo "report: $(PAPER_ROOT)/compare/report.md"
 # docs/reproduction/: the paper study's report over the runs finished so far (all of them once the
@@ -166,6 +166,15 @@ paper-small: tools $(SMALL_ROOT)/compare/report.md
 	@echo "report: $(SMALL_ROOT)/compare/report.md"
 # Only the DEM runs and their local statistics (useful on a cluster before the group stages).
 paper-runs: tools $($(PAPER_ROOT)_LOCALS)
+# The runs every figure needs, to make first when the whole sweep cannot finish: sigma = 0.4 of
+# both distributions at every Ad (Fig. 5, 6, 7), then every other sigma at Ad = 12 and
+# non-adhesive (Fig. 2, 3), seed by seed, so that each finished seed completes a set. Make starts
+# prerequisites in this order.
+PAPER_SUBSET_SIGMA ?= 0.4
+PAPER_SUBSET_ADS ?= 12 nonadh
+PAPER_SUBSET_CASES := $(call study_cases,$(PAPER_ROOT),$(PAPER_DISTS),$(PAPER_SUBSET_SIGMA),$(PAPER_ADS)) \
+                      $(call study_cases,$(PAPER_ROOT),$(PAPER_DISTS),$(filter-out $(PAPER_SUBSET_SIGMA),$(PAPER_SIGMAS)),$(PAPER_SUBSET_ADS))
+paper-subset: tools $(foreach k,$(PAPER_SEEDS),$(foreach c,$(PAPER_SUBSET_CASES),$(PAPER_ROOT)/$(c)/seed$(k)/local.h5))
 paper-small-runs: tools $($(SMALL_ROOT)_LOCALS)
 
 # A tiny study for the pipeline tests (tests/tools/pipeline.sh, tests/tools/slurm.sh).

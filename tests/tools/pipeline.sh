@@ -91,6 +91,12 @@ check "changing MC_OPTS re-runs only the model" \
 check "changing VARIANT_OPTS re-runs only the variant, which then has the paper's shares" bash -c "
   test '$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)' = '0 0 0 0 3' &&
   [ \"\$(h5attr $root/mc/gaussian_sigma0.3_ad12.measured.h5 /parameters/redistribute)\" = proportional ]"
+check "paper-subset: the runs every figure needs, sigma = 0.4 at every Ad first, seed by seed" bash -c "
+  runs=\$(make -n -s paper-subset PAPER_ROOT=$WORK/subset | grep -o '$WORK/subset/[a-z]*/sigma[0-9.]*/ad[a-z0-9.]*/seed[0-9]' | awk '!seen[\$0]++') &&
+  [ \$(echo \"\$runs\" | wc -l) = 72 ] &&
+  [ \"\$(echo \"\$runs\" | head -1)\" = $WORK/subset/gaussian/sigma0.4/ad0.015/seed1 ] &&
+  [ \"\$(echo \"\$runs\" | sed -n 25p)\" = $WORK/subset/gaussian/sigma0.4/ad0.015/seed2 ] &&
+  ! echo \"\$runs\" | grep -q 'sigma0.2/ad2.4'"
 check "a stage can be swapped by a variable" bash -c "make -n -s tiny-study TINY_ROOT=$root TESSELLATE=/opt/other/tessellate TESS_OPTS=--x | grep -q /opt/other/tessellate"
 
 # A deposit interrupted mid-run leaves its checkpoint; the next make continues it (not a fresh
