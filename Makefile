@@ -80,7 +80,7 @@ help:
 DEPS_GROUPS := build \
   $(if $(filter test tests %test %tests build/tests/% $(BUILD)/tests/%,$(MAKECMDGOALS)),test) \
   $(if $(filter bench bench-% benches $(BUILD)/bench/%,$(MAKECMDGOALS)),bench) \
-  $(if $(filter sample sample-% paper paper-% %-study,$(MAKECMDGOALS)),sample)
+  $(if $(filter sample sample-% paper paper-% reproduction %-study,$(MAKECMDGOALS)),sample)
 DEPS_MK := $(BUILD)/.deps-$(subst $(eval) ,-,$(strip $(DEPS_GROUPS))).mk
 NO_DEPS_GOALS := clean help deps
 ifneq ($(or $(filter-out $(NO_DEPS_GOALS),$(MAKECMDGOALS)),$(if $(MAKECMDGOALS),,all)),)

@@ -7,7 +7,7 @@ declare -A GROUP
 GROUP[build]="g++ make pkg-config help2man libeigen3-dev libhdf5-dev hdf5-tools libcgal-dev libboost-dev libgmp-dev libmpfr-dev libcli11-dev libssl-dev"
 GROUP[test]="libgtest-dev libgmock-dev libxml2-utils voro++ voro++-dev voronota lammps povray gnuplot-nox"
 GROUP[bench]="libbenchmark-dev time"
-GROUP[sample]="gnuplot-nox povray"
+GROUP[sample]="gnuplot-nox povray pngquant"
 GROUP[slurm]="slurmctld slurmd slurm-client munge"
 GROUP[analysis]="python3-h5py python3-numpy"
 

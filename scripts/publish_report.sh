@@ -23,10 +23,18 @@ def pixels(path):
 sys.exit(0 if pixels(sys.argv[1]) == pixels(sys.argv[2]) else 1)
 PY
 }
+# The published copies are palette-quantised where pngquant is installed (scripts/deps.sh, group
+# sample): at 80-95 % quality the figures look the same at a quarter of the bytes (a 396 kB
+# Fig. 7 becomes 105 kB), and each regenerated report adds that much less to the history.
+shrink() {
+  command -v pngquant > /dev/null && pngquant --quality 80-95 --speed 3 --force -o "$2" -- "$1" 2> /dev/null || cp "$1" "$2"
+}
 for old in "$dest"/*.png; do [ -e "$root/compare/$(basename "$old")" ] || rm -f "$old"; done
 for png in "$root"/compare/*.png; do
   published=$dest/$(basename "$png")
-  [ -e "$published" ] && same_pixels "$png" "$published" || cp "$png" "$published"
+  candidate=$dest/.$(basename "$png").tmp
+  shrink "$png" "$candidate"
+  if [ -e "$published" ] && same_pixels "$candidate" "$published"; then rm -f "$candidate"; else mv -f "$candidate" "$published"; fi
 done
 cp "$root"/compare/report.md "$root"/compare/claims.csv "$root"/compare/agreement.csv "$dest"/
 # The SVGs (up to megabytes each: the CDFs draw every particle) stay in ROOT/compare/.

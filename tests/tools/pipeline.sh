@@ -132,4 +132,11 @@ check "publish_report.sh copies the report with its figures and tables and lists
   cmp <(sed 's|, SVG beside it)|, SVG in $root/compare/ after a run)|' $root/compare/report.md) $WORK/published/report.md && cmp $root/fit/params.csv $WORK/published/params.csv &&
   for f in \$(grep -o '([a-z0-9_]*\.png)' $WORK/published/report.md | tr -d '()'); do [ -s $WORK/published/\$f ] || exit 1; done &&
   [ \"\$(cat $WORK/published/remaining.txt)\" = $gone ]"
+check "published figures are valid PNGs no larger than compare's, and a second publish leaves them untouched" bash -c "
+  for f in $WORK/published/*.png; do
+    [ \"\$(head -c 8 \$f | od -An -tx1 | tr -d ' ')\" = 89504e470d0a1a0a ] || exit 1
+    [ \$(stat -c %s \$f) -le \$(stat -c %s $root/compare/\$(basename \$f)) ] || exit 1; done &&
+  before=\$(stat -c '%n %Y %s' $WORK/published/*.png) && sleep 1 &&
+  scripts/publish_report.sh $root $WORK/published $gone > /dev/null &&
+  [ \"\$(stat -c '%n %Y %s' $WORK/published/*.png)\" = \"\$before\" ] && ! ls -a $WORK/published | grep -q '\.tmp\$'"
 mv $WORK/held.h5 $gone/packing.h5
