@@ -3,11 +3,11 @@
 // Strackee's solid angle of a triangle, the pyramid volume area · distance / 3), and the curved
 // navigation-map faces against a brute-force census of directions.
 #include <gtest/gtest.h>
-#include <voro++/voro++.hh>
 #include <cmath>
 #include <map>
 #include <numbers>
 #include "tess_test_util.hpp"
+#include "voro_cells.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::tess;
@@ -75,50 +75,40 @@ TEST(FaceIntegrals, RadicalFacesMatchVoroPlusPlusPolygons) {
     opt.method = "radical";
     opt.top_clip = in.box.z();
     const Result r = tessellate(in, opt);
-    const int blocks = std::max(1, static_cast<int>(std::cbrt(in.positions.size() / 5.0)));
-    voro::container_poly con(0, in.box.x(), 0, in.box.y(), 0, in.box.z(), blocks, blocks, blocks, true, true, false, 8);
-    for (std::size_t i = 0; i < in.positions.size(); ++i)
-        con.put(static_cast<int>(i), in.positions[i].x(), in.positions[i].y(), in.positions[i].z(), in.radii[i]);
-    voro::c_loop_all loop(con);
-    voro::voronoicell_neighbor c;
     std::vector<int> nb, fv;
     std::vector<double> verts, areas, normals;
     int compared = 0, failures = 0;
-    if (loop.start()) do {
-            if (!con.compute_cell(c, loop)) continue;
-            const std::size_t i = static_cast<std::size_t>(loop.pid());
-            if (r.status[i] != status_interior) continue;
-            double x, y, z;
-            loop.pos(x, y, z);
-            c.neighbors(nb);
-            c.face_vertices(fv);
-            c.vertices(0.0, 0.0, 0.0, verts);  // relative to the particle
-            c.face_areas(areas);
-            c.normals(normals);
-            // voro++ faces per neighbour (one face each in a periodic radical tessellation of these sizes)
-            std::map<long, std::pair<double, double>> theirs;
-            std::size_t at = 0;
-            for (std::size_t f = 0; f < nb.size(); ++f) {
-                const int count = fv[at];
-                auto vertex = [&](int q) { const int v = fv[at + 1 + static_cast<std::size_t>(q)]; return Vec3(verts[3 * v], verts[3 * v + 1], verts[3 * v + 2]); };
-                double omega = 0.0;
-                for (int q = 1; q + 1 < count; ++q) omega += triangle_solid_angle(vertex(0), vertex(q), vertex(q + 1));
-                const Vec3 normal(normals[3 * f], normals[3 * f + 1], normals[3 * f + 2]);
-                const double distance = std::abs(normal.dot(vertex(0)));
-                theirs[nb[f]] = {omega, areas[f] * distance / 3.0};
-                at += static_cast<std::size_t>(count) + 1;
-            }
-            for (auto k = r.neighbour_offsets[i]; k < r.neighbour_offsets[i + 1]; ++k) {
-                const std::size_t f = static_cast<std::size_t>(k);
-                const auto it = theirs.find(static_cast<long>(r.neighbours[f]));
-                ASSERT_NE(it, theirs.end());
-                ++compared;
-                if ((std::abs(r.face_solid_angle[f] - it->second.first) > 1e-9 || std::abs(r.face_volume[f] / it->second.second - 1.0) > 1e-8) &&
-                    ++failures <= 5)
-                    ADD_FAILURE() << "cell " << i << " face " << r.neighbours[f] << ": solid angle " << r.face_solid_angle[f] << " vs "
-                                  << it->second.first << ", volume " << r.face_volume[f] << " vs " << it->second.second;
-            }
-        } while (loop.inc());
+    for_each_voro_cell(in, in.box.z(), true, [&](std::size_t i, voro::voronoicell_neighbor& c) {
+        if (r.status[i] != status_interior) return;
+        c.neighbors(nb);
+        c.face_vertices(fv);
+        c.vertices(0.0, 0.0, 0.0, verts);  // relative to the particle
+        c.face_areas(areas);
+        c.normals(normals);
+        // voro++ faces per neighbour (one face each in a periodic radical tessellation of these sizes)
+        std::map<long, std::pair<double, double>> theirs;
+        std::size_t at = 0;
+        for (std::size_t f = 0; f < nb.size(); ++f) {
+            const int count = fv[at];
+            auto vertex = [&](int q) { const int v = fv[at + 1 + static_cast<std::size_t>(q)]; return Vec3(verts[3 * v], verts[3 * v + 1], verts[3 * v + 2]); };
+            double omega = 0.0;
+            for (int q = 1; q + 1 < count; ++q) omega += triangle_solid_angle(vertex(0), vertex(q), vertex(q + 1));
+            const Vec3 normal(normals[3 * f], normals[3 * f + 1], normals[3 * f + 2]);
+            const double distance = std::abs(normal.dot(vertex(0)));
+            theirs[nb[f]] = {omega, areas[f] * distance / 3.0};
+            at += static_cast<std::size_t>(count) + 1;
+        }
+        for (auto k = r.neighbour_offsets[i]; k < r.neighbour_offsets[i + 1]; ++k) {
+            const std::size_t f = static_cast<std::size_t>(k);
+            const auto it = theirs.find(static_cast<long>(r.neighbours[f]));
+            ASSERT_NE(it, theirs.end());
+            ++compared;
+            if ((std::abs(r.face_solid_angle[f] - it->second.first) > 1e-9 || std::abs(r.face_volume[f] / it->second.second - 1.0) > 1e-8) &&
+                ++failures <= 5)
+                ADD_FAILURE() << "cell " << i << " face " << r.neighbours[f] << ": solid angle " << r.face_solid_angle[f] << " vs "
+                              << it->second.first << ", volume " << r.face_volume[f] << " vs " << it->second.second;
+        }
+    });
     EXPECT_GT(compared, 1000);
     EXPECT_EQ(failures, 0);
 }

@@ -1,12 +1,12 @@
 // Whole tessellations against voro++ (monodisperse navigation map = ordinary Voronoi; radical =
 // voro++'s radical), exact lattices, box volume, invariances, symmetry and bad input.
 #include <gtest/gtest.h>
-#include <voro++/voro++.hh>
 #include <cmath>
 #include <map>
 #include <tuple>
 #include "core/error.hpp"
 #include "tess_test_util.hpp"
+#include "voro_cells.hpp"
 
 using namespace sizetopo;
 using namespace sizetopo::tess;
@@ -16,37 +16,20 @@ namespace {
 
 struct VoroCell { double volume; std::vector<std::pair<long, double>> faces; };
 
-// voro++ 0.4.6 cells of `in` in the box [0,Lx]x[0,Ly]x[0,H], periodic in x and y, walls at z = 0 and H;
-// radical when `radical` (container_poly), ordinary Voronoi otherwise.
+// voro++'s cells of `in` (volume and faces to other particles, sorted; voro_cells.hpp).
 std::vector<VoroCell> voro_cells(const Input& in, double height, bool radical) {
-    const int n = static_cast<int>(in.positions.size());
-    const int blocks = std::max(1, static_cast<int>(std::cbrt(n / 5.0)));
-    std::vector<VoroCell> cells(static_cast<std::size_t>(n));
-    auto collect = [&](auto& con) {
-        voro::c_loop_all loop(con);
-        voro::voronoicell_neighbor c;
-        std::vector<int> nb;
-        std::vector<double> areas;
-        if (loop.start()) do {
-                if (!con.compute_cell(c, loop)) continue;
-                VoroCell& out = cells[static_cast<std::size_t>(loop.pid())];
-                out.volume = c.volume();
-                c.neighbors(nb);
-                c.face_areas(areas);
-                for (std::size_t f = 0; f < nb.size(); ++f)
-                    if (nb[f] >= 0) out.faces.emplace_back(nb[f], areas[f]);
-                std::sort(out.faces.begin(), out.faces.end());
-            } while (loop.inc());
-    };
-    if (radical) {
-        voro::container_poly con(0, in.box.x(), 0, in.box.y(), 0, height, blocks, blocks, blocks, true, true, false, 8);
-        for (int i = 0; i < n; ++i) con.put(i, in.positions[i].x(), in.positions[i].y(), in.positions[i].z(), in.radii[i]);
-        collect(con);
-    } else {
-        voro::container con(0, in.box.x(), 0, in.box.y(), 0, height, blocks, blocks, blocks, true, true, false, 8);
-        for (int i = 0; i < n; ++i) con.put(i, in.positions[i].x(), in.positions[i].y(), in.positions[i].z());
-        collect(con);
-    }
+    std::vector<VoroCell> cells(in.positions.size());
+    std::vector<int> nb;
+    std::vector<double> areas;
+    for_each_voro_cell(in, height, radical, [&](std::size_t i, voro::voronoicell_neighbor& c) {
+        VoroCell& out = cells[i];
+        out.volume = c.volume();
+        c.neighbors(nb);
+        c.face_areas(areas);
+        for (std::size_t f = 0; f < nb.size(); ++f)
+            if (nb[f] >= 0) out.faces.emplace_back(nb[f], areas[f]);
+        std::sort(out.faces.begin(), out.faces.end());
+    });
     return cells;
 }
 
