@@ -1,13 +1,13 @@
 // gnuplot rendering.
-#include <algorithm>
 #include "compare/figure.hpp"
-#include "compare/style.hpp"
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
+#include "compare/style.hpp"
 #include "core/error.hpp"
 #include "core/signals.hpp"
 #include "io/output_file.hpp"

@@ -82,8 +82,9 @@ Series variant_line(std::vector<double> x, std::vector<double> y, const style::C
     return v;
 }
 std::string variant_words(const Study& s) {
-    return "the model variant with " + variant_name(s) + " (granocentric-mc --measured: size-biased neighbours, the measured gap histogram, "
-           "z_min and p_c" + (variant_name(s) == "measured ingredients" ? "" : "; docs/model.md") + "; thin solid line)";
+    const std::string name = variant_name(s);
+    return "the model variant with " + name + " (granocentric-mc --measured: size-biased neighbours, the measured gap histogram, "
+           "z_min and p_c" + (name == "measured ingredients" ? "" : "; docs/model.md") + "; thin solid line)";
 }
 
 // Key entries explaining the DEM marker, per size distribution the dash of its model lines, and
