@@ -23,6 +23,10 @@ DEPOSIT_OPTS ?=
 # deposit.args, so changing them re-runs nothing. A checkpoint every 10 minutes lets a long sweep
 # survive a killed session.
 DEPOSIT_RUN_OPTS ?= --checkpoint-wall 600
+# How a packing is stored, not what it is; on the command line too. The study's packings are
+# committed by the hundred, so their contacts' forces and overlaps are kept as float32 (positions
+# and radii stay double; docs/formats.md).
+PACKING_STORE_OPTS ?= --contact-precision single
 TESS_OPTS ?=
 LOCAL_OPTS ?=
 FIT_OPTS ?=
@@ -46,8 +50,8 @@ UPDATE := scripts/update_if_changed.sh
 # continues it bit for bit when it is newer than deposit.args (else it is stale and starts over).
 %/packing.h5: %/deposit.args
 	@if [ -s $@.ckpt.h5 ] && [ $@.ckpt.h5 -nt $< ]; then echo "$@: continuing its checkpoint"; \
-	  set -x; $(RUN) $(DEPOSIT) --resume $@.ckpt.h5 $(DEPOSIT_RUN_OPTS) --quiet -o $@; \
-	else set -x; $(RUN) $(DEPOSIT) $$(cat $<) $(DEPOSIT_RUN_OPTS) --quiet -o $@; fi
+	  set -x; $(RUN) $(DEPOSIT) --resume $@.ckpt.h5 $(DEPOSIT_RUN_OPTS) $(PACKING_STORE_OPTS) --quiet -o $@; \
+	else set -x; $(RUN) $(DEPOSIT) $$(cat $<) $(DEPOSIT_RUN_OPTS) $(PACKING_STORE_OPTS) --quiet -o $@; fi
 %/tess.h5: %/packing.h5 %/tess.args
 	$(RUN) $(TESSELLATE) $< $$(cat $*/tess.args) -o $@
 %/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args

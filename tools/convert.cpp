@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
         "  convert run.dump -o packing.h5 --length-unit um\n"
         "  convert spheres.xyzr --box 200e-6,200e-6,1e-3 -o packing.h5\n"
         "  convert packing.h5 -o packing.xyz            # extended XYZ for OVITO\n"
+        "  convert packing.h5 --contact-precision single -o compact.h5   # contacts' quantities as float32\n"
         "  convert final.dump -o packing.h5 --param ad=0.6 --param sigma=0.4 --param distribution=gaussian --param seed=1\n"
         "  cat packing.h5 | convert - --to lammps-dump -o -"};
     return cli::run_tool(argc, argv, info, 0, common,
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
             app.add_option("--box", box, "box edges LX,LY,LZ for text input without one (in --length-unit)");
             app.add_option("--periodic", periodic, "periodic axes, e.g. x,y (default x,y; 'none' for none)");
             app.add_option("--length-unit", unit, "unit of lengths in text files: m, mm, um, nm (default: the unit the file records, else m)");
+            cli::add_contact_precision_option(app, opt.contact_precision);
             app.add_option("--param", params, "KEY=VALUE into /parameters and the provenance, for packings made elsewhere "
                                               "(e.g. --param ad=0.6 --param sigma=0.4 --param distribution=gaussian); repeatable")->take_all()->allow_extra_args(false);
         },

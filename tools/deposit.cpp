@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     std::int64_t steps = 0;
     deposit::TrajectoryOptions traj;
     bool no_floor = false, keep_checkpoint = false;
+    io::ContactPrecision contact_precision = io::ContactPrecision::double_precision;
     CLI::Option *ad_opt = nullptr, *r0_opt = nullptr, *u0_opt = nullptr, *steps_opt = nullptr, *every_opt = nullptr,
                 *interval_opt = nullptr, *settling_opt = nullptr;
     const cli::ToolInfo info{
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     return cli::run_tool(argc, argv, info, cli::seed | cli::threads | cli::progress, common,
         [&](CLI::App& app) {
             app.add_option("-o,--output", output, "output packing.h5, or - for stdout")->required();
+            cli::add_contact_precision_option(app, contact_precision);
             auto* g = "Particles and feed";
             app.add_option("--n", p.n, "number of spheres (default 5000)")->group(g);
             app.add_option("--distribution", distribution, "mono (default), gaussian, lognormal, uniform, bimodal[:RATIO,FRACTION] or table:FILE (a measured size table; docs/size-distributions.md)")->group(g);
@@ -168,7 +170,7 @@ int main(int argc, char** argv) {
                 parameters.set("trajectory_frames", double(trajectory->frames()));
                 trajectory->commit(parameters, provenance);
             }
-            io::write_packing(packing, output, provenance);
+            io::write_packing(packing, output, provenance, contact_precision);
             // The packing is complete: its checkpoints are obsolete (docs/deposit.md).
             for (const auto& c : {control.checkpoint, resume}) {
                 std::error_code ec;

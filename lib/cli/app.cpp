@@ -133,6 +133,18 @@ int run_tool(int argc, char** argv, const ToolInfo& info, unsigned common, Commo
     return 0;
 }
 
+void add_contact_precision_option(CLI::App& app, io::ContactPrecision& precision, const std::string& group) {
+    auto* option = app.add_option_function<std::string>(
+           "--contact-precision",
+           [&precision](const std::string& name) {
+               precision = name == "single" ? io::ContactPrecision::single_precision : io::ContactPrecision::double_precision;
+           },
+           "how the packing stores the contacts' overlap, contact radius, forces and torque: double (default) "
+           "or single (float32, relative rounding 6e-8, about half their bytes; positions and radii stay double)")
+        ->check(CLI::IsMember({"double", "single"}));
+    if (!group.empty()) option->group(group);  // CLI11 hides an option whose group is ""
+}
+
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
     std::vector<double> out;
     std::stringstream s(text);

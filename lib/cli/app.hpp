@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 #include "core/progress.hpp"
+#include "io/packing.hpp"
 
 namespace sizetopo::cli {
 
@@ -41,6 +42,10 @@ int run_tool(int argc, char** argv, const ToolInfo& info, unsigned common, Commo
 /// The name in `names` nearest to `word` by edit distance, if it is a near miss (at most a third
 /// of its letters, or one, differ); "" otherwise. For "did you mean" suggestions.
 std::string closest_name(const std::string& word, const std::vector<std::string>& names);
+
+/// --contact-precision double|single: how a written packing stores its per-contact quantities
+/// (io::ContactPrecision; deposit and convert).
+void add_contact_precision_option(CLI::App& app, io::ContactPrecision& precision, const std::string& group = "");
 
 /// Parses "a,b,c" into doubles (usage error naming `option` otherwise).
 std::vector<double> parse_list(const std::string& text, const std::string& option);

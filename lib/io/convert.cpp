@@ -58,7 +58,7 @@ void convert_packing(const ConvertOptions& opt) {
         else p.parameters.set(key, value);
         prov.param(key, value);
     }
-    if (to == PackingFormat::h5) write_packing(p, opt.output, prov);
+    if (to == PackingFormat::h5) write_packing(p, opt.output, prov, opt.contact_precision);
     else write_output(opt.output, export_text(p, to, opt.export_units_per_metre, prov.csv_metadata()));
 }
 

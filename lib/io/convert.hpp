@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "io/packing.hpp"
 #include "io/packing_text.hpp"
 
 namespace sizetopo::io {
@@ -13,6 +14,7 @@ struct ConvertOptions {
     std::optional<PackingFormat> from, to;  ///< guessed from extensions when absent (h5 otherwise)
     TextImport import;                      ///< box, periodicity and unit for text input
     double export_units_per_metre = 1.0;    ///< length unit of text output
+    ContactPrecision contact_precision = ContactPrecision::double_precision;  ///< of HDF5 output
     /// --param KEY=VALUE: run parameters a packing made elsewhere lacks (ad, sigma, distribution,
     /// seed, r0, ...), set in /parameters (numbers as numbers) and recorded in the provenance, so
     /// the later stages group the run as if deposit had made it.

@@ -6,9 +6,11 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include "core/error.hpp"
 #include "io/output_file.hpp"
+#include "io/provenance.hpp"
 
 namespace sizetopo::io {
 
@@ -146,6 +148,15 @@ void H5Out::write_raw(const std::string& path, hid_t file_type, hid_t mem_type, 
 
 void H5Out::write(const std::string& path, const std::vector<double>& v, const std::string& unit) {
     write_raw(path, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), {v.size()}, unit);
+}
+void H5Out::write_single(const std::string& path, const std::vector<double>& v, const std::string& unit) {
+    std::vector<float> single(v.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+        if (std::isfinite(v[i]) && std::fabs(v[i]) > std::numeric_limits<float>::max())
+            internal_error(path + ": " + format_double(v[i]) + " is beyond single precision's range");
+        single[i] = static_cast<float>(v[i]);
+    }
+    write_raw(path, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, single.data(), {v.size()}, unit);
 }
 void H5Out::write(const std::string& path, const std::vector<std::int64_t>& v, const std::string& unit) {
     write_raw(path, H5T_STD_I64LE, H5T_NATIVE_INT64, v.data(), {v.size()}, unit);

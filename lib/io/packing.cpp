@@ -93,7 +93,8 @@ Packing read_packing(const H5In& in) {
     return p;
 }
 
-void write_packing(const Packing& packing, const std::string& target, const Provenance& provenance) {
+void write_packing(const Packing& packing, const std::string& target, const Provenance& provenance,
+                   ContactPrecision contacts) {
     Packing p = packing;
     p.complete();
     p.validate(target);
@@ -122,7 +123,9 @@ void write_packing(const Packing& packing, const std::string& target, const Prov
         for (auto& c : p.contacts.pairs) { flat.push_back(c[0]); flat.push_back(c[1]); }
         out.write_table("/connectivity/contacts", flat, 2);
         auto opt = [&](const std::string& name, const std::vector<double>& v, const char* unit) {
-            if (!v.empty()) out.write("/connectivity/" + name, v, unit);
+            if (v.empty()) return;
+            if (contacts == ContactPrecision::single_precision) out.write_single("/connectivity/" + name, v, unit);
+            else out.write("/connectivity/" + name, v, unit);
         };
         opt("overlap", p.contacts.overlap, "m");
         opt("contact_radius", p.contacts.contact_radius, "m");

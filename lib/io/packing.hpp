@@ -50,8 +50,16 @@ struct Packing {
 Packing read_packing(const std::string& path);
 /// Opens an already-read HDF5 file as a packing.
 Packing read_packing(const class H5In& in);
+/// How the per-contact quantities (overlap, contact radius, forces, torque) are stored. They are
+/// diagnostics of the final state, read by nothing downstream of deposit; IEEE single precision
+/// (relative rounding 6e-8, far below the force balance a packing at rest reaches) halves them,
+/// which matters where packings are committed by the hundred (pipelines/study.mk). Positions,
+/// radii and velocities are always stored in double precision.
+enum class ContactPrecision { double_precision, single_precision };
+
 /// Writes packing.h5 (atomically, or to stdout for "-") with the provenance chain and, for a
 /// file target, the XDMF sidecar NAME.xmf.
-void write_packing(const Packing& p, const std::string& target, const Provenance& provenance);
+void write_packing(const Packing& p, const std::string& target, const Provenance& provenance,
+                   ContactPrecision contacts = ContactPrecision::double_precision);
 
 }  // namespace sizetopo::io

@@ -76,6 +76,42 @@ TEST(H5, PackingRoundTripIsExact) {
     EXPECT_EQ(q.provenance[0].get("param.seed"), "7");
 }
 
+// --contact-precision single: the contacts' quantities are stored as float32 (each the nearest
+// float to the double), read back as doubles; everything else stays bit for bit.
+TEST(H5, SinglePrecisionContactsRoundToNearestFloatAndNothingElse) {
+    Packing p = small_packing();
+    p.contacts.overlap = {1.0 / 3.0 * 1e-9};  // not a float: rounding must happen
+    p.contacts.normal_force = {-std::sqrt(2.0) * 1e-6};
+    const std::string single = ::testing::TempDir() + "/single.h5", full = ::testing::TempDir() + "/double.h5";
+    write_packing(p, single, Provenance{}, ContactPrecision::single_precision);
+    write_packing(p, full, Provenance{});
+    const Packing q = read_packing(single);
+    EXPECT_EQ(q.contacts.overlap[0], double(float(p.contacts.overlap[0])));
+    EXPECT_NE(q.contacts.overlap[0], p.contacts.overlap[0]);
+    EXPECT_EQ(q.contacts.normal_force[0], double(float(p.contacts.normal_force[0])));
+    EXPECT_NEAR(q.contacts.normal_force[0], p.contacts.normal_force[0], 6e-8 * std::fabs(p.contacts.normal_force[0]));
+    EXPECT_EQ(q.contacts.contact_radius[0], double(float(1e-7)));
+    EXPECT_EQ(q.contacts.pairs, p.contacts.pairs);
+    for (size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(q.position[i], p.position[i]);
+        EXPECT_EQ(q.radius[i], p.radius[i]);
+        EXPECT_EQ(q.velocity[i], p.velocity[i]);
+    }
+    const auto type_size = [](const std::string& path, const char* dataset) {
+        const H5In in = H5In::open(path);
+        Handle ds(H5Dopen2(in.id(), dataset, H5P_DEFAULT), H5Dclose);
+        Handle type(H5Dget_type(ds.get()), H5Tclose);
+        return H5Tget_size(type.get());
+    };
+    EXPECT_EQ(type_size(single, "/connectivity/normal_force"), 4u);
+    EXPECT_EQ(type_size(single, "/connectivity/rolling_torque"), 4u);
+    EXPECT_EQ(type_size(single, "/particles/all/position"), 8u);
+    EXPECT_EQ(type_size(full, "/connectivity/normal_force"), 8u);
+    // A force float32 cannot hold is refused, not stored as infinity.
+    p.contacts.normal_force = {1e300};
+    EXPECT_THROW(write_packing(p, single + ".huge", Provenance{}, ContactPrecision::single_precision), Error);
+}
+
 TEST(H5, ProvenanceChainIsCopiedForwardWithoutDuplicates) {
     const std::string path = ::testing::TempDir() + "/chain.h5";
     Provenance first;

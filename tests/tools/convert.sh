@@ -87,3 +87,12 @@ printf 'output = "cfg.h5"\nlength-unit = "um"\n' > opts.toml
 grep -v '^# length_unit=' p.xyzr > plain.xyzr   # p.xyzr records its unit (m) since it was rewritten by convert
 check "--config reads options from a TOML file" bash -c "$BIN/convert plain.xyzr --config opts.toml && h5dump -a /parameters/import_units_per_metre cfg.h5 | grep -Eq '1e\+06|1000000'"
 check "-o /dev/null writes to the device, never replaces it" bash -c "$BIN/convert p.h5 -o /dev/null && test -c /dev/null"
+
+# --contact-precision single: the contacts' quantities as float32, positions and radii untouched.
+stored=$ROOT/data/sample/deposits/gaussian_sigma0.1_ad12_seed1.h5
+check "--contact-precision single stores the contacts as float32" bash -c "$BIN/convert $stored --contact-precision single -o single.h5 &&
+  h5ls -v single.h5/connectivity/normal_force | grep -q 'native float' && h5ls -v single.h5/particles/all/position | grep -q 'native double' &&
+  [ \$(stat -c %s single.h5) -lt \$(stat -c %s $stored) ]"
+check "--contact-precision single keeps positions and radii bit for bit" bash -c "h5diff $stored single.h5 /particles/all/position && h5diff $stored single.h5 /particles/all/radius && h5diff $stored single.h5 /connectivity/contacts"
+check "--contact-precision single rounds each force to within 6e-8" bash -c "h5diff -p 6e-8 $stored single.h5 /connectivity/normal_force && ! h5diff -p 1e-12 $stored single.h5 /connectivity/normal_force >/dev/null"
+check "--contact-precision: an unknown name is a usage error" bash -c "$BIN/convert $stored --contact-precision half -o bad.h5 2> err; [ \$? = 2 ] && grep -q -- '--contact-precision: half not in' err && [ ! -e bad.h5 ]"

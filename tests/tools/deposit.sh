@@ -55,6 +55,8 @@ expect_fail trajectory_every_zero 2 "must be > 0" "$D" --n 10 -o bad.h5 --trajec
 if ls bad.* >/dev/null 2>&1; then echo "FAIL no_partial_trajectory: $(ls bad.*)"; else echo "PASS no_partial_trajectory"; fi
 check from_steps_zero_measures "$D" --from run.h5 --steps 0 --r0 2e-6 --ad 12 --threads 1 --bulk-margin 0.5 -q -o measured.h5
 check from_steps_zero_keeps_positions h5diff run.h5 measured.h5 /particles/all/position
+check contact_precision_single_writes_float32 bash -c "'$D' --from run.h5 --steps 0 --r0 2e-6 --ad 12 --threads 1 --bulk-margin 0.5 -q --contact-precision single -o single.h5 &&
+  h5ls -v single.h5/connectivity/normal_force | grep -q 'native float' && h5diff measured.h5 single.h5 /particles/all/position && h5diff -p 6e-8 measured.h5 single.h5 /connectivity/normal_force"
 
 # --help lists every option once (the common options were once listed twice).
 check help_lists_each_option_once bash -c "[ -z \"\$('$D' --help | grep -oE '^ +-[-a-zA-Z]+(,--[-a-zA-Z]+)?' | sort | uniq -d)\" ]"
