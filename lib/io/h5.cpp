@@ -102,6 +102,10 @@ H5Out::H5Out() {
     Handle fapl = property(H5P_FILE_ACCESS);
     H5Pset_fapl_core(fapl.get(), 1 << 20, 0);  // in memory, no backing store: commit() writes it
     Handle fcpl = property(H5P_FILE_CREATE);
+    // Chunk index B-tree nodes of 2 entries, not HDF5's 64 (~2 kB each): our datasets are one chunk
+    // or a few, and the default nodes were a tenth of a packing. (The 1.10 format's single-chunk
+    // index would do it too, but 1.10.8's H5Fget_file_image leaves its superblock's checksum stale.)
+    H5Pset_istore_k(fcpl.get(), 1);
     H5Pset_link_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
     H5Pset_attr_creation_order(fcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
     hid_t f = H5Fcreate(unique_name("out").c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
