@@ -157,7 +157,7 @@ $(eval $(call study,$(SMALL_ROOT),$(SMALL_DISTS),$(SMALL_SIGMAS),$(SMALL_ADS),$(
 $(SMALL_ROOT)/%: FIT_OPTS := --allow-unfinished $(FIT_OPTS)
 $(SMALL_ROOT)/%: COMPARE_OPTS := --allow-unfinished $(COMPARE_OPTS)
 
-.PHONY: paper paper-small paper-runs paper-subset paper-small-runs reproduction
+.PHONY: paper paper-small paper-runs paper-subset paper-status paper-small-runs reproduction
 paper: tools $(PAPER_ROOT)/compare/report.md
 	@echo "report: $(PAPER_ROOT)/compare/report.md"
 # docs/reproduction/: the paper study's report over the runs finished so far (all of them once the
@@ -178,7 +178,12 @@ PAPER_SUBSET_SIGMA ?= 0.4
 PAPER_SUBSET_ADS ?= 12 nonadh
 PAPER_SUBSET_CASES := $(call study_cases,$(PAPER_ROOT),$(PAPER_DISTS),$(PAPER_SUBSET_SIGMA),$(PAPER_ADS)) \
                       $(call study_cases,$(PAPER_ROOT),$(PAPER_DISTS),$(filter-out $(PAPER_SUBSET_SIGMA),$(PAPER_SIGMAS)),$(PAPER_SUBSET_ADS))
-paper-subset: tools $(foreach k,$(PAPER_SEEDS),$(foreach c,$(PAPER_SUBSET_CASES),$(PAPER_ROOT)/$(c)/seed$(k)/local.h5))
+PAPER_SUBSET_RUNS := $(foreach k,$(PAPER_SEEDS),$(foreach c,$(PAPER_SUBSET_CASES),$(PAPER_ROOT)/$(c)/seed$(k)))
+paper-subset: tools $(addsuffix /local.h5,$(PAPER_SUBSET_RUNS))
+# How far the sweep is (reads the run directories only; safe while it runs).
+paper-status:
+	@scripts/study_status.sh "$(PAPER_ROOT), every case" $($(PAPER_ROOT)_ALL_RUNS)
+	@scripts/study_status.sh --list "$(PAPER_ROOT), the subset every figure needs" $(PAPER_SUBSET_RUNS)
 paper-small-runs: tools $($(SMALL_ROOT)_LOCALS)
 
 # A tiny study for the pipeline tests (tests/tools/pipeline.sh, tests/tools/slurm.sh).

@@ -113,6 +113,10 @@ sleep 0.5
 kill -INT -- -$group 2> /dev/null || true
 wait $group || true
 check "an interrupted deposit leaves its checkpoint and no packing" bash -c "[ -s $run/packing.h5.ckpt.h5 ] && [ ! -e $run/packing.h5 ]"
+# make paper-status's counts: a finished run, this one in progress, one not started.
+scripts/study_status.sh --list "tiny" $root/gaussian/sigma0.3/ad12/seed1 $run $WORK/resume/none/seed1 > $WORK/status.out
+check "study_status.sh counts finished, checkpointed and not started runs" grep -qx "tiny: 1 of 3 finished, 1 in progress (checkpointed), 1 not started" $WORK/status.out
+check "study_status.sh --list reads the checkpoint's progress" grep -Eq "in progress: $run: [0-9]+ of 60 spheres inserted, deposit wall time [0-9]+ min, checkpoint [0-9]+ min old" $WORK/status.out
 make -s --no-print-directory $run/packing.h5 TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > $WORK/resume.out 2>&1
 "$SIZETOPO_BIN/deposit" $(cat $run/deposit.args) --quiet -o $WORK/whole.h5 2> /dev/null || true
 check "the next make continues the checkpoint to the uninterrupted run's packing, bit for bit" bash -c "
