@@ -157,7 +157,7 @@ void H5Out::write_single(const std::string& path, const std::vector<double>& v, 
     std::vector<float> single(v.size());
     for (size_t i = 0; i < v.size(); ++i) {
         if (std::isfinite(v[i]) && std::fabs(v[i]) > std::numeric_limits<float>::max())
-            internal_error(path + ": " + format_double(v[i]) + " is beyond single precision's range");
+            data_error(path, format_double(v[i]) + " is beyond single precision's range (write it in double precision)");
         single[i] = static_cast<float>(v[i]);
     }
     write_raw(path, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, single.data(), {v.size()}, unit);

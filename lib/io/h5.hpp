@@ -44,7 +44,7 @@ public:
     void write(const std::string& path, const std::vector<double>& v, const std::string& unit = "");
     void write(const std::string& path, const std::vector<std::int64_t>& v, const std::string& unit = "");
     /// Stores `v` as IEEE float32, each value rounded to nearest; a finite value beyond float32's
-    /// range is an internal error (readers get doubles back either way: read_doubles converts).
+    /// range is a bad-data error (readers get doubles back either way: read_doubles converts).
     void write_single(const std::string& path, const std::vector<double>& v, const std::string& unit = "");
     void write(const std::string& path, const std::vector<std::int32_t>& v, const std::string& unit = "");
     void write(const std::string& path, const std::vector<Vec3>& v, const std::string& unit = "");

@@ -109,7 +109,9 @@ TEST(H5, SinglePrecisionContactsRoundToNearestFloatAndNothingElse) {
     EXPECT_EQ(type_size(full, "/connectivity/normal_force"), 8u);
     // A force float32 cannot hold is refused, not stored as infinity.
     p.contacts.normal_force = {1e300};
-    EXPECT_THROW(write_packing(p, single + ".huge", Provenance{}, ContactPrecision::single_precision), Error);
+    const std::string message = error_of([&] { write_packing(p, single + ".huge", Provenance{}, ContactPrecision::single_precision); });
+    EXPECT_NE(message.find("/connectivity/normal_force"), std::string::npos) << message;
+    EXPECT_NE(message.find("beyond single precision"), std::string::npos) << message;
 }
 
 TEST(H5, ProvenanceChainIsCopiedForwardWithoutDuplicates) {
