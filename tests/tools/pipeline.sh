@@ -115,23 +115,35 @@ wait $group || true
 check "an interrupted deposit leaves its checkpoint and no packing" bash -c "[ -s $run/packing.h5.ckpt.h5 ] && [ ! -e $run/packing.h5 ]"
 # make paper-status's counts: a finished run, this one in progress, one not started.
 scripts/study_status.sh --list "tiny" $root/gaussian/sigma0.3/ad12/seed1 $run $WORK/resume/none/seed1 > $WORK/status.out
-check "study_status.sh counts finished, checkpointed and not started runs" grep -Eqx "tiny: 1 of 3 finished, 1 in progress \(checkpointed\), 1 not started; deposits left: about [0-9]+ h \([0-9]+ h two at a time\)" $WORK/status.out
+check "study_status.sh counts finished, checkpointed and not started runs" grep -Eqx "tiny: 1 of 3 finished, 1 in progress \(checkpointed\), 1 not started; deposits left: about [0-9.]+ h \([0-9.]+ h two at a time\)" $WORK/status.out
 check "study_status.sh --list reads the checkpoint's progress" grep -Eq "in progress: $run: [0-9]+ of 60 spheres inserted, deposit wall time [0-9]+ min, checkpoint [0-9]+ min old" $WORK/status.out
-# The estimate: finished runs of 1 h (sigma 0.1) and 3 h (sigma 0.4) at Ad = 12 and 2 h (sigma 0.4) at
-# Ad = 0.48. Not finished: sigma 0.2 and 0.3 at Ad = 12 cost what the nearest sigma did (1 h, 3 h);
-# sigma 0.1 at Ad = 0.48 that of sigma 0.4 there scaled by 1/3 (their ratio at Ad = 12): 2/3 h;
-# sigma 0.4 at Ad = 0.015, where nothing finished, the median of all (2 h): 6.7 h in all.
+# A checkpoint older than its deposit.args is stale (make starts the run over): not in progress.
+stale=$WORK/stale/gaussian/sigma0.3/ad12/seed1
+mkdir -p $stale && cp $run/packing.h5.ckpt.h5 $stale/ && sleep 1 && cp $run/deposit.args $stale/
+check "study_status.sh: a stale checkpoint is a run not started" bash -c "
+  scripts/study_status.sh stale $stale | grep -q '^stale: 0 of 1 finished, 0 in progress (checkpointed), 1 not started'"
+# The estimate, on made-up runs (wall_time set by convert --param). Finished: sigma 0.1 at Ad = 12
+# 1 h, sigma 0.4 at Ad = 12 5 h, sigma 0.4 at Ad = 0.48 2 h and 3 h (both distributions), sigma 0.2
+# non-adhesive 0.5 h. Not finished, in s:
+# - sigma 0.2 at Ad = 12: nearest sigma 0.1 (3600), no other Ad with both, so scaled by their
+#   medians over every Ad (1800/3600): 1800;
+# - sigma 0.25 at Ad = 12: a tie between 0.1 and 0.4, the larger taken (18000; no data on 0.25): 18000;
+# - sigma 0.1 at Ad = 0.48: sigma 0.4 there (median 9000) scaled by their ratio at Ad = 12 (0.2): 1800;
+# - sigma 0.2 at Ad = 0.48: 9000 scaled by the medians over every Ad (1800/10800): 1500;
+# - sigma 0.4 at Ad = 0.015, where nothing finished: the median of all five runs, 7200.
+# In all 30300 s = 8.4 h.
 est=$WORK/estimate
 stored=$ROOT/data/sample/deposits/gaussian_sigma0.1_ad12_seed1.h5
-for f in 0.1:12:3600 0.4:12:10800 0.4:0.48:7200; do
-  IFS=: read -r s a t <<< "$f"
-  mkdir -p $est/gaussian/sigma$s/ad$a/seed1
-  $SIZETOPO_BIN/convert $stored --param wall_time=$t -o $est/gaussian/sigma$s/ad$a/seed1/packing.h5 2> /dev/null
+for f in gaussian:0.1:12:3600 gaussian:0.4:12:18000 gaussian:0.4:0.48:7200 lognormal:0.4:0.48:10800 gaussian:0.2:nonadh:1800; do
+  IFS=: read -r d s a t <<< "$f"
+  mkdir -p $est/$d/sigma$s/ad$a/seed1
+  $SIZETOPO_BIN/convert $stored --param wall_time=$t -o $est/$d/sigma$s/ad$a/seed1/packing.h5 2> /dev/null
 done
-check "study_status.sh: each run costs what its Ad and nearest sigma cost, scaled between sigmas" bash -c "
+check "study_status.sh: the time left from the same sigma and Ad, else the nearest sigma scaled, else all" bash -c "
   scripts/study_status.sh est $est/gaussian/sigma0.1/ad12/seed1 $est/gaussian/sigma0.4/ad12/seed1 $est/gaussian/sigma0.4/ad0.48/seed1 \
-    $est/gaussian/sigma0.2/ad12/seed1 $est/gaussian/sigma0.3/ad12/seed1 $est/gaussian/sigma0.1/ad0.48/seed1 $est/gaussian/sigma0.4/ad0.015/seed1 |
-  grep -qx 'est: 3 of 7 finished, 0 in progress (checkpointed), 4 not started; deposits left: about 7 h (3 h two at a time)'"
+    $est/lognormal/sigma0.4/ad0.48/seed1 $est/gaussian/sigma0.2/adnonadh/seed1 $est/gaussian/sigma0.2/ad12/seed1 $est/gaussian/sigma0.25/ad12/seed1 \
+    $est/gaussian/sigma0.1/ad0.48/seed1 $est/gaussian/sigma0.2/ad0.48/seed1 $est/gaussian/sigma0.4/ad0.015/seed1 |
+  grep -qx 'est: 5 of 10 finished, 0 in progress (checkpointed), 5 not started; deposits left: about 8.4 h (4.2 h two at a time)'"
 make -s --no-print-directory $run/packing.h5 TINY_ROOT=$WORK/resume TINY_DEPOSIT_OPTS="$long_opts" > $WORK/resume.out 2>&1
 "$SIZETOPO_BIN/deposit" $(cat $run/deposit.args) --quiet -o $WORK/whole.h5 2> /dev/null || true
 check "the next make continues the checkpoint to the uninterrupted run's packing, bit for bit" bash -c "
