@@ -46,15 +46,19 @@ UPDATE := scripts/update_if_changed.sh
 %/local.args: FORCE
 	@echo '$(STUDY_LOCAL_OPTS) $(LOCAL_OPTS)' | $(UPDATE) $@
 
+# Our own stage binaries are order-only prerequisites: a parallel make links a rebuilt one before
+# any run starts with it (a run once met a half-written binary: "Permission denied"), and a new
+# binary re-runs nothing (hours of deposits); a binary given from elsewhere is used as it is.
+STAGE_BINARY = $(filter $(BIN)/%,$(1))
 # A deposit interrupted (Ctrl-C, a session's end: SIGTERM) leaves packing.h5.ckpt.h5; the next make
 # continues it bit for bit when it is newer than deposit.args (else it is stale and starts over).
-%/packing.h5: %/deposit.args
+%/packing.h5: %/deposit.args | $(call STAGE_BINARY,$(DEPOSIT))
 	@if [ -s $@.ckpt.h5 ] && [ $@.ckpt.h5 -nt $< ]; then echo "$@: continuing its checkpoint"; \
 	  set -x; $(RUN) $(DEPOSIT) --resume $@.ckpt.h5 $(DEPOSIT_RUN_OPTS) $(PACKING_STORE_OPTS) --quiet -o $@; \
 	else set -x; $(RUN) $(DEPOSIT) $$(cat $<) $(DEPOSIT_RUN_OPTS) $(PACKING_STORE_OPTS) --quiet -o $@; fi
-%/tess.h5: %/packing.h5 %/tess.args
+%/tess.h5: %/packing.h5 %/tess.args | $(call STAGE_BINARY,$(TESSELLATE))
 	$(RUN) $(TESSELLATE) $< $$(cat $*/tess.args) -o $@
-%/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args
+%/local.h5 %/profiles.csv: %/packing.h5 %/tess.h5 %/local.args | $(call STAGE_BINARY,$(LOCALSTATS))
 	$(RUN) $(LOCALSTATS) $*/packing.h5 $*/tess.h5 $$(cat $*/local.args) -o $*/local.h5 --profiles $*/profiles.csv
 
 # --- a study: $(call study,ROOT,DISTS,SIGMAS,ADS,SEEDS,N,MC_CELLS[,DEPOSIT_OPTS[,LOCAL_OPTS[,LEFT_OUT[,PAIRS]]]]) -------------
