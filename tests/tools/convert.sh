@@ -94,5 +94,5 @@ check "--contact-precision single stores the contacts as float32" bash -c "$BIN/
   h5ls -v single.h5/connectivity/normal_force | grep -q 'native float' && h5ls -v single.h5/particles/all/position | grep -q 'native double' &&
   [ \$(stat -c %s single.h5) -lt \$(stat -c %s $stored) ]"
 check "--contact-precision single keeps positions and radii bit for bit" bash -c "h5diff $stored single.h5 /particles/all/position && h5diff $stored single.h5 /particles/all/radius && h5diff $stored single.h5 /connectivity/contacts"
-check "--contact-precision single rounds each force to within 6e-8" bash -c "h5diff -p 6e-8 $stored single.h5 /connectivity/normal_force && ! h5diff -p 1e-12 $stored single.h5 /connectivity/normal_force >/dev/null"
+check "--contact-precision single rounds each force to within 6e-8" bash -c "h5diff -p 6e-8 $stored single.h5 /connectivity/normal_force && { h5diff -p 1e-12 $stored single.h5 /connectivity/normal_force > /dev/null; [ \$? = 1 ]; }"
 check "--contact-precision: an unknown name is a usage error" bash -c "$BIN/convert $stored --contact-precision half -o bad.h5 2> err; [ \$? = 2 ] && grep -q -- '--contact-precision: half not in' err && [ ! -e bad.h5 ]"
