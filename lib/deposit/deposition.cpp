@@ -333,22 +333,34 @@ void Deposition::admit_falling() {
     const auto& awake = system_->awake();
     const auto& p = system_->particles();
     const auto& falling = falling_.spheres();
+    // The highest top an awake sphere reaches within the horizon. An awake sphere raises `below`
+    // by at most z + rise + (r_s + r_k + reach), so a falling sphere still higher than
+    // awake_top + r_s + reach (with a margin far above the rounding of either sum) is decided
+    // without visiting the awake spheres one by one: the decision is the same, the cost
+    // O(awake + falling) instead of O(awake × falling) (8 % of a study run's time before).
+    double awake_top = -std::numeric_limits<double>::infinity();
+    for (const std::uint32_t k : awake)
+        awake_top = std::max(awake_top, p.position[k].z() + std::max(0.0, p.velocity[k].z()) * horizon + p.radius[k]);
     std::size_t join = 0;  // spheres [0, join) join now
     for (std::size_t f = 0; f < falling.size(); ++f) {
         const auto& s = falling[f];
+        const double z_then = falling_.position(s, step_ + admission_horizon).z();
         // Below it: the column's spheres at rest, and any awake sphere whose axis is near enough,
         // raised by what it can rise within the horizon (ColumnHeights::below's geometry).
         double below = columns_.below(box, s.start, s.radius, reach);
-        for (const std::uint32_t k : awake) {
-            const double near = s.radius + p.radius[k] + reach;
-            const double dx = dem::PeriodicBox::nearest_image(p.position[k].x() - s.start.x(), box.lx),
-                         dy = dem::PeriodicBox::nearest_image(p.position[k].y() - s.start.y(), box.ly),
-                         d2 = dx * dx + dy * dy;
-            if (d2 < near * near)
-                below = std::max(below, p.position[k].z() + std::max(0.0, p.velocity[k].z()) * horizon +
-                                            std::sqrt(near * near - d2));
-        }
-        if (falling_.position(s, step_ + admission_horizon).z() <= below) join = f + 1;
+        const bool clear_of_awake = awake_top + s.radius + reach < z_then - 1e-9 * (std::abs(z_then) + 1.0);
+        if (!clear_of_awake)
+            for (const std::uint32_t k : awake) {
+                if (z_then <= below) break;  // decided: it joins
+                const double near = s.radius + p.radius[k] + reach;
+                const double dx = dem::PeriodicBox::nearest_image(p.position[k].x() - s.start.x(), box.lx),
+                             dy = dem::PeriodicBox::nearest_image(p.position[k].y() - s.start.y(), box.ly),
+                             d2 = dx * dx + dy * dy;
+                if (d2 < near * near)
+                    below = std::max(below, p.position[k].z() + std::max(0.0, p.velocity[k].z()) * horizon +
+                                                std::sqrt(near * near - d2));
+            }
+        if (z_then <= below) join = f + 1;
     }
     // Two falling spheres in one column closing in on each other (the later one released lower,
     // while the bed top was higher) both join before they could touch.
