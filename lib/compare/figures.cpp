@@ -430,13 +430,18 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     return f;
 }
 
-Figure p_c_sigma_figure(const Study& s) {
+Figure vs_sigma_figure(const Study& s, SigmaPanel panel) {
     Figure f;
     const std::vector<CaseOverSeeds> cases = cases_over_seeds(s);
     if (cases.empty()) return f;
     const style::Palette pal = palette(s);
+    const bool p_c = panel == SigmaPanel::p_c, omega = panel == SigmaPanel::omega;
     f.xlabel = "σ = σ_r / r_{p0}  (size variance)";
-    f.ylabel = "p_c  (contact probability)";
+    f.ylabel = p_c ? "p_c  (contact probability)" : omega ? "⟨Ω_{tot}⟩ / π  (Ω in sr)" : "Rayleigh scale of d_s  (r_{p0})";
+    // The quantity drawn; p_c has a second reading, the Bernoulli one the model draws with.
+    auto value = [&](const CaseOverSeeds& c, bool bernoulli) -> const Estimate& {
+        return p_c ? (bernoulli ? c.p_c_bernoulli : c.p_c_pooled) : omega ? c.omega_over_pi : c.rayleigh_scale;
+    };
     // One line per (Ad, size distribution) through sigma; the monodisperse case is the sigma = 0
     // end of every distribution's line at its Ad.
     std::set<std::string> distributions;
@@ -459,6 +464,7 @@ Figure p_c_sigma_figure(const Study& s) {
         std::sort(members.begin(), members.end(), [](auto* a, auto* b) { return a->key.sigma < b->key.sigma; });
         const std::string colour = pal.of_ad(line.first);
         for (const bool bernoulli : {false, true}) {
+            if (bernoulli && !p_c) continue;
             // The Bernoulli reading differs from the pooled one only where contacts are forced (z_min > 0).
             bool differs = false;
             for (const auto* c : members) differs |= std::abs(c->p_c_bernoulli.mean - c->p_c_pooled.mean) > 1e-12;
@@ -466,7 +472,8 @@ Figure p_c_sigma_figure(const Study& s) {
             any_bernoulli |= bernoulli;
             std::vector<double> x, y;
             for (const auto* c : members) {
-                const Estimate& e = bernoulli ? c->p_c_bernoulli : c->p_c_pooled;
+                const Estimate& e = value(*c, bernoulli);
+                if (!std::isfinite(e.mean)) continue;
                 const double at = c->key.sigma + shift(c->key.distribution);
                 x.push_back(at);
                 y.push_back(e.mean);
@@ -486,25 +493,45 @@ Figure p_c_sigma_figure(const Study& s) {
             f.series.push_back(l);
         }
     }
+    if (!(lo <= hi)) return Figure{};   // nothing measured (e.g. no Rayleigh fit in any case)
     std::set<double> ads;
     for (const auto& c : cases) ads.insert(c.key.ad);
     for (auto it = ads.rbegin(); it != ads.rend(); ++it) f.series.push_back(key_entry(style::ad_label(*it), SeriesStyle::points, 1, 7, pal.of_ad(*it)));
     std::set<std::string> drawn;
     for (const auto& c : cases) drawn.insert(c.key.distribution);
     for (const auto& d : drawn)
-        f.series.push_back(key_entry(style::distribution_name(d) + ": ΣZ/Σn_b (filled)" + (any_bernoulli ? ", Bernoulli (open)" : ""),
+        f.series.push_back(key_entry(style::distribution_name(d) + (p_c ? ": ΣZ/Σn_b (filled)" + std::string(any_bernoulli ? ", Bernoulli (open)" : "") : ""),
                                      SeriesStyle::points, 1, marker(d, false), "#555555"));
     const double x0 = std::min(lo, 0.0) - 0.03, x1 = std::max(hi, 0.4) + 0.03;
-    f.series.push_back(reference_line(x0, x1, paper::p_c_nonadhesive, "paper: ≈ 0.41 non-adhesive", 4));
-    f.series.push_back(reference_line(x0, x1, paper::p_c_ad12, "paper: ≈ 0.3 adhesive", 3));
+    std::string marks;
+    if (p_c) {
+        f.series.push_back(reference_line(x0, x1, paper::p_c_nonadhesive, "paper: ≈ 0.41 non-adhesive", 4));
+        f.series.push_back(reference_line(x0, x1, paper::p_c_ad12, "paper: ≈ 0.3 adhesive", 3));
+        marks = "the paper's ≈ 0.41 non-adhesive (dash-dot) and ≈ 0.3 adhesive (dotted)";
+    } else if (omega) {
+        f.series.push_back(reference_line(x0, x1, paper::omega_nonadhesive_over_pi, "paper: ≈ 3.2π non-adhesive", 4));
+        f.series.push_back(reference_line(x0, x1, paper::omega_ad12_over_pi, "paper: ≈ 2.2π at Ad = 12", 3));
+        marks = "the paper's ≈ 3.2π non-adhesive (dash-dot) and ≈ 2.2π at Ad = 12 (dotted)";
+    } else {
+        f.series.push_back(reference_line(x0, x1, paper::rayleigh_ad12, "paper: 1.28 r_{p0} at Ad = 12", 3));
+        marks = "the paper's 1.28 r_p0 at Ad = 12 (dotted)";
+    }
     f.x_range = std::make_pair(x0, x1);
     f.key = "outside below center vertical maxcols 1 box";
-    f.caption = "The contact probability p_c of each case against its size variance σ (the paper's Fig. 5c), mean ± SE over seeds, in "
-                "both readings: the pooled ratio ΣZ/Σn_b (filled markers, solid lines) and the Bernoulli reading (⟨Z⟩ − z_min)/(⟨n_b⟩ − "
-                "z_min) that fitparams gives the model (open markers, dashed lines; drawn where z_min > 0, elsewhere the two are one). "
-                "Colour: Ad; marker: size distribution (the monodisperse case is the σ = 0 end of every line; Gaussian and log-normal "
-                "set 0.004 apart in σ). Black lines: the paper's ≈ 0.41 non-adhesive (dash-dot) and ≈ 0.3 adhesive (dotted). " +
-                cases_sentence(s) + ".";
+    const std::string common = " Colour: Ad; marker: size distribution (the monodisperse case is the σ = 0 end of every line; Gaussian and "
+                               "log-normal set 0.004 apart in σ). Black lines: " + marks + ". " + cases_sentence(s) + ".";
+    if (p_c)
+        f.caption = "The contact probability p_c of each case against its size variance σ (the paper's Fig. 5c), mean ± SE over seeds, in "
+                    "both readings: the pooled ratio ΣZ/Σn_b (filled markers, solid lines) and the Bernoulli reading (⟨Z⟩ − z_min)/(⟨n_b⟩ − "
+                    "z_min) that fitparams gives the model (open markers, dashed lines; drawn where z_min > 0, elsewhere the two are one)." +
+                    common;
+    else if (omega)
+        f.caption = "⟨Ω_tot⟩/π of each case against its size variance σ, mean ± SE over seeds (not a figure of the paper: the model takes "
+                    "one Ω*_tot per Ad whatever σ and distribution, which reads best here)." + common;
+    else
+        f.caption = "The scale of the Rayleigh law fitted to each case's gaps d_s (fitparams), in r_p0, against its size variance σ, "
+                    "mean ± SE over seeds (not a figure of the paper, which reads the gap law as one per Ad whatever σ and "
+                    "distribution, Fig. 6)." + common;
     return f;
 }
 
@@ -567,12 +594,14 @@ std::vector<DrawnFigure> draw_figures(const Study& s, const std::string& directo
     draw(profile_figure(s, ProfileQuantity::nb), "fig3_n_b");
     draw(omega_cdf_figure(s), "fig5a_omega_tot_cdf");
     draw(vs_ad_figure(s, AdPanel::omega), "fig5b_omega_tot_vs_ad");
-    draw(p_c_sigma_figure(s), "fig5c_p_c_vs_sigma");
+    draw(vs_sigma_figure(s, SigmaPanel::p_c), "fig5c_p_c_vs_sigma");
     draw(vs_ad_figure(s, AdPanel::p_c), "fig5d_p_c_vs_ad");
     draw(ds_pdf_figure(s), "fig6_ds_pdf");
     draw(phi_pdf_figure(s), "fig7_phi_local_pdf");
     draw(global_vs_ad_figure(s, GlobalQuantity::phi), "extra_phi_global_vs_ad");
     draw(global_vs_ad_figure(s, GlobalQuantity::z), "extra_z_vs_ad");
+    draw(vs_sigma_figure(s, SigmaPanel::omega), "extra_omega_tot_vs_sigma");
+    draw(vs_sigma_figure(s, SigmaPanel::rayleigh), "extra_ds_scale_vs_sigma");
     if (!s.options.packing.empty()) {   // Fig. 1a: the packing ray-traced, coloured by r / r_p0 (lib/render).
         const io::Packing pk = io::read_packing(s.options.packing);
         io::Provenance provenance = s.provenance;

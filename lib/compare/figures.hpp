@@ -23,10 +23,13 @@ enum class AdPanel { omega, p_c };
 /// laws.csv over the data's range (dotted beyond it: extrapolation), the paper's values marked.
 /// Empty (no series) without --params.
 Figure vs_ad_figure(const Study& s, AdPanel panel);
-/// Fig. 5c: p_c of every case against its size variance sigma, both readings (the pooled ratio
-/// sum Z / sum n_b and the Bernoulli one the model draws with), mean ± SE over seeds, one line per
-/// (Ad, size distribution) through sigma, the paper's 0.41 and 0.3 marked.
-Figure p_c_sigma_figure(const Study& s);
+enum class SigmaPanel { p_c, omega, rayleigh };
+/// A quantity of every case against its size variance sigma, mean ± SE over seeds, one line per
+/// (Ad, size distribution) through sigma, the paper's values marked. p_c is Fig. 5c, in both
+/// readings (the pooled ratio sum Z / sum n_b and the Bernoulli one the model draws with);
+/// <Omega_tot> / pi and the Rayleigh scale of the gaps go beyond the paper (its claims that they
+/// depend on Ad only read best there). Empty without cases (or without any finite value).
+Figure vs_sigma_figure(const Study& s, SigmaPanel panel);
 enum class GlobalQuantity { phi, z };
 /// Beyond the paper: the global phi = sum V_p / sum V_c of the bulk and <Z> of every case against
 /// Ad (mean ± SE over seeds), with the adhesive loose packing limits (phi -> 1/8, Z -> 2) and

@@ -349,7 +349,7 @@ TEST(CompareFigures, PcAgainstSigmaDrawsBothReadingsPerCase) {
     // Ad = 12: n_b 10/12, Z 4/6 -> pooled 5/11, Bernoulli (z_min = 2) 3/9; Ad = 2.4: n_b 11/13,
     // Z 5/7 -> 6/12 and 4/10 (write_local's alternating values).
     const Study s = two_case_study(2);
-    const Figure f = p_c_sigma_figure(s);
+    const Figure f = vs_sigma_figure(s, SigmaPanel::p_c);
     std::map<std::string, std::set<long>> at;   // colour -> the points' p_c, in 1e-6
     std::set<double> xs, refs;
     for (const auto& se : f.series) {
@@ -368,7 +368,34 @@ TEST(CompareFigures, PcAgainstSigmaDrawsBothReadingsPerCase) {
     EXPECT_NEAR(*xs.begin(), 0.4 - 0.004, 1e-12) << "Gaussian set left of its sigma";
     EXPECT_EQ(refs, (std::set<double>{0.3, 0.41}));
     EXPECT_NE(f.caption.find("2 cases, 1–2 runs"), std::string::npos) << f.caption;
-    EXPECT_TRUE(p_c_sigma_figure(Study{}).series.empty()) << "no case, no figure";
+    EXPECT_TRUE(vs_sigma_figure(Study{}, SigmaPanel::p_c).series.empty()) << "no case, no figure";
+}
+
+TEST(CompareFigures, OmegaAndGapScaleAgainstSigmaOnePointPerCaseWithThePapersValues) {
+    // write_local gives every particle Omega_tot = 2.2 pi, and gaps 0.5, 0.6, ..., 1.4 r_p0 in
+    // turn: the Rayleigh scale's maximum-likelihood value is sqrt(<d^2> / 2) = sqrt(0.985 / 2).
+    const Study s = two_case_study(2);
+    const style::Palette pal = style::Palette({{"gaussian", 0.4, 12}, {"gaussian", 0.4, 2.4}});
+    for (const SigmaPanel panel : {SigmaPanel::omega, SigmaPanel::rayleigh}) {
+        const bool omega = panel == SigmaPanel::omega;
+        const Figure f = vs_sigma_figure(s, panel);
+        std::set<std::string> colours;
+        std::set<double> refs;
+        for (const auto& se : f.series) {
+            if (se.style == SeriesStyle::errorbars) {
+                colours.insert(se.rgb);
+                if (omega) { EXPECT_NEAR(se.y[0], 2.2, 1e-9); }
+                else { EXPECT_NEAR(se.y[0], std::sqrt(0.985 / 2), 2e-3); }
+                EXPECT_EQ(se.point_type, 7) << "one reading only: filled Gaussian marker";
+                EXPECT_NEAR(se.x[0], 0.4 - 0.004, 1e-12);
+            }
+            if (se.rgb == style::reference_colour && !se.key_only) refs.insert(se.y[0]);
+        }
+        EXPECT_EQ(colours, (std::set<std::string>{pal.of_ad(12), pal.of_ad(2.4)}));
+        EXPECT_EQ(refs, omega ? (std::set<double>{2.2, 3.2}) : (std::set<double>{1.28}));
+        EXPECT_NE(f.caption.find(omega ? "one Ω*_tot per Ad" : "Rayleigh law fitted"), std::string::npos) << f.caption;
+        EXPECT_EQ(f.caption.find("Bernoulli"), std::string::npos) << f.caption;
+    }
 }
 
 TEST(CompareFigures, TheVariantIsDrawnAndTabledBesideThePapersModel) {
