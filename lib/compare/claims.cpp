@@ -296,6 +296,44 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
     c.rule = "per Ad, mean ± SE over runs; holds if the means fall as Ad grows, each step > 2 combined SE" + extra_rule;
     return c;
 }
+
+// A model parameter the paper takes as set by Ad alone ("the model parameters <Omega_tot> and p_c
+// can be readily accessed by estimating the Ad"): at each Ad, the two cases (sigma, distribution)
+// farthest apart, each a mean over its seeds. `rounding(ad)` is half the paper's last digit there.
+Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text, Estimate CaseOverSeeds::*field,
+                      const std::function<double(double ad)>& rounding, const std::string& rounding_text, const std::string& unit = "") {
+    Claim c;
+    c.claim = std::move(claim);
+    c.paper = std::move(paper_text);
+    const std::vector<CaseOverSeeds> cases = cases_over_seeds(s);
+    std::map<double, std::vector<const CaseOverSeeds*>> at_ad;
+    for (const auto& k : cases) if (std::isfinite((k.*field).mean)) at_ad[k.key.ad].push_back(&k);
+    bool fails = false, undecided = false;
+    for (const auto& [ad, members] : at_ad) {
+        if (members.size() < 2) continue;
+        ++c.n;
+        const auto [lo, hi] = std::minmax_element(members.begin(), members.end(),
+                                                  [&](auto* a, auto* b) { return (a->*field).mean < (b->*field).mean; });
+        const Estimate &a = (*lo)->*field, &b = (*hi)->*field;
+        const double spread = b.mean - a.mean, se = std::hypot(a.se, b.se);
+        if (spread > rounding(ad)) {
+            if (!std::isfinite(se)) undecided = true;
+            else if (spread > rounding(ad) + 2 * se) fails = true;
+        }
+        if (!std::isfinite(c.value) || spread > c.value) c.value = spread;
+        auto shown = [&](const Estimate& e, const CaseOverSeeds& k) {
+            return num(e.mean) + unit + (std::isfinite(e.se) ? " ± " + num(e.se, 2) + unit : std::string()) + " (" +
+                   style::size_label(k.key.distribution, k.key.sigma) + ")";
+        };
+        c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + shown(a, **lo) + " to " + shown(b, **hi) + " over " +
+                  std::to_string(members.size()) + " cases";
+    }
+    c.verdict = c.n == 0 ? Verdict::no_data : fails ? Verdict::fails : undecided ? Verdict::undecided : Verdict::holds;
+    if (c.n == 0) c.ours = "no Ad with two cases";
+    c.rule = "per Ad with ≥ 2 cases, the two case means (over seeds) farthest apart; holds if they differ by ≤ 2 combined SE + " +
+             rounding_text + " at every Ad; undecided where they differ by more than that digit and a case has one seed (no SE)";
+    return c;
+}
 }  // namespace
 
 std::vector<CaseOverSeeds> cases_over_seeds(const Study& s) {
@@ -383,6 +421,13 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                  "across them in every case";
         out.push_back(c);
     }
+    out.push_back(set_by_ad_claim(s, "⟨Ω_tot⟩ set by Ad alone, whatever σ and distribution",
+                                  "one value per Ad: \"readily accessed by estimating the Ad\" (Fig. 5b)", &CaseOverSeeds::omega_over_pi,
+                                  [](double) { return 0.05; }, "0.05π (half the paper's last digit)", "π"));
+    out.push_back(set_by_ad_claim(s, "p_c (pooled ΣZ/Σn_b) set by Ad alone, whatever σ and distribution",
+                                  "one value per Ad: \"readily accessed by estimating the Ad\" (Fig. 5c, d)", &CaseOverSeeds::p_c_pooled,
+                                  [](double ad) { return ad == 0 ? 0.005 : 0.05; },
+                                  "half the paper's last digit (0.005 non-adhesive, ≈ 0.41; 0.05 adhesive, ≈ 0.3)"));
     const auto gaps = gaps_by_ad(s);
     const PiecewiseCdf uniform = PiecewiseCdf::from_histogram({0.0, 1.0}, {1.0});
     out.push_back(gap_law_claim(

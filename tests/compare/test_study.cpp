@@ -578,13 +578,13 @@ const Claim& find_claim(const std::vector<Claim>& claims, const std::string& nam
     return *it;
 }
 // One run per (Ad, gap law, Omega(r)), Gaussian sigma 0.4 unless given; each with the same model.
-struct RunSpec { double ad; Quantile gap; std::function<double(double)> omega; double sigma = 0.4; };
+struct RunSpec { double ad; Quantile gap; std::function<double(double)> omega; double sigma = 0.4; int n = 4000; };  // n apart: seeds of one case
 Study study_of(const std::vector<RunSpec>& specs) {
     CompareOptions o;
     int k = 0;
     for (const auto& r : specs) {
         const std::string p = dir() + "/spec" + std::to_string(k++) + ".h5";
-        write_local(p, "gaussian", r.sigma, r.ad, 0.3, 10, 12, 4, 6, 4000, r.gap, r.omega);
+        write_local(p, "gaussian", r.sigma, r.ad, 0.3, 10, 12, 4, 6, r.n, r.gap, r.omega);
         o.dem.push_back(p);
     }
     write_model(dir() + "/mspec.h5", "gaussian", 0.4, "sigma=0.4,distribution=gaussian");
@@ -626,6 +626,34 @@ TEST(CompareClaims, TheGapLawClaimsFollowTheGapsDistribution) {
     const Claim& differ = find_claim(bad, "d_s distribution at one Ad independent of σ and distribution");
     EXPECT_EQ(differ.verdict, Verdict::fails);
     EXPECT_GT(differ.value, 0.3);  // sup |F_Rayleigh - F_uniform| = 0.39 at 1 (sampled)
+}
+
+TEST(CompareClaims, OmegaAndPcSetByAdAloneCompareTheCasesAtOneAd) {
+    const std::string omega_claim = "⟨Ω_tot⟩ set by Ad alone, whatever σ and distribution";
+    const std::string pc_claim = "p_c (pooled ΣZ/Σn_b) set by Ad alone, whatever σ and distribution";
+    auto omega_of = [](double over_pi) { return [over_pi](double) { return over_pi * M_PI; }; };
+    // Two cases at Ad = 12 (σ = 0.4 and 0.2), two seeds each (4000 and 4010 particles, the same Ω): SE 0.
+    const auto same = evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.2), 0.4, 4010}, {12, {}, omega_of(2.2), 0.2},
+                                                {12, {}, omega_of(2.2), 0.2, 4010}}));
+    EXPECT_EQ(find_claim(same, omega_claim).verdict, Verdict::holds);
+    EXPECT_EQ(find_claim(same, omega_claim).n, 1) << "one Ad with two cases";
+    EXPECT_EQ(find_claim(same, pc_claim).verdict, Verdict::holds) << "write_local's Z and n_b are the same in every case";
+    // 2.2π against 2.4π with SE 0: 0.2π apart, beyond 0.05π.
+    const auto apart = evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.2), 0.4, 4010}, {12, {}, omega_of(2.4), 0.2},
+                                                 {12, {}, omega_of(2.4), 0.2, 4010}}));
+    const Claim& a = find_claim(apart, omega_claim);
+    EXPECT_EQ(a.verdict, Verdict::fails);
+    EXPECT_NEAR(a.value, 0.2, 1e-9);
+    EXPECT_EQ(a.ours.rfind("Ad = 12: 2.2π ± ", 0), 0u) << a.ours;
+    EXPECT_NE(a.ours.find("π (Gaussian σ = 0.4) to 2.4π ± "), std::string::npos) << a.ours;
+    EXPECT_NE(a.ours.find("π (Gaussian σ = 0.2) over 2 cases"), std::string::npos) << a.ours;
+    // One seed each: 0.2π apart cannot be told from seed-to-seed scatter; 0.02π is within the digit.
+    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.4), 0.2}})), omega_claim).verdict,
+              Verdict::undecided);
+    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.22), 0.2}})), omega_claim).verdict,
+              Verdict::holds);
+    // One case per Ad: nothing to compare.
+    EXPECT_EQ(find_claim(evaluate_claims(two_case_study(2)), omega_claim).verdict, Verdict::no_data);
 }
 
 TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) {
