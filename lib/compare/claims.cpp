@@ -312,14 +312,20 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
     for (const auto& [ad, members] : at_ad) {
         if (members.size() < 2) continue;
         ++c.n;
+        // Every pair is tested (two extremes with large SEs could hide two decisive inner cases);
+        // the text names the two farthest apart.
+        for (size_t i = 0; i < members.size(); ++i)
+            for (size_t j = i + 1; j < members.size(); ++j) {
+                const Estimate &x = members[i]->*field, &y = members[j]->*field;
+                const double d = std::abs(x.mean - y.mean), se = std::hypot(x.se, y.se);
+                if (d <= rounding(ad)) continue;
+                if (!std::isfinite(se)) undecided = true;
+                else if (d > rounding(ad) + 2 * se) fails = true;
+            }
         const auto [lo, hi] = std::minmax_element(members.begin(), members.end(),
                                                   [&](auto* a, auto* b) { return (a->*field).mean < (b->*field).mean; });
         const Estimate &a = (*lo)->*field, &b = (*hi)->*field;
-        const double spread = b.mean - a.mean, se = std::hypot(a.se, b.se);
-        if (spread > rounding(ad)) {
-            if (!std::isfinite(se)) undecided = true;
-            else if (spread > rounding(ad) + 2 * se) fails = true;
-        }
+        const double spread = b.mean - a.mean;
         if (!std::isfinite(c.value) || spread > c.value) c.value = spread;
         auto shown = [&](const Estimate& e, const CaseOverSeeds& k) {
             return num(e.mean) + unit + (std::isfinite(e.se) ? " ± " + num(e.se, 2) + unit : std::string()) + " (" +
@@ -330,8 +336,9 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
     }
     c.verdict = c.n == 0 ? Verdict::no_data : fails ? Verdict::fails : undecided ? Verdict::undecided : Verdict::holds;
     if (c.n == 0) c.ours = "no Ad with two cases";
-    c.rule = "per Ad with ≥ 2 cases, the two case means (over seeds) farthest apart; holds if they differ by ≤ 2 combined SE + " +
-             rounding_text + " at every Ad; undecided where they differ by more than that digit and a case has one seed (no SE)";
+    c.rule = "per Ad with ≥ 2 cases, every pair of case means (over seeds; the text names the two farthest apart); holds if each "
+             "pair differs by ≤ 2 combined SE + " + rounding_text + " at every Ad; does not hold if a pair differs by more; "
+             "undecided where a pair differs by more than that digit and one of its cases has no SE (fewer than 2 seeds with a value)";
     return c;
 }
 }  // namespace

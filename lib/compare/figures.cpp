@@ -459,7 +459,7 @@ Figure vs_sigma_figure(const Study& s, SigmaPanel panel) {
     };
     auto shift = [](const std::string& d) { return 0.004 * style::distribution_side(d); };
     double lo = INFINITY, hi = -INFINITY;
-    bool any_bernoulli = false;
+    bool any_bernoulli = false, any_value = false;
     for (auto& [line, members] : lines) {
         std::sort(members.begin(), members.end(), [](auto* a, auto* b) { return a->key.sigma < b->key.sigma; });
         const std::string colour = pal.of_ad(line.first);
@@ -473,12 +473,13 @@ Figure vs_sigma_figure(const Study& s, SigmaPanel panel) {
             std::vector<double> x, y;
             for (const auto* c : members) {
                 const Estimate& e = value(*c, bernoulli);
-                if (!std::isfinite(e.mean)) continue;
                 const double at = c->key.sigma + shift(c->key.distribution);
                 x.push_back(at);
-                y.push_back(e.mean);
+                y.push_back(e.mean);   // a NaN breaks the line there (gnuplot_script)
                 lo = std::min(lo, at);
                 hi = std::max(hi, at);
+                if (!std::isfinite(e.mean)) continue;
+                any_value = true;
                 // The monodisperse point ends every distribution's line; drawn once.
                 if (c->key.distribution == "mono" && line.second != *distributions.begin()) continue;
                 Series p = Series::of("", SeriesStyle::errorbars, {at}, {e.mean}, {std::isfinite(e.se) ? e.se : 0.0});
@@ -493,7 +494,7 @@ Figure vs_sigma_figure(const Study& s, SigmaPanel panel) {
             f.series.push_back(l);
         }
     }
-    if (!(lo <= hi)) return Figure{};   // nothing measured (e.g. no Rayleigh fit in any case)
+    if (!any_value) return Figure{};   // nothing measured (e.g. no Rayleigh fit in any case)
     std::set<double> ads;
     for (const auto& c : cases) ads.insert(c.key.ad);
     for (auto it = ads.rbegin(); it != ads.rend(); ++it) f.series.push_back(key_entry(style::ad_label(*it), SeriesStyle::points, 1, 7, pal.of_ad(*it)));

@@ -334,7 +334,7 @@ void Deposition::admit_falling() {
     const auto& p = system_->particles();
     const auto& falling = falling_.spheres();
     // The highest top an awake sphere reaches within the horizon. An awake sphere raises `below`
-    // by at most z + rise + (r_s + r_k + reach), so a falling sphere still higher than
+    // to at most z + rise + (r_s + r_k + reach), so a falling sphere still higher than
     // awake_top + r_s + reach (with a margin far above the rounding of either sum) is decided
     // without visiting the awake spheres one by one: the decision is the same, the cost
     // O(awake + falling) instead of O(awake × falling) (8 % of a study run's time before).

@@ -654,6 +654,24 @@ TEST(CompareClaims, OmegaAndPcSetByAdAloneCompareTheCasesAtOneAd) {
               Verdict::holds);
     // One case per Ad: nothing to compare.
     EXPECT_EQ(find_claim(evaluate_claims(two_case_study(2)), omega_claim).verdict, Verdict::no_data);
+    // Seeds that scatter: 2.25π ± 0.05π against 2.4π ± 0.05π, 0.15π apart, within 0.05π + 2 · 0.071π.
+    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.3), 0.4, 4010}, {12, {}, omega_of(2.35), 0.2},
+                                                   {12, {}, omega_of(2.45), 0.2, 4010}})),
+                         omega_claim).verdict,
+              Verdict::holds);
+    // Every pair counts: the extremes 2.2π ± 0.2π and 2.5π ± 0.2π are within their errors, but two
+    // inner cases without scatter, 2.25π and 2.45π, are not.
+    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.0)}, {12, {}, omega_of(2.4), 0.4, 4010}, {12, {}, omega_of(2.25), 0.3},
+                                                   {12, {}, omega_of(2.25), 0.3, 4010}, {12, {}, omega_of(2.45), 0.2},
+                                                   {12, {}, omega_of(2.45), 0.2, 4010}, {12, {}, omega_of(2.3), 0.1},
+                                                   {12, {}, omega_of(2.7), 0.1, 4010}})),
+                         omega_claim).verdict,
+              Verdict::fails);
+    // Two Ads: one undecided (one seed each), one failing: it does not hold.
+    const auto two_ads = evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.2), 0.4, 4010}, {12, {}, omega_of(2.4), 0.2},
+                                                   {12, {}, omega_of(2.4), 0.2, 4010}, {2.4, {}, omega_of(2.6)}, {2.4, {}, omega_of(2.8), 0.2}}));
+    EXPECT_EQ(find_claim(two_ads, omega_claim).verdict, Verdict::fails);
+    EXPECT_EQ(find_claim(two_ads, omega_claim).n, 2) << "two Ad values compared";
 }
 
 TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) {
