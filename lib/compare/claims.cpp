@@ -298,8 +298,8 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
 }
 
 // A model parameter the paper takes as set by Ad alone ("the model parameters <Omega_tot> and p_c
-// can be readily accessed by estimating the Ad"): at each Ad, the two cases (sigma, distribution)
-// farthest apart, each a mean over its seeds. `rounding(ad)` is half the paper's last digit there.
+// can be readily accessed by estimating the Ad"): at each Ad, every pair of cases (sigma,
+// distribution), each a mean over its seeds. `rounding(ad)` is half the paper's last digit there.
 Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text, Estimate CaseOverSeeds::*field,
                       const std::function<double(double ad)>& rounding, const std::string& rounding_text, const std::string& unit = "") {
     Claim c;

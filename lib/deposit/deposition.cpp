@@ -338,9 +338,10 @@ void Deposition::admit_falling() {
     // awake_top + r_s + reach (with a margin far above the rounding of either sum) is decided
     // without visiting the awake spheres one by one: the decision is the same, the cost
     // O(awake + falling) instead of O(awake × falling) (8 % of a study run's time before).
+    // Awake sphere k's centre height raised by what it can rise within the horizon.
+    auto raised = [&](std::uint32_t k) { return p.position[k].z() + std::max(0.0, p.velocity[k].z()) * horizon; };
     double awake_top = -std::numeric_limits<double>::infinity();
-    for (const std::uint32_t k : awake)
-        awake_top = std::max(awake_top, p.position[k].z() + std::max(0.0, p.velocity[k].z()) * horizon + p.radius[k]);
+    for (const std::uint32_t k : awake) awake_top = std::max(awake_top, raised(k) + p.radius[k]);
     std::size_t join = 0;  // spheres [0, join) join now
     for (std::size_t f = 0; f < falling.size(); ++f) {
         const auto& s = falling[f];
@@ -357,8 +358,7 @@ void Deposition::admit_falling() {
                              dy = dem::PeriodicBox::nearest_image(p.position[k].y() - s.start.y(), box.ly),
                              d2 = dx * dx + dy * dy;
                 if (d2 < near * near)
-                    below = std::max(below, p.position[k].z() + std::max(0.0, p.velocity[k].z()) * horizon +
-                                                std::sqrt(near * near - d2));
+                    below = std::max(below, raised(k) + std::sqrt(near * near - d2));
             }
         if (z_then <= below) join = f + 1;
     }
