@@ -50,6 +50,13 @@ UPDATE := scripts/update_if_changed.sh
 # any run starts with it (a run once met a half-written binary: "Permission denied"), and a new
 # binary re-runs nothing (hours of deposits); a binary given from elsewhere is used as it is.
 STAGE_BINARY = $(filter $(BIN)/%,$(1))
+# The group stages (fits, model runs, compare) depend on our own binary's code stamp instead
+# (Makefile, $(BUILD)/stamps/): a tool whose code changed re-makes them, a relink for a new
+# commit's version string does not; a binary given from elsewhere is a prerequisite as it is.
+STAGE_CODE = $(patsubst $(BIN)/%,$(BUILD)/stamps/%,$(1))
+# The local.h5 of one case among a study's LOCALS ($(2)); the case as the model runs name it, its
+# directories joined by _ (gaussian_sigma0.4_ad12).
+case_locals = $(foreach l,$(2),$(if $(findstring /$(subst _,/,$(1))/seed,$(l)),$(l)))
 # A deposit interrupted (Ctrl-C, a session's end: SIGTERM) leaves packing.h5.ckpt.h5; the next make
 # continues it bit for bit when it is newer than deposit.args (else it is stale and starts over).
 %/packing.h5: %/deposit.args | $(call STAGE_BINARY,$(DEPOSIT))
@@ -84,8 +91,10 @@ $(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
 # The model variant with measured ingredients beside the paper's (granocentric-mc --measured).
 $(1)_VARIANT := $$(patsubst %.summary.csv,%.measured.h5,$$($(1)_MC))
 $(1)_GAPS := $$(foreach c,$$($(1)_CASES),$(1)/fit/gaps/$$(subst /,_,$$(c)).csv)
+$(1)_CASE_FITS := $$(foreach c,$$($(1)_CASES),$(1)/fit/cases/$$(subst /,_,$$(c)).csv)
 # Keep every per-run file (they are intermediate to Make's pattern chains, not temporary).
 .SECONDARY: $$(foreach r,$$($(1)_RUNS),$$(addprefix $$(r)/,deposit.args packing.h5 tess.args tess.h5 local.args profiles.csv))
+.SECONDARY: $$($(1)_CASE_FITS) $$($(1)_CASE_FITS:.csv=.inputs) $$($(1)_GAPS)
 $(1)/%: STUDY_N := $(6)
 $(1)/%: STUDY_MC_CELLS := $(7)
 $(1)/%: STUDY_DEPOSIT_OPTS := $(8)
@@ -95,30 +104,41 @@ $(1)/%: STUDY_PAIRS := $(11)
 # The laws in Ad (a + b exp(c x), three coefficients) need three Ad values; a study with fewer
 # fits the per-case parameters only.
 $(1)_LAWS := $$(if $$(word 3,$$(sort $$(foreach c,$$($(1)_CASES),$$(notdir $$(c))))),$(1)/fit/laws.csv)
-# A new fitparams re-makes the fits, a new granocentric-mc the model runs (seconds each; about
-# three minutes for the paper's 90 model runs of 10^7 cells), a new compare the report; no deposit,
-# tessellation or statistics (hours) is re-made for a new binary.
-$(1)/fit/params.csv $$($(1)_LAWS) $$($(1)_GAPS) &: $$($(1)_LOCALS) $(1)/fit/fit.args $$(FITPARAMS)
+# Two fits of the same runs: the study's (params.csv and the laws in Ad, for the report) and one
+# per case (the same row, and the case's gap histogram), from which that case's model runs start,
+# so that a new run re-makes its own case's model runs only. Each fit's list of inputs is a file
+# (*.inputs), so a run that leaves the list (FINISHED_ONLY) re-makes the fit too. A fitparams whose
+# code changed re-makes the fits, a granocentric-mc the model runs (about half a minute each at
+# 10^7 cells), a compare the report; no deposit, tessellation or statistics (hours) is re-made for
+# a new binary.
+$(1)/fit/params.csv $$($(1)_LAWS) &: $$($(1)_LOCALS) $(1)/fit/fit.inputs $(1)/fit/fit.args $$(call STAGE_CODE,$$(FITPARAMS))
 	@mkdir -p $(1)/fit
-	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --gap-histograms $(1)/fit/gaps
-	@for f in $$($(1)_GAPS); do [ -f $$$$f ] || { echo "study: fitparams wrote no $$$$f: write the study's sigma and Ad as fitparams prints numbers (0.1, not 0.10)" >&2; exit 1; }; done
+	$$(RUN) $$(FITPARAMS) $$($(1)_LOCALS) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS))
+$(1)/fit/cases/%.csv $(1)/fit/gaps/%.csv: $$$$(call case_locals,$$$$*,$$$$($(1)_LOCALS)) $(1)/fit/cases/%.inputs $(1)/fit/fit.args $$(call STAGE_CODE,$$(FITPARAMS))
+	@mkdir -p $(1)/fit/cases $(1)/fit/gaps
+	$$(RUN) $$(FITPARAMS) $$(filter %/local.h5,$$^) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/cases/$$*.csv --gap-histograms $(1)/fit/gaps
+	@[ -f $(1)/fit/gaps/$$*.csv ] || { echo "study: fitparams wrote no $(1)/fit/gaps/$$*.csv: write the study's sigma and Ad as fitparams prints numbers (0.1, not 0.10)" >&2; exit 1; }
+$(1)/fit/fit.inputs: FORCE
+	@echo '$$($(1)_LOCALS)' | $$(UPDATE) $$@
+$(1)/fit/cases/%.inputs: FORCE
+	@echo '$$(call case_locals,$$*,$$($(1)_LOCALS))' | $$(UPDATE) $$@
 $(1)/fit/fit.args: FORCE
 	@echo '$$(FIT_OPTS)' | $$(UPDATE) $$@
 $(1)/mc/mc.args: FORCE
 	@echo '$$(STUDY_MC_CELLS) $$(MC_OPTS)' | $$(UPDATE) $$@
-$(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/params.csv $(1)/mc/mc.args $$(GRANOCENTRIC_MC)
-	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
+$(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/cases/%.csv $(1)/mc/mc.args $$(call STAGE_CODE,$$(GRANOCENTRIC_MC))
+	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/cases/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
 # The variant: the case's row with its measured ingredients and its own gap histogram (written
-# with params.csv), and VARIANT_OPTS.
+# with the case's fit), and VARIANT_OPTS.
 $(1)/mc/variant.args: FORCE
 	@echo '$$(VARIANT_OPTS)' | $$(UPDATE) $$@
-$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/params.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args $(1)/mc/variant.args $$(GRANOCENTRIC_MC)
-	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/params.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) $$$$(cat $(1)/mc/variant.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
+$(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/cases/%.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args $(1)/mc/variant.args $$(call STAGE_CODE,$$(GRANOCENTRIC_MC))
+	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/cases/$$*.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) $$$$(cat $(1)/mc/variant.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
 $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
 # The report, its figures, agreement.csv and the claims table (claims.csv) are made together; a new
-# compare binary re-makes them (the claims are computed by it).
-$(1)/compare/report.md: $$($(1)_MC) $$($(1)_VARIANT) $(1)/fit/params.csv $(1)/compare/compare.args $$(COMPARE)
+# compare re-makes them (the claims are computed by it).
+$(1)/compare/report.md: $$($(1)_MC) $$($(1)_VARIANT) $(1)/fit/params.csv $(1)/compare/compare.args $$(call STAGE_CODE,$$(COMPARE))
 	@mkdir -p $(1)/compare
 	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --variant $$($(1)_VARIANT) --params $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --claims $(1)/compare/claims.csv --report $$@
 endef

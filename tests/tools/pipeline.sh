@@ -73,17 +73,17 @@ check "claims.csv: the paper's claims, ⟨Ω_tot⟩ at Ad = 12 measured on the o
 check "the tiny study's report says it is a pipeline check (its deposits are not at rest)" \
   bash -c "k=\$(sed -n 's/^# unfinished_runs=\([1-3]\) of 3.*/\1/p' $root/fit/params.csv) && [ -n \"\$k\" ] &&
     grep -q \"^\*\*A pipeline check, not results:\*\* \$k of 3 DEM runs not at rest\" $root/compare/report.md"
-check "first run ran 3 deposits, 3 tessellations, 3 analyses, 1 fit, 3 model runs and 3 of the variant" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 1 6"
+check "first run ran 3 deposits, 3 tessellations, 3 analyses, 4 fits (the study's, one per case), 3 model runs and 3 of the variant" \
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 4 6"
 
 : > $log; m
 check "a second make runs nothing" test ! -s $log
 : > $log; m TESS_OPTS="--threads 1"
 check "changing TESS_OPTS re-runs tessellate and downstream only" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 3 3 1 6"
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 3 3 4 6"
 : > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8"
 check "changing LOCAL_OPTS re-runs localstats and downstream only" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 3 1 6"
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 3 4 6"
 : > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8" MC_OPTS="--bins 8"
 check "changing MC_OPTS re-runs only the model" \
   test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 0 0 6"
@@ -91,6 +91,27 @@ check "changing MC_OPTS re-runs only the model" \
 check "changing VARIANT_OPTS re-runs only the variant, which then has the paper's shares" bash -c "
   test '$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)' = '0 0 0 0 3' &&
   [ \"\$(h5attr $root/mc/gaussian_sigma0.3_ad12.measured.h5 /parameters/redistribute)\" = proportional ]"
+# Each case's model runs start from the case's own fit, which gives the study fit's row; a new run
+# of one case re-makes the fits and that case's model runs only; a tool relinked for another
+# version, its code unchanged, re-makes nothing (its code stamp stays).
+opts=(TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8" MC_OPTS="--bins 8" VARIANT_OPTS="--redistribute proportional")
+check "each case's fit gives the study fit's row, and its model runs start from it" bash -c "
+  for ad in $ads; do
+    c=$root/fit/cases/gaussian_sigma0.3_ad\$ad.csv
+    [ \"\$(grep -v '^#' \$c | wc -l)\" = 2 ] && grep -qxF \"\$(grep -v '^#' \$c | tail -1)\" $root/fit/params.csv &&
+    [ \"\$(h5attr $root/mc/gaussian_sigma0.3_ad\$ad.h5 /parameters/provenance/01_granocentric-mc/input.0.path)\" = \$c ] || exit 1
+  done"
+touch $root/gaussian/sigma0.3/ad12/seed1/local.h5
+: > $log; m "${opts[@]}"
+check "a new run of one case re-makes the study's fit, that case's fit and its two model runs only" bash -c "
+  test '$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)' = '0 0 0 2 2' &&
+  [ $root/mc/gaussian_sigma0.3_ad12.h5 -nt $root/mc/gaussian_sigma0.3_ad2.4.h5 ]"
+make -s --no-print-directory tools VERSION=pipeline-relink-check > /dev/null 2>&1
+relinked=$("$SIZETOPO_BIN/compare" --version)
+: > $log; m "${opts[@]}"
+check "tools relinked for another version, their code unchanged, re-make no stage" bash -c "
+  [ '$relinked' = 'compare (sizetopo) pipeline-relink-check' ] && test ! -s $log &&
+  \"$SIZETOPO_BIN/compare\" --version | grep -qv pipeline-relink-check"
 check "paper-subset: the runs every figure needs, sigma = 0.4 at every Ad first, seed by seed" bash -c "
   runs=\$(make -n -s paper-subset PAPER_ROOT=$WORK/subset | grep -o '$WORK/subset/[a-z]*/sigma[0-9.]*/ad[a-z0-9.]*/seed[0-9]' | awk '!seen[\$0]++') &&
   [ \$(echo \"\$runs\" | wc -l) = 72 ] &&
@@ -155,7 +176,7 @@ gone=$root/gaussian/sigma0.3/ad2.4/seed1
 mv $gone/packing.h5 $WORK/held.h5
 : > $log; m FINISHED_ONLY=1
 check "FINISHED_ONLY=1 fits, models and compares the finished runs only, and starts no deposit" bash -c "
-  [ \"$(count deposit) $(count fitparams) $(count granocentric-mc)\" = '0 1 4' ] && [ ! -e $gone/packing.h5 ] &&
+  [ \"$(count deposit) $(count fitparams) $(count granocentric-mc)\" = '0 3 4' ] && [ ! -e $gone/packing.h5 ] &&
   [ \"\$(csvcol $root/fit/params.csv ad | tr '\n' ' ')\" = '0.48 12 ' ] &&
   [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '0.48 12 0.48 12 ' ]"
 scripts/publish_report.sh $root $WORK/published $gone > /dev/null
