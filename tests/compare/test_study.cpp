@@ -398,6 +398,40 @@ TEST(CompareFigures, OmegaAndGapScaleAgainstSigmaOnePointPerCaseWithThePapersVal
     }
 }
 
+TEST(CompareFigures, ACaseWithoutAValueBreaksItsSigmaLineThere) {
+    // Gaussian sigma = 0.2, 0.3, 0.4 at Ad = 12; the sigma = 0.3 run's Omega_tot is not finite, so
+    // that case has no <Omega_tot>: no point there, and a NaN in the line (gnuplot breaks it), not
+    // a line drawn straight from 0.2 to 0.4 as if the value were known.
+    CompareOptions o;
+    for (double sigma : {0.2, 0.3, 0.4}) {
+        const std::string p = dir() + "/gap_s" + std::to_string(int(sigma * 10)) + ".h5";
+        write_local(p, "gaussian", sigma, 12, 0.3, 10, 12, 4, 6, 1000, {},
+                    [sigma](double) { return sigma == 0.3 ? NAN : 2.2 * M_PI; });
+        o.dem.push_back(p);
+    }
+    write_model(dir() + "/gap_m.h5", "gaussian", 0.4, "ad=12,sigma=0.4,distribution=gaussian");
+    o.model = {dir() + "/gap_m.h5"};
+    o.report = dir() + "/compare_gap/report.md";
+    testing::internal::CaptureStderr();
+    Study s = load_study(o);
+    testing::internal::GetCapturedStderr();
+    const Figure f = vs_sigma_figure(s, SigmaPanel::omega);
+    std::vector<double> points;
+    const Series* line = nullptr;
+    for (const auto& se : f.series) {
+        if (se.style == SeriesStyle::errorbars) points.push_back(se.x[0]);
+        if (se.style == SeriesStyle::lines && se.rgb != style::reference_colour && !se.key_only) line = &se;
+    }
+    ASSERT_EQ(points.size(), 2u) << "no point for the case without a value";
+    EXPECT_NEAR(points[0], 0.2 - 0.004, 1e-12);
+    EXPECT_NEAR(points[1], 0.4 - 0.004, 1e-12);
+    ASSERT_NE(line, nullptr);
+    ASSERT_EQ(line->x.size(), 3u) << "the line keeps the case without a value";
+    EXPECT_NEAR(line->y[0], 2.2, 1e-9);
+    EXPECT_TRUE(std::isnan(line->y[1]));
+    EXPECT_NEAR(line->y[2], 2.2, 1e-9);
+}
+
 TEST(CompareFigures, TheVariantIsDrawnAndTabledBesideThePapersModel) {
     // A variant run for the Ad = 12 case only: its agreement row, its thin solid line in the case's
     // colour, the caption and the report say so; the Ad = 2.4 case has none (and a warning).
