@@ -1,6 +1,8 @@
 // Provenance chain: building, HDF5 and CSV storage.
 #include "io/provenance.hpp"
+#include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -27,6 +29,15 @@ std::string ProvenanceRecord::get(const std::string& key) const {
     return "";
 }
 
+bool ProvenanceRecord::same_invocation(const ProvenanceRecord& o) const {
+    auto without_time = [](const ProvenanceRecord& r) {
+        auto f = r.fields;
+        std::erase_if(f, [](const auto& kv) { return kv.first == "wall_seconds"; });
+        return f;
+    };
+    return without_time(*this) == without_time(o);
+}
+
 Provenance::Provenance() {
     char host[256] = "unknown";
     gethostname(host, sizeof host - 1);
@@ -47,10 +58,13 @@ void Provenance::input(const std::string& path, const std::string& sha256, const
     const std::string k = "input." + std::to_string(n_inputs_++);
     own_.fields.emplace_back(k + ".path", path);
     own_.fields.emplace_back(k + ".sha256", sha256);
+    // Each run of a tool once, however many of its outputs reach this one (a study's stage costs
+    // count runs); of one run's records the latest, i.e. the longest it had run.
+    auto seconds = [](const ProvenanceRecord& r) { return std::strtod(r.get("wall_seconds").c_str(), nullptr); };
     for (auto& r : chain) {
-        bool seen = false;
-        for (auto& q : inherited_) seen |= q == r;
-        if (!seen) inherited_.push_back(r);
+        auto q = std::find_if(inherited_.begin(), inherited_.end(), [&](const ProvenanceRecord& e) { return e.same_invocation(r); });
+        if (q == inherited_.end()) inherited_.push_back(r);
+        else if (seconds(r) > seconds(*q)) *q = r;
     }
 }
 void Provenance::input(const H5In& file) { input(file.name(), file.sha256(), read_provenance(file)); }

@@ -20,6 +20,9 @@ struct ProvenanceRecord {
     /// Value of `key`, or "" when absent.
     std::string get(const std::string& key) const;
     bool operator==(const ProvenanceRecord& o) const { return fields == o.fields; }
+    /// The same run of a tool: every field equal but wall_seconds, which differs between the
+    /// outputs one run wrote at different times (fitparams' params.csv and its gap histograms).
+    bool same_invocation(const ProvenanceRecord& o) const;
 };
 
 /// The record of the running tool plus everything inherited from its inputs.

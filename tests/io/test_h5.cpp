@@ -136,6 +136,36 @@ TEST(H5, ProvenanceChainIsCopiedForwardWithoutDuplicates) {
     EXPECT_GE(std::stod(second.chain().back().get("wall_seconds")), then + 0.015);
 }
 
+TEST(H5, OneRunsOutputsWrittenAtDifferentTimesAreOneRecordTheLatest) {
+    // fitparams writes params.csv, then the gap histograms; a model run reads both: one fitparams
+    // record (the study's stage costs count runs), with the later wall_seconds.
+    const std::string a = ::testing::TempDir() + "/early.h5", b = ::testing::TempDir() + "/late.h5";
+    Provenance first;
+    write_packing(small_packing(), a, first);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    write_packing(small_packing(), b, first);
+    const H5In early = H5In::open(a), late = H5In::open(b);
+    const double t_early = std::stod(read_provenance(early).back().get("wall_seconds"));
+    const double t_late = std::stod(read_provenance(late).back().get("wall_seconds"));
+    ASSERT_GE(t_late, t_early + 0.015);
+    Provenance second;
+    second.input(early);
+    second.input(late);
+    const auto c = second.chain();
+    ASSERT_EQ(c.size(), 2u) << "the first run once, then the second";
+    EXPECT_DOUBLE_EQ(std::stod(c[0].get("wall_seconds")), t_late);
+    Provenance third;   // in the other order too
+    third.input(late);
+    third.input(early);
+    ASSERT_EQ(third.chain().size(), 2u);
+    EXPECT_DOUBLE_EQ(std::stod(third.chain()[0].get("wall_seconds")), t_late);
+    // Another run of the same tool with the same command line is another record.
+    ProvenanceRecord other = third.chain()[0];
+    other.fields.emplace_back("param.x", "1");
+    EXPECT_FALSE(other.same_invocation(third.chain()[0]));
+    EXPECT_TRUE(third.chain()[0].same_invocation(c[0]));
+}
+
 TEST(H5, Sha256KnownVector) {
     EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
