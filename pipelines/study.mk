@@ -55,8 +55,9 @@ STAGE_BINARY = $(filter $(BIN)/%,$(1))
 # commit's version string does not; a binary given from elsewhere is a prerequisite as it is.
 STAGE_CODE = $(patsubst $(BIN)/%,$(BUILD)/stamps/%,$(1))
 # The local.h5 of one case among a study's LOCALS ($(2)); the case as the model runs name it, its
-# directories joined by _ (gaussian_sigma0.4_ad12).
-case_locals = $(foreach l,$(2),$(if $(findstring /$(subst _,/,$(1))/seed,$(l)),$(l)))
+# directories joined by _ (gaussian_sigma0.4_ad12). Stripped: the list, written to the case's
+# .inputs, must not change with the number of other runs.
+case_locals = $(strip $(foreach l,$(2),$(if $(findstring /$(subst _,/,$(1))/seed,$(l)),$(l))))
 # A deposit interrupted (Ctrl-C, a session's end: SIGTERM) leaves packing.h5.ckpt.h5; the next make
 # continues it bit for bit when it is newer than deposit.args (else it is stale and starts over).
 %/packing.h5: %/deposit.args | $(call STAGE_BINARY,$(DEPOSIT))

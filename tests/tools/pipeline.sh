@@ -95,10 +95,11 @@ check "changing VARIANT_OPTS re-runs only the variant, which then has the paper'
 # of one case re-makes the fits and that case's model runs only; a tool relinked for another
 # version, its code unchanged, re-makes nothing (its code stamp stays).
 opts=(TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8" MC_OPTS="--bins 8" VARIANT_OPTS="--redistribute proportional")
-check "each case's fit gives the study fit's row, and its model runs start from it" bash -c "
+check "each case's fit lists its own runs only, gives the study fit's row, and its model runs start from it" bash -c "
   for ad in $ads; do
     c=$root/fit/cases/gaussian_sigma0.3_ad\$ad.csv
     [ \"\$(grep -v '^#' \$c | wc -l)\" = 2 ] && grep -qxF \"\$(grep -v '^#' \$c | tail -1)\" $root/fit/params.csv &&
+    [ \"\$(cat $root/fit/cases/gaussian_sigma0.3_ad\$ad.inputs)\" = $root/gaussian/sigma0.3/ad\$ad/seed1/local.h5 ] &&
     [ \"\$(h5attr $root/mc/gaussian_sigma0.3_ad\$ad.h5 /parameters/provenance/01_granocentric-mc/input.0.path)\" = \$c ] || exit 1
   done"
 touch $root/gaussian/sigma0.3/ad12/seed1/local.h5
