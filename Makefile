@@ -107,7 +107,7 @@ FORCE:
 # (scripts/code_stamp.sh), rewritten only when it changes. The study's group stages depend on it,
 # not on the binary, so a relink for a new commit's version string alone re-runs none of them.
 $(BUILD)/stamps/%: $(BUILD)/bin/% scripts/code_stamp.sh
-	@scripts/code_stamp.sh $< | scripts/update_if_changed.sh $@
+	@scripts/code_stamp.sh $< | scripts/update_if_changed.sh --keep-date $@
 .SECONDARY: $(patsubst $(BUILD)/bin/%,$(BUILD)/stamps/%,$(TOOLS))
 
 # --- compile and link ------------------------------------------------------------------------------

@@ -37,6 +37,8 @@ VARIANT_OPTS ?= --redistribute occlusion
 COMPARE_OPTS ?=
 STUDY_ARGS := scripts/study_args.sh
 UPDATE := scripts/update_if_changed.sh
+# For files never committed (the group stages' options and input lists): an unchanged one keeps its date.
+UPDATE_KEEP := scripts/update_if_changed.sh --keep-date
 
 # --- per-run stages (pattern rules; the stem is ROOT/<dist>/sigma<S>/ad<A>/seed<K>) --------------
 %/deposit.args: FORCE
@@ -120,23 +122,23 @@ $(1)/fit/cases/%.csv $(1)/fit/gaps/%.csv: $$$$(call case_locals,$$$$*,$$$$($(1)_
 	$$(RUN) $$(FITPARAMS) $$(filter %/local.h5,$$^) $$$$(cat $(1)/fit/fit.args) -o $(1)/fit/cases/$$*.csv --gap-histograms $(1)/fit/gaps
 	@[ -f $(1)/fit/gaps/$$*.csv ] || { echo "study: fitparams wrote no $(1)/fit/gaps/$$*.csv: write the study's sigma and Ad as fitparams prints numbers (0.1, not 0.10)" >&2; exit 1; }
 $(1)/fit/fit.inputs: FORCE
-	@echo '$$($(1)_LOCALS)' | $$(UPDATE) $$@
+	@echo '$$($(1)_LOCALS)' | $$(UPDATE_KEEP) $$@
 $(1)/fit/cases/%.inputs: FORCE
-	@echo '$$(call case_locals,$$*,$$($(1)_LOCALS))' | $$(UPDATE) $$@
+	@echo '$$(call case_locals,$$*,$$($(1)_LOCALS))' | $$(UPDATE_KEEP) $$@
 $(1)/fit/fit.args: FORCE
-	@echo '$$(FIT_OPTS)' | $$(UPDATE) $$@
+	@echo '$$(FIT_OPTS)' | $$(UPDATE_KEEP) $$@
 $(1)/mc/mc.args: FORCE
-	@echo '$$(STUDY_MC_CELLS) $$(MC_OPTS)' | $$(UPDATE) $$@
+	@echo '$$(STUDY_MC_CELLS) $$(MC_OPTS)' | $$(UPDATE_KEEP) $$@
 $(1)/mc/%.summary.csv $(1)/mc/%.h5 $(1)/mc/%.profiles.csv: $(1)/fit/cases/%.csv $(1)/mc/mc.args $$(call STAGE_CODE,$$(GRANOCENTRIC_MC))
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/cases/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.h5 --profiles $(1)/mc/$$*.profiles.csv --summary $(1)/mc/$$*.summary.csv
 # The variant: the case's row with its measured ingredients and its own gap histogram (written
 # with the case's fit), and VARIANT_OPTS.
 $(1)/mc/variant.args: FORCE
-	@echo '$$(VARIANT_OPTS)' | $$(UPDATE) $$@
+	@echo '$$(VARIANT_OPTS)' | $$(UPDATE_KEEP) $$@
 $(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/cases/%.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args $(1)/mc/variant.args $$(call STAGE_CODE,$$(GRANOCENTRIC_MC))
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/cases/$$*.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) $$$$(cat $(1)/mc/variant.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
 $(1)/compare/compare.args: FORCE
-	@echo '$$(COMPARE_OPTS)' | $$(UPDATE) $$@
+	@echo '$$(COMPARE_OPTS)' | $$(UPDATE_KEEP) $$@
 # The report, its figures, agreement.csv and the claims table (claims.csv) are made together; a new
 # compare re-makes them (the claims are computed by it).
 $(1)/compare/report.md: $$($(1)_MC) $$($(1)_VARIANT) $(1)/fit/params.csv $(1)/compare/compare.args $$(call STAGE_CODE,$$(COMPARE))

@@ -109,10 +109,20 @@ check "a new run of one case re-makes the study's fit, that case's fit and its t
   [ $root/mc/gaussian_sigma0.3_ad12.h5 -nt $root/mc/gaussian_sigma0.3_ad2.4.h5 ]"
 make -s --no-print-directory tools VERSION=pipeline-relink-check > /dev/null 2>&1
 relinked=$("$SIZETOPO_BIN/compare" --version)
-: > $log; m "${opts[@]}"
+: > $log; m "${opts[@]}"; rc=$?
 check "tools relinked for another version, their code unchanged, re-make no stage" bash -c "
-  [ '$relinked' = 'compare (sizetopo) pipeline-relink-check' ] && test ! -s $log &&
+  [ $rc = 0 ] && [ '$relinked' = 'compare (sizetopo) pipeline-relink-check' ] && test ! -s $log &&
   \"$SIZETOPO_BIN/compare\" --version | grep -qv pipeline-relink-check"
+# A stamp that changed (as after a code change) re-makes the model runs, also when a relink came
+# in between: the unchanged stamp keeps its date then, it is not dated back to the epoch.
+stamps=${BUILD:-build}/stamps
+echo stale > $stamps/granocentric-mc && touch -d @0 $stamps/granocentric-mc
+make -s --no-print-directory $stamps/granocentric-mc > /dev/null
+make -s --no-print-directory tools $stamps/granocentric-mc VERSION=pipeline-relink-check > /dev/null 2>&1
+: > $log; m "${opts[@]}"; rc=$?
+check "a changed code stamp re-makes the model runs, a relink in between or not" test "$rc $(count fitparams) $(count granocentric-mc)" = "0 0 6"
+check "code_stamp.sh tells two tools' code apart" \
+  bash -c "[ \"\$(scripts/code_stamp.sh $SIZETOPO_BIN/convert)\" != \"\$(scripts/code_stamp.sh $SIZETOPO_BIN/compare)\" ]"
 check "paper-subset: the runs every figure needs, sigma = 0.4 at every Ad first, seed by seed" bash -c "
   runs=\$(make -n -s paper-subset PAPER_ROOT=$WORK/subset | grep -o '$WORK/subset/[a-z]*/sigma[0-9.]*/ad[a-z0-9.]*/seed[0-9]' | awk '!seen[\$0]++') &&
   [ \$(echo \"\$runs\" | wc -l) = 72 ] &&
@@ -175,9 +185,9 @@ check "the next make continues the checkpoint to the uninterrupted run's packing
 # FINISHED_ONLY=1: the group stages over the runs whose packing exists, and no deposit started.
 gone=$root/gaussian/sigma0.3/ad2.4/seed1
 mv $gone/packing.h5 $WORK/held.h5
-: > $log; m FINISHED_ONLY=1
-check "FINISHED_ONLY=1 fits, models and compares the finished runs only, and starts no deposit" bash -c "
-  [ \"$(count deposit) $(count fitparams) $(count granocentric-mc)\" = '0 3 4' ] && [ ! -e $gone/packing.h5 ] &&
+: > $log; m FINISHED_ONLY=1 "${opts[@]}"
+check "FINISHED_ONLY=1: a run leaving the list re-makes the study's fit (its input list changed), no case fit, no model run, no deposit" bash -c "
+  [ \"$(count deposit) $(count fitparams) $(count granocentric-mc)\" = '0 1 0' ] && [ ! -e $gone/packing.h5 ] &&
   [ \"\$(csvcol $root/fit/params.csv ad | tr '\n' ' ')\" = '0.48 12 ' ] &&
   [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '0.48 12 0.48 12 ' ]"
 scripts/publish_report.sh $root $WORK/published $gone > /dev/null
