@@ -115,12 +115,16 @@ check "tools relinked for another version, their code unchanged, re-make no stag
   \"$SIZETOPO_BIN/compare\" --version | grep -qv pipeline-relink-check"
 # A stamp that changed (as after a code change) re-makes the model runs, also when a relink came
 # in between: the unchanged stamp keeps its date then, it is not dated back to the epoch.
+# The build's own stamp is put back as it was after (same code, same date), so that this check
+# does not make the next study's make re-run every model run.
 stamps=${BUILD:-build}/stamps
+cp -p $stamps/granocentric-mc $WORK/stamp.held
 echo stale > $stamps/granocentric-mc && touch -d @0 $stamps/granocentric-mc
 make -s --no-print-directory $stamps/granocentric-mc > /dev/null
 make -s --no-print-directory tools $stamps/granocentric-mc VERSION=pipeline-relink-check > /dev/null 2>&1
 : > $log; m "${opts[@]}"; rc=$?
 check "a changed code stamp re-makes the model runs, a relink in between or not" test "$rc $(count fitparams) $(count granocentric-mc)" = "0 0 6"
+cp -p $WORK/stamp.held $stamps/granocentric-mc
 check "code_stamp.sh tells two tools' code apart" \
   bash -c "[ \"\$(scripts/code_stamp.sh $SIZETOPO_BIN/convert)\" != \"\$(scripts/code_stamp.sh $SIZETOPO_BIN/compare)\" ]"
 check "paper-subset: the runs every figure needs, sigma = 0.4 at every Ad first, seed by seed" bash -c "
