@@ -103,11 +103,17 @@ $(BUILD)/version.cpp: FORCE
 	@cmp -s $@.new $@ && rm $@.new || mv $@.new $@
 FORCE:
 
+# Writing a generated file only when its content changes: UPDATE for committed files (an unchanged
+# one is dated to the epoch), UPDATE_KEEP for files never committed (it keeps its date);
+# scripts/update_if_changed.sh says why.
+UPDATE := scripts/update_if_changed.sh
+UPDATE_KEEP := scripts/update_if_changed.sh --keep-date
+
 # A tool's code stamp: the hash of its binary without the version section and the build id
 # (scripts/code_stamp.sh), rewritten only when it changes. The study's group stages depend on it,
 # not on the binary, so a relink for a new commit's version string alone re-runs none of them.
 $(BUILD)/stamps/%: $(BUILD)/bin/% scripts/code_stamp.sh
-	@scripts/code_stamp.sh $< | scripts/update_if_changed.sh --keep-date $@
+	@scripts/code_stamp.sh $< | $(UPDATE_KEEP) $@
 .SECONDARY: $(patsubst $(BUILD)/bin/%,$(BUILD)/stamps/%,$(TOOLS))
 
 # --- compile and link ------------------------------------------------------------------------------

@@ -36,9 +36,6 @@ MC_OPTS ?=
 VARIANT_OPTS ?= --redistribute occlusion
 COMPARE_OPTS ?=
 STUDY_ARGS := scripts/study_args.sh
-UPDATE := scripts/update_if_changed.sh
-# For files never committed (the group stages' options and input lists): an unchanged one keeps its date.
-UPDATE_KEEP := scripts/update_if_changed.sh --keep-date
 
 # --- per-run stages (pattern rules; the stem is ROOT/<dist>/sigma<S>/ad<A>/seed<K>) --------------
 %/deposit.args: FORCE
