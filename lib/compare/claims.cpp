@@ -255,45 +255,74 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
     return c;
 }
 
-// Per Ad (sorted, non-adhesive first): the estimate over runs of `field`.
-std::map<double, Estimate> by_ad(const Study& s, double RunStats::*field) {
-    std::map<double, std::vector<double>> v;
-    for (const auto& r : s.runs) v[r.key.ad].push_back(r.*field);
-    std::map<double, Estimate> out;
-    for (auto& [ad, x] : v) out[ad] = across_runs(x);
+// Per case (distribution, sigma), per Ad (sorted, non-adhesive first): the estimate over its
+// seeds of `field`.
+std::map<std::pair<std::string, double>, std::map<double, Estimate>> series_by_case(const Study& s, double RunStats::*field) {
+    std::map<std::pair<std::string, double>, std::map<double, std::vector<double>>> v;
+    for (const auto& r : s.runs) v[{r.key.distribution, r.key.sigma}][r.key.ad].push_back(r.*field);
+    std::map<std::pair<std::string, double>, std::map<double, Estimate>> out;
+    for (auto& [size, at_ad] : v)
+        for (auto& [ad, x] : at_ad) out[size][ad] = across_runs(x);
     return out;
 }
 
-// Holds if the per-Ad means fall strictly as Ad grows, each step by more than 2 combined SE when
-// both SE are known; the text lists the means.
+// A trend with Ad (the paper's Fig. 2 and 5 follow one size distribution through every Ad), so
+// it is read within each case, a distribution and sigma at two Ad or more: pooling every sigma at
+// Ad = 12 and non-adhesive against sigma = 0.4 alone in between would compare size
+// distributions, not Ad. Holds if in every such case the means fall step by step as Ad grows,
+// each step by more than 2 combined SE (a step with an end of one seed, no SE, counts by its
+// sign), and `end_check` passes at each case's largest Ad; does not hold if a step rises or an
+// end check fails; undecided where a step falls by less than 2 SE. The text lists the cases with
+// the most Ad values in full and counts the others.
 Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, double RunStats::*field, const std::string& extra_rule,
                      const std::function<bool(double last)>& end_check, double scale = 1, const std::string& unit = "") {
     Claim c;
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
-    const auto e = by_ad(s, field);
-    c.n = int(e.size());
-    if (e.size() < 2) {
-        c.verdict = Verdict::no_data;
-        c.ours = e.empty() ? "no runs" : "one Ad only";
-    } else {
-        bool falls = true, decided = true;
+    std::size_t longest = 0;
+    const auto series = series_by_case(s, field);
+    for (const auto& [size, e] : series) longest = std::max(longest, e.size());
+    bool falls = true, decided = true, ends_ok = true;
+    int short_series = 0, short_falling = 0;
+    std::vector<double> largest_ad_means;
+    for (const auto& [size, e] : series) {
+        if (e.size() < 2) continue;
+        ++c.n;
+        bool this_falls = true;
+        std::string text;
         const Estimate* prev = nullptr;
         for (auto& [ad, est] : e) {
-            c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + num(est.mean * scale) + unit +
-                      (std::isfinite(est.se) ? " ± " + num(est.se * scale, 2) + unit : std::string());
+            text += (text.empty() ? "" : ", ") + style::ad_label(ad) + " " + num(est.mean * scale) + unit +
+                    (std::isfinite(est.se) ? " ± " + num(est.se * scale, 2) + unit : std::string());
             if (prev) {
                 const double step = prev->mean - est.mean, se = std::hypot(prev->se, est.se);
-                if (!(step > 0)) falls = false;
+                if (!(step > 0)) this_falls = false;
                 else if (std::isfinite(se) && step <= 2 * se) decided = false;
             }
             prev = &est;
         }
-        const bool end_ok = end_check(e.rbegin()->second.mean);
-        c.value = e.rbegin()->second.mean * scale;
-        c.verdict = !falls || !end_ok ? Verdict::fails : decided ? Verdict::holds : Verdict::undecided;
+        falls = falls && this_falls;
+        ends_ok = ends_ok && end_check(e.rbegin()->second.mean);
+        largest_ad_means.push_back(e.rbegin()->second.mean * scale);
+        if (e.size() == longest) {
+            c.ours += (c.ours.empty() ? "" : "; ") + style::size_label(size.first, size.second) + ": " + text;
+        } else {
+            ++short_series;
+            short_falling += this_falls;
+        }
     }
-    c.rule = "per Ad, mean ± SE over runs; holds if the means fall as Ad grows, each step > 2 combined SE" + extra_rule;
+    if (c.n == 0) {
+        c.verdict = Verdict::no_data;
+        c.ours = s.runs.empty() ? "no runs" : "no case at two Ad";
+    } else {
+        if (short_series)
+            c.ours += "; " + std::to_string(short_series) + " more case" + (short_series == 1 ? "" : "s") + " at fewer Ad: falling in " +
+                      std::to_string(short_falling);
+        c.value = mean_of(largest_ad_means);
+        c.verdict = !falls || !ends_ok ? Verdict::fails : decided ? Verdict::holds : Verdict::undecided;
+    }
+    c.rule = "within each case (distribution and σ) at ≥ 2 Ad, mean ± SE over its seeds; holds if the means fall as Ad grows in every "
+             "case, each step > 2 combined SE (a step without SE counts by its sign)" + extra_rule;
     return c;
 }
 
@@ -528,9 +557,9 @@ std::vector<Claim> evaluate_claims(const Study& s) {
     // 2015, the paper's ref. Liu15) and random loose packing (Onoda & Liniger 1990: 0.555; Song,
     // Wang & Makse 2008: 0.536).
     out.push_back(monotone_claim(s, "global φ falls towards 1/8 (ALP) as Ad grows", "φ → 1/8 as Ad grows", &RunStats::phi_global,
-                                 "; and the largest Ad's φ > 1/8", [](double last) { return last > literature::alp_phi; }));
+                                 "; and each case's φ at its largest Ad > 1/8", [](double last) { return last > literature::alp_phi; }));
     out.push_back(monotone_claim(s, "⟨Z⟩ falls towards 2 (ALP) as Ad grows", "Z → 2 as Ad grows", &RunStats::z_mean,
-                                 "; and the largest Ad's ⟨Z⟩ > 2", [](double last) { return last > literature::alp_z; }));
+                                 "; and each case's ⟨Z⟩ at its largest Ad > 2", [](double last) { return last > literature::alp_z; }));
     {
         constexpr double mid = 0.5 * (literature::rlp_phi_lo + literature::rlp_phi_hi), half = 0.5 * (literature::rlp_phi_hi - literature::rlp_phi_lo);
         Claim c = numeric_claim(s, "global φ, non-adhesive, vs random loose packing", "near RLP, 0.536–0.555", mid, half, nonadh,

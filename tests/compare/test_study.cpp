@@ -718,8 +718,29 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     EXPECT_NEAR(f.value, 0, 1e-9);
     const Claim& falls = find_claim(flat, "⟨Ω_tot⟩ falls as Ad grows");
     EXPECT_EQ(falls.verdict, Verdict::holds);  // one run per Ad: steps without an SE count by their sign
-    EXPECT_NE(falls.ours.find("non-adhesive: 3.2π; Ad = 12: 2.2π"), std::string::npos) << falls.ours;
+    EXPECT_NE(falls.ours.find("Gaussian σ = 0.4: non-adhesive 3.2π, Ad = 12 2.2π"), std::string::npos) << falls.ours;
     EXPECT_NEAR(falls.value, 2.2, 1e-9);
+    EXPECT_EQ(falls.n, 1);
+    // Within each case, not pooled over cases: σ = 0.4 falls from 3.3π (non-adhesive) to 3.2π
+    // (Ad = 0.015), σ = 0.1 from 3.0π to 2.2π (Ad = 12). Pooled per Ad, non-adhesive (3.15π) would
+    // lie below Ad = 0.015 and the claim would fail; it holds in each case.
+    const auto omega_of = [](double v) { return [v](double) { return v * M_PI; }; };
+    const auto mixed = evaluate_claims(study_of({{0, {}, omega_of(3.3)}, {0.015, {}, omega_of(3.2)}, {0, {}, omega_of(3.0), 0.1},
+                                                 {12, {}, omega_of(2.2), 0.1}}));
+    const Claim& m = find_claim(mixed, "⟨Ω_tot⟩ falls as Ad grows");
+    EXPECT_EQ(m.verdict, Verdict::holds) << m.ours;
+    EXPECT_EQ(m.n, 2);
+    // Two seeds at each end: a step of 0.1π against seeds 0.2π apart (SE 0.1π each) is undecided;
+    // against seeds 0.02π apart it holds; rising by 0.1π does not hold.
+    const auto two_seeds = [&](double nonadh, double at12, double spread) {
+        return find_claim(evaluate_claims(study_of({{0, {}, omega_of(nonadh - spread / 2)}, {0, {}, omega_of(nonadh + spread / 2), 0.4, 4010},
+                                                    {12, {}, omega_of(at12 - spread / 2)}, {12, {}, omega_of(at12 + spread / 2), 0.4, 4010}})),
+                          "⟨Ω_tot⟩ falls as Ad grows")
+            .verdict;
+    };
+    EXPECT_EQ(two_seeds(2.3, 2.2, 0.2), Verdict::undecided);
+    EXPECT_EQ(two_seeds(2.3, 2.2, 0.02), Verdict::holds);
+    EXPECT_EQ(two_seeds(2.2, 2.3, 0.02), Verdict::fails);
     // Omega = (2 + 0.5 r) pi on r in [0.6, 1.4]: the line changes by 0.5 * 0.7 (the bin centres
     // used, 0.65 .. 1.35) / 2.5 = 14 % of its mean; and rising with Ad.
     const auto sloped = evaluate_claims(study_of({{12, {}, [](double r) { return (2 + 0.5 * r) * M_PI; }}, {0, {}, [](double) { return 2.0 * M_PI; }}}));
