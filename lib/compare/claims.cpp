@@ -423,6 +423,18 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                 &RunStats::p_c_bernoulli));
     out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12, &RunStats::rayleigh_scale,
                                 " r_p0"));
+    // The paper's Monte Carlo example at Ad = 12 (2.2π, 0.3, Rayleigh 1.28) is what it sets beside
+    // its σ = 0.4 beds (Fig. 7; Fig. 1a is σ = 0.4 too), so the same numbers on those beds alone,
+    // both distributions; the rows above take every σ at Ad = 12, as "set by Ad" would allow.
+    const RunPick ad12_sigma04 = [](const RunStats& r) { return r.key.ad == 12 && std::abs(r.key.sigma - 0.4) < 1e-9; };
+    out.push_back(numeric_claim(s, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (the paper's Fig. 7 beds)", "≈ 2.2π", paper::omega_ad12_over_pi, 0.05,
+                                ad12_sigma04, &RunStats::omega_mean, "π", 1 / M_PI));
+    out.push_back(numeric_claim(s, "p_c at Ad = 12, σ = 0.4, pooled ΣZ/Σn_b", "≈ 0.3", paper::p_c_ad12, 0.05, ad12_sigma04,
+                                &RunStats::p_c_pooled));
+    out.push_back(numeric_claim(s, "p_c at Ad = 12, σ = 0.4, Bernoulli (z_min = 2), as fitparams", "≈ 0.3", paper::p_c_ad12, 0.05,
+                                ad12_sigma04, &RunStats::p_c_bernoulli));
+    out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12, σ = 0.4", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12_sigma04,
+                                &RunStats::rayleigh_scale, " r_p0"));
     const RunPick adhesive = [](const RunStats& r) { return r.key.ad > 0; };
     out.push_back(numeric_claim(s, "p_c, adhesive (every Ad > 0), pooled ΣZ/Σn_b", "≈ 0.3, slightly different between Ad (Fig. 5c)",
                                 paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_pooled));

@@ -633,6 +633,22 @@ const Quantile uniform1 = [](double u) { return u; };
 const Quantile exponential = [](double u) { return -0.3 * std::log(1 - u); };        // mode at 0
 }  // namespace
 
+TEST(CompareClaims, TheMonteCarloExampleIsAlsoTestedOnThePapersBeds) {
+    // The paper's beds alone: σ = 0.4 at 2.2π and σ = 0.1 at 2.0π, two seeds each. Over every σ
+    // the mean is 2.1π (4 runs); the σ = 0.4 row takes its 2 runs, 2.2π with SE 0 (agrees).
+    const auto flat = [](double v) { return [v](double) { return v * M_PI; }; };
+    const auto mixed = evaluate_claims(study_of({{12, {}, flat(2.2)}, {12, {}, flat(2.2), 0.4, 4010}, {12, {}, flat(2.0), 0.1},
+                                                 {12, {}, flat(2.0), 0.1, 4010}}));
+    const Claim& every_sigma = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12");
+    EXPECT_EQ(every_sigma.n, 4);
+    EXPECT_NEAR(every_sigma.value, 2.1, 1e-9);
+    const Claim& papers = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (the paper's Fig. 7 beds)");
+    EXPECT_EQ(papers.n, 2);
+    EXPECT_NEAR(papers.value, 2.2, 1e-9);
+    EXPECT_NEAR(papers.se, 0, 1e-9);
+    EXPECT_EQ(papers.verdict, Verdict::agrees);
+}
+
 TEST(CompareClaims, TheGapLawClaimsFollowTheGapsDistribution) {
     // Rayleigh gaps (scale r_p0: mode r_p0) at Ad = 12 and 2.4, uniform ones on [0, r_p0] at 0.48
     // and non-adhesive: both claims hold; and two sigmas with the same gaps at one Ad: KS 0.
