@@ -70,7 +70,7 @@ done
 {
   echo "# The DEM-model gap: measured ingredients"
   echo
-  echo "scripts/model_gap.sh $root $out, $(date -u +%Y-%m-%dT%H:%MZ), sizetopo $(git describe --always --dirty 2>/dev/null || echo unknown); $CELLS model cells per run, seed 1."
+  echo "scripts/model_gap.sh $root $out, $(date -u +%Y-%m-%dT%H:%MZ), sizetopo $("$(dirname "$0")/version.sh"); $CELLS model cells per run, seed 1."
   echo
   /usr/bin/python3 scripts/model_gap.py "$out" "${cases[@]}"
 } > "$out/model_gap.md.tmp"

@@ -99,4 +99,4 @@ if [ -f "$dir/packing_render.png" ]; then
 fi
 echo
 echo
-echo "Made by \`make sample\` on $(date -u +%Y-%m-%dT%H:%M:%SZ) with sizetopo $(git describe --always --dirty 2>/dev/null || echo unknown)."
+echo "Made by \`make sample\` on $(date -u +%Y-%m-%dT%H:%M:%SZ) with sizetopo $("$(dirname "$0")/version.sh")."

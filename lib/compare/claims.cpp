@@ -256,73 +256,92 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
 }
 
 // Per case (distribution, sigma), per Ad (sorted, non-adhesive first): the estimate over its
-// seeds of `field`.
+// seeds of `field`, at the Ad where at least one seed has a finite value.
 std::map<std::pair<std::string, double>, std::map<double, Estimate>> series_by_case(const Study& s, double RunStats::*field) {
     std::map<std::pair<std::string, double>, std::map<double, std::vector<double>>> v;
     for (const auto& r : s.runs) v[{r.key.distribution, r.key.sigma}][r.key.ad].push_back(r.*field);
     std::map<std::pair<std::string, double>, std::map<double, Estimate>> out;
     for (auto& [size, at_ad] : v)
-        for (auto& [ad, x] : at_ad) out[size][ad] = across_runs(x);
+        for (auto& [ad, x] : at_ad)
+            if (const Estimate e = across_runs(x); e.n > 0) out[size][ad] = e;
     return out;
 }
 
 // A trend with Ad (the paper's Fig. 2 and 5 follow one size distribution through every Ad), so
 // it is read within each case, a distribution and sigma at two Ad or more: pooling every sigma at
 // Ad = 12 and non-adhesive against sigma = 0.4 alone in between would compare size
-// distributions, not Ad. Holds if in every such case the means fall step by step as Ad grows,
-// each step by more than 2 combined SE (a step with an end of one seed, no SE, counts by its
-// sign), and `end_check` passes at each case's largest Ad; does not hold if a step rises or an
-// end check fails; undecided where a step falls by less than 2 SE. The text lists the cases with
-// the most Ad values in full and counts the others.
+// distributions, not Ad. Each step from one Ad to the next larger is a fall or a rise beyond 2
+// combined SE (the SE of the end that has one when the other has a single seed), or within that:
+// a step with no SE at either end counts by its sign. Holds if every step of every case falls
+// beyond 2 SE and `end_check` passes at each case's largest Ad; does not hold if a step rises
+// beyond 2 SE or an end check fails; otherwise undecided. The text lists the cases with the most
+// Ad values in full and counts the others, naming those that do not fall.
 Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, double RunStats::*field, const std::string& extra_rule,
                      const std::function<bool(double last)>& end_check, double scale = 1, const std::string& unit = "") {
     Claim c;
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
-    std::size_t longest = 0;
     const auto series = series_by_case(s, field);
-    for (const auto& [size, e] : series) longest = std::max(longest, e.size());
-    bool falls = true, decided = true, ends_ok = true;
+    std::size_t longest = 0;
+    double largest_ad = -1;
+    for (const auto& [size, e] : series)
+        if (e.size() >= 2) longest = std::max(longest, e.size()), largest_ad = std::max(largest_ad, e.rbegin()->first);
+    enum class Step { falls, unclear, rises };
+    bool rises = false, unclear = false, ends_ok = true;
     int short_series = 0, short_falling = 0;
-    std::vector<double> largest_ad_means;
+    std::vector<std::string> not_falling;
+    std::vector<double> at_largest_ad;
     for (const auto& [size, e] : series) {
         if (e.size() < 2) continue;
         ++c.n;
-        bool this_falls = true;
+        const std::string name = style::size_label(size.first, size.second);
+        Step worst = Step::falls;
         std::string text;
         const Estimate* prev = nullptr;
         for (auto& [ad, est] : e) {
             text += (text.empty() ? "" : ", ") + style::ad_label(ad) + " " + num(est.mean * scale) + unit +
-                    (std::isfinite(est.se) ? " ± " + num(est.se * scale, 2) + unit : std::string());
+                    (std::isfinite(est.se) ? " ± " + num(est.se * scale, 2) + unit : std::string(" (1 seed)"));
             if (prev) {
-                const double step = prev->mean - est.mean, se = std::hypot(prev->se, est.se);
-                if (!(step > 0)) this_falls = false;
-                else if (std::isfinite(se) && step <= 2 * se) decided = false;
+                const double step = prev->mean - est.mean;
+                const double se = std::isfinite(prev->se) && std::isfinite(est.se) ? std::hypot(prev->se, est.se)
+                                  : std::isfinite(prev->se)                        ? prev->se
+                                                                                   : est.se;
+                const Step k = std::isfinite(se) ? (step > 2 * se ? Step::falls : step < -2 * se ? Step::rises : Step::unclear)
+                                                 : (step > 0 ? Step::falls : Step::rises);
+                worst = std::max(worst, k);
             }
             prev = &est;
         }
-        falls = falls && this_falls;
-        ends_ok = ends_ok && end_check(e.rbegin()->second.mean);
-        largest_ad_means.push_back(e.rbegin()->second.mean * scale);
+        rises = rises || worst == Step::rises;
+        unclear = unclear || worst == Step::unclear;
+        const bool end = end_check(e.rbegin()->second.mean);
+        ends_ok = ends_ok && end;
+        if (e.rbegin()->first == largest_ad) at_largest_ad.push_back(e.rbegin()->second.mean * scale);
         if (e.size() == longest) {
-            c.ours += (c.ours.empty() ? "" : "; ") + style::size_label(size.first, size.second) + ": " + text;
+            c.ours += (c.ours.empty() ? "" : "; ") + name + ": " + text;
         } else {
             ++short_series;
-            short_falling += this_falls;
+            if (worst == Step::falls && end) ++short_falling;
+            else not_falling.push_back(name + (worst == Step::rises ? " rises" : worst == Step::unclear ? " within 2 SE" : " fails the end check"));
         }
     }
     if (c.n == 0) {
         c.verdict = Verdict::no_data;
         c.ours = s.runs.empty() ? "no runs" : "no case at two Ad";
     } else {
-        if (short_series)
-            c.ours += "; " + std::to_string(short_series) + " more case" + (short_series == 1 ? "" : "s") + " at fewer Ad: falling in " +
-                      std::to_string(short_falling);
-        c.value = mean_of(largest_ad_means);
-        c.verdict = !falls || !ends_ok ? Verdict::fails : decided ? Verdict::holds : Verdict::undecided;
+        if (short_series) {
+            c.ours += "; " + std::to_string(short_series) + " more case" + (short_series == 1 ? "" : "s") + " at fewer Ad: " +
+                      std::to_string(short_falling) + " of " + std::to_string(short_series) + " falling";
+            for (size_t i = 0; i < not_falling.size(); ++i) c.ours += (i ? ", " : " (") + not_falling[i];
+            if (!not_falling.empty()) c.ours += ")";
+        }
+        c.value = mean_of(at_largest_ad);  // the cases that reach the study's largest Ad, there
+        c.verdict = rises || !ends_ok ? Verdict::fails : unclear ? Verdict::undecided : Verdict::holds;
     }
-    c.rule = "within each case (distribution and σ) at ≥ 2 Ad, mean ± SE over its seeds; holds if the means fall as Ad grows in every "
-             "case, each step > 2 combined SE (a step without SE counts by its sign)" + extra_rule;
+    c.rule = "within each case (distribution and σ) at ≥ 2 Ad, mean ± SE over its seeds, step by step as Ad grows; holds if every step "
+             "of every case falls by > 2 combined SE (the one SE known if an end has one seed; by its sign if neither has an SE)" +
+             extra_rule + "; does not hold if a step rises by more" + (extra_rule.empty() ? "" : " or that check fails") +
+             "; undecided otherwise";
     return c;
 }
 
@@ -427,13 +446,13 @@ std::vector<Claim> evaluate_claims(const Study& s) {
     // its σ = 0.4 beds (Fig. 7; Fig. 1a is σ = 0.4 too), so the same numbers on those beds alone,
     // both distributions; the rows above take every σ at Ad = 12, as "set by Ad" would allow.
     const RunPick ad12_sigma04 = [](const RunStats& r) { return r.key.ad == 12 && std::abs(r.key.sigma - 0.4) < 1e-9; };
-    out.push_back(numeric_claim(s, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (the paper's Fig. 7 beds)", "≈ 2.2π", paper::omega_ad12_over_pi, 0.05,
+    out.push_back(numeric_claim(s, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (both distributions)", "≈ 2.2π", paper::omega_ad12_over_pi, 0.05,
                                 ad12_sigma04, &RunStats::omega_mean, "π", 1 / M_PI));
-    out.push_back(numeric_claim(s, "p_c at Ad = 12, σ = 0.4, pooled ΣZ/Σn_b", "≈ 0.3", paper::p_c_ad12, 0.05, ad12_sigma04,
+    out.push_back(numeric_claim(s, "p_c at Ad = 12, σ = 0.4 (both distributions), pooled ΣZ/Σn_b", "≈ 0.3", paper::p_c_ad12, 0.05, ad12_sigma04,
                                 &RunStats::p_c_pooled));
-    out.push_back(numeric_claim(s, "p_c at Ad = 12, σ = 0.4, Bernoulli (z_min = 2), as fitparams", "≈ 0.3", paper::p_c_ad12, 0.05,
+    out.push_back(numeric_claim(s, "p_c at Ad = 12, σ = 0.4 (both distributions), Bernoulli (z_min = 2), as fitparams", "≈ 0.3", paper::p_c_ad12, 0.05,
                                 ad12_sigma04, &RunStats::p_c_bernoulli));
-    out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12, σ = 0.4", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12_sigma04,
+    out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12, σ = 0.4 (both distributions)", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12_sigma04,
                                 &RunStats::rayleigh_scale, " r_p0"));
     const RunPick adhesive = [](const RunStats& r) { return r.key.ad > 0; };
     out.push_back(numeric_claim(s, "p_c, adhesive (every Ad > 0), pooled ΣZ/Σn_b", "≈ 0.3, slightly different between Ad (Fig. 5c)",
@@ -546,11 +565,17 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                    [](size_t, size_t) { return true; }, true));
     out.push_back(same_curve_claim(s, "⟨φ_local⟩(r): one curve per Ad whatever σ and distribution", "one curve per Ad (Fig. 2a)", phi,
                                    [&](size_t i, size_t j) { return s.cases[i].key.ad == s.cases[j].key.ad; }, true));
-    out.push_back(same_curve_claim(s, "⟨φ_local⟩(r): Ad = 0.015 close to non-adhesive", "quite close (Fig. 2a)", phi,
-                                   [&](size_t i, size_t j) {
-                                       const double a = s.cases[i].key.ad, b = s.cases[j].key.ad;
-                                       return (a == 0 && b == 0.015) || (b == 0 && a == 0.015);
-                                   }, true));
+    // Ad = 0.015 against non-adhesive: each size distribution against itself (a profile depends on
+    // σ, the row above; across σ the pair would measure σ, not Ad).
+    const auto low_ad_pair = [&](size_t i, size_t j) {
+        const CaseKey &a = s.cases[i].key, &b = s.cases[j].key;
+        return a.distribution == b.distribution && a.sigma == b.sigma && ((a.ad == 0 && b.ad == 0.015) || (b.ad == 0 && a.ad == 0.015));
+    };
+    const auto same_size = [](Claim c) {
+        c.rule = "pairs of one distribution and σ; " + c.rule;
+        return c;
+    };
+    out.push_back(same_size(same_curve_claim(s, "⟨φ_local⟩(r): Ad = 0.015 close to non-adhesive", "quite close (Fig. 2a)", phi, low_ad_pair, true)));
     out.push_back(monotone_claim(s, "global φ rises as Ad falls", "⟨φ_local⟩(r) rises as Ad falls (Fig. 2a)", &RunStats::phi_global, "",
                                  [](double) { return true; }));
     out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): one curve for all Ad ≥ 0.48", "one curve (Fig. 2b)", z,
@@ -560,18 +585,14 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                        const double a = s.cases[i].key.ad, b = s.cases[j].key.ad;
                                        return (a == 0 && b >= 0.48) || (b == 0 && a >= 0.48);
                                    }, false));
-    out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): Ad = 0.015 close to non-adhesive", "close (Fig. 2b)", z,
-                                   [&](size_t i, size_t j) {
-                                       const double a = s.cases[i].key.ad, b = s.cases[j].key.ad;
-                                       return (a == 0 && b == 0.015) || (b == 0 && a == 0.015);
-                                   }, true));
+    out.push_back(same_size(same_curve_claim(s, "⟨Z_local⟩(r): Ad = 0.015 close to non-adhesive", "close (Fig. 2b)", z, low_ad_pair, true)));
     // Global values against the adhesive loose packing (ALP) limits phi = 1/8, Z = 2 (Liu et al.
     // 2015, the paper's ref. Liu15) and random loose packing (Onoda & Liniger 1990: 0.555; Song,
     // Wang & Makse 2008: 0.536).
     out.push_back(monotone_claim(s, "global φ falls towards 1/8 (ALP) as Ad grows", "φ → 1/8 as Ad grows", &RunStats::phi_global,
-                                 "; and each case's φ at its largest Ad > 1/8", [](double last) { return last > literature::alp_phi; }));
+                                 ", and each case's φ at its largest Ad > 1/8", [](double last) { return last > literature::alp_phi; }));
     out.push_back(monotone_claim(s, "⟨Z⟩ falls towards 2 (ALP) as Ad grows", "Z → 2 as Ad grows", &RunStats::z_mean,
-                                 "; and each case's ⟨Z⟩ at its largest Ad > 2", [](double last) { return last > literature::alp_z; }));
+                                 ", and each case's ⟨Z⟩ at its largest Ad > 2", [](double last) { return last > literature::alp_z; }));
     {
         constexpr double mid = 0.5 * (literature::rlp_phi_lo + literature::rlp_phi_hi), half = 0.5 * (literature::rlp_phi_hi - literature::rlp_phi_lo);
         Claim c = numeric_claim(s, "global φ, non-adhesive, vs random loose packing", "near RLP, 0.536–0.555", mid, half, nonadh,

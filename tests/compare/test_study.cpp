@@ -612,13 +612,13 @@ const Claim& find_claim(const std::vector<Claim>& claims, const std::string& nam
     return *it;
 }
 // One run per (Ad, gap law, Omega(r)), Gaussian sigma 0.4 unless given; each with the same model.
-struct RunSpec { double ad; Quantile gap; std::function<double(double)> omega; double sigma = 0.4; int n = 4000; };  // n apart: seeds of one case
+struct RunSpec { double ad; Quantile gap; std::function<double(double)> omega; double sigma = 0.4; int n = 4000; double phi_lo = 0.3; };  // n apart: seeds of one case
 Study study_of(const std::vector<RunSpec>& specs) {
     CompareOptions o;
     int k = 0;
     for (const auto& r : specs) {
         const std::string p = dir() + "/spec" + std::to_string(k++) + ".h5";
-        write_local(p, "gaussian", r.sigma, r.ad, 0.3, 10, 12, 4, 6, r.n, r.gap, r.omega);
+        write_local(p, "gaussian", r.sigma, r.ad, r.phi_lo, 10, 12, 4, 6, r.n, r.gap, r.omega);
         o.dem.push_back(p);
     }
     write_model(dir() + "/mspec.h5", "gaussian", 0.4, "sigma=0.4,distribution=gaussian");
@@ -642,7 +642,7 @@ TEST(CompareClaims, TheMonteCarloExampleIsAlsoTestedOnThePapersBeds) {
     const Claim& every_sigma = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12");
     EXPECT_EQ(every_sigma.n, 4);
     EXPECT_NEAR(every_sigma.value, 2.1, 1e-9);
-    const Claim& papers = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (the paper's Fig. 7 beds)");
+    const Claim& papers = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (both distributions)");
     EXPECT_EQ(papers.n, 2);
     EXPECT_NEAR(papers.value, 2.2, 1e-9);
     EXPECT_NEAR(papers.se, 0, 1e-9);
@@ -734,7 +734,7 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     EXPECT_NEAR(f.value, 0, 1e-9);
     const Claim& falls = find_claim(flat, "⟨Ω_tot⟩ falls as Ad grows");
     EXPECT_EQ(falls.verdict, Verdict::holds);  // one run per Ad: steps without an SE count by their sign
-    EXPECT_NE(falls.ours.find("Gaussian σ = 0.4: non-adhesive 3.2π, Ad = 12 2.2π"), std::string::npos) << falls.ours;
+    EXPECT_NE(falls.ours.find("Gaussian σ = 0.4: non-adhesive 3.2π (1 seed), Ad = 12 2.2π (1 seed)"), std::string::npos) << falls.ours;
     EXPECT_NEAR(falls.value, 2.2, 1e-9);
     EXPECT_EQ(falls.n, 1);
     // Within each case, not pooled over cases: σ = 0.4 falls from 3.3π (non-adhesive) to 3.2π
@@ -757,6 +757,35 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     EXPECT_EQ(two_seeds(2.3, 2.2, 0.2), Verdict::undecided);
     EXPECT_EQ(two_seeds(2.3, 2.2, 0.02), Verdict::holds);
     EXPECT_EQ(two_seeds(2.2, 2.3, 0.02), Verdict::fails);
+    EXPECT_EQ(two_seeds(2.2, 2.25, 0.2), Verdict::undecided) << "a rise within 2 SE";
+    // One seed at Ad = 12 against two 0.2π apart non-adhesive (SE 0.1π): a fall of 0.1π is within
+    // the known SE's 2, so undecided, not counted by its sign.
+    const auto one_end = evaluate_claims(study_of({{0, {}, omega_of(2.2)}, {0, {}, omega_of(2.4), 0.4, 4010}, {12, {}, omega_of(2.2)}}));
+    EXPECT_EQ(find_claim(one_end, "⟨Ω_tot⟩ falls as Ad grows").verdict, Verdict::undecided);
+    // Every case counts: σ = 0.4 falls, σ = 0.1 rises (one seed each, by sign): does not hold, and
+    // the shorter case is named.
+    const auto one_rises = evaluate_claims(study_of({{0, {}, omega_of(3.2)}, {0.48, {}, omega_of(2.9)}, {12, {}, omega_of(2.2)},
+                                                     {0, {}, omega_of(2.0), 0.1}, {12, {}, omega_of(2.3), 0.1}}));
+    const Claim& r = find_claim(one_rises, "⟨Ω_tot⟩ falls as Ad grows");
+    EXPECT_EQ(r.verdict, Verdict::fails);
+    EXPECT_NE(r.ours.find("1 more case at fewer Ad: 0 of 1 falling (Gaussian σ = 0.1 rises)"), std::string::npos) << r.ours;
+    EXPECT_NEAR(r.value, 2.25, 1e-9) << "both cases reach Ad = 12";
+    // An Ad without a finite value (both seeds NaN) leaves the series: σ = 0.4 is read from
+    // non-adhesive to Ad = 12 (falls); σ = 0.1 keeps one Ad and drops out (n = 1).
+    const auto nan_ad = evaluate_claims(study_of({{0, {}, omega_of(3.2)}, {0.48, {}, omega_of(NAN)}, {0.48, {}, omega_of(NAN), 0.4, 4010},
+                                                  {12, {}, omega_of(2.2)}, {0, {}, omega_of(3.0), 0.1}, {12, {}, omega_of(NAN), 0.1}}));
+    const Claim& nn = find_claim(nan_ad, "⟨Ω_tot⟩ falls as Ad grows");
+    EXPECT_EQ(nn.verdict, Verdict::holds) << nn.ours;
+    EXPECT_EQ(nn.n, 1);
+    EXPECT_NEAR(nn.value, 2.2, 1e-9);
+    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.2)}})), "⟨Ω_tot⟩ falls as Ad grows").verdict, Verdict::no_data);
+    // Ad = 0.015 against non-adhesive, each size distribution against itself: σ = 0.4 at both Ad
+    // with one φ_local profile holds, though σ = 0.1 non-adhesive is far denser (across σ the
+    // pair would measure σ).
+    const auto low = evaluate_claims(study_of({{0, {}, {}}, {0.015, {}, {}}, {0, {}, {}, 0.1, 4000, 0.5}}));
+    const Claim& close = find_claim(low, "⟨φ_local⟩(r): Ad = 0.015 close to non-adhesive");
+    EXPECT_EQ(close.n, 1);
+    EXPECT_EQ(close.verdict, Verdict::holds) << close.ours;
     // Omega = (2 + 0.5 r) pi on r in [0.6, 1.4]: the line changes by 0.5 * 0.7 (the bin centres
     // used, 0.65 .. 1.35) / 2.5 = 14 % of its mean; and rising with Ad.
     const auto sloped = evaluate_claims(study_of({{12, {}, [](double r) { return (2 + 0.5 * r) * M_PI; }}, {0, {}, [](double) { return 2.0 * M_PI; }}}));
