@@ -255,18 +255,6 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
     return c;
 }
 
-// Per case (distribution, sigma), per Ad (sorted, non-adhesive first): the estimate over its
-// seeds of `field`, at the Ad where at least one seed has a finite value.
-std::map<std::pair<std::string, double>, std::map<double, Estimate>> series_by_case(const Study& s, double RunStats::*field) {
-    std::map<std::pair<std::string, double>, std::map<double, std::vector<double>>> v;
-    for (const auto& r : s.runs) v[{r.key.distribution, r.key.sigma}][r.key.ad].push_back(r.*field);
-    std::map<std::pair<std::string, double>, std::map<double, Estimate>> out;
-    for (auto& [size, at_ad] : v)
-        for (auto& [ad, x] : at_ad)
-            if (const Estimate e = across_runs(x); e.n > 0) out[size][ad] = e;
-    return out;
-}
-
 // A trend with Ad (the paper's Fig. 2 and 5 follow one size distribution through every Ad), so
 // it is read within each case, a distribution and sigma at two Ad or more: pooling every sigma at
 // Ad = 12 and non-adhesive against sigma = 0.4 alone in between would compare size
@@ -276,12 +264,16 @@ std::map<std::pair<std::string, double>, std::map<double, Estimate>> series_by_c
 // beyond 2 SE and `end_check` passes at each case's largest Ad; does not hold if a step rises
 // beyond 2 SE or an end check fails; otherwise undecided. The text lists the cases with the most
 // Ad values in full and counts the others, naming those that do not fall.
-Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, double RunStats::*field, const std::string& extra_rule,
-                     const std::function<bool(double last)>& end_check, double scale = 1, const std::string& unit = "") {
+Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, Estimate CaseOverSeeds::*field, const std::string& extra_rule,
+                     const std::function<bool(double last)>& end_check, const std::string& unit = "") {
     Claim c;
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
-    const auto series = series_by_case(s, field);
+    // Per size distribution, per Ad (non-adhesive first): the case's estimate over its seeds, at
+    // the Ad where a seed has a finite value.
+    std::map<std::pair<std::string, double>, std::map<double, Estimate>> series;
+    for (const auto& k : cases_over_seeds(s))
+        if ((k.*field).n > 0) series[{k.key.distribution, k.key.sigma}][k.key.ad] = k.*field;
     std::size_t longest = 0;
     double largest_ad = -1;
     for (const auto& [size, e] : series)
@@ -299,8 +291,8 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         std::string text;
         const Estimate* prev = nullptr;
         for (auto& [ad, est] : e) {
-            text += (text.empty() ? "" : ", ") + style::ad_label(ad) + " " + num(est.mean * scale) + unit +
-                    (std::isfinite(est.se) ? " ± " + num(est.se * scale, 2) + unit : std::string(" (1 seed)"));
+            text += (text.empty() ? "" : ", ") + style::ad_label(ad) + " " + num(est.mean) + unit +
+                    (std::isfinite(est.se) ? " ± " + num(est.se, 2) + unit : std::string(" (1 seed)"));
             if (prev) {
                 const double step = prev->mean - est.mean;
                 const double se = std::isfinite(prev->se) && std::isfinite(est.se) ? std::hypot(prev->se, est.se)
@@ -316,7 +308,7 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         unclear = unclear || worst == Step::unclear;
         const bool end = end_check(e.rbegin()->second.mean);
         ends_ok = ends_ok && end;
-        if (e.rbegin()->first == largest_ad) at_largest_ad.push_back(e.rbegin()->second.mean * scale);
+        if (e.rbegin()->first == largest_ad) at_largest_ad.push_back(e.rbegin()->second.mean);
         if (e.size() == longest) {
             c.ours += (c.ours.empty() ? "" : "; ") + name + ": " + text;
         } else {
@@ -459,8 +451,8 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                 paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_pooled));
     out.push_back(numeric_claim(s, "p_c, adhesive (every Ad > 0), Bernoulli, as fitparams", "≈ 0.3, slightly different between Ad (Fig. 5c)",
                                 paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_bernoulli));
-    out.push_back(monotone_claim(s, "⟨Ω_tot⟩ falls as Ad grows", "from ≈ 3.2π (non-adhesive) to ≈ 2.2π (Fig. 5b)", &RunStats::omega_mean, "",
-                                 [](double) { return true; }, 1 / M_PI, "π"));
+    out.push_back(monotone_claim(s, "⟨Ω_tot⟩ falls as Ad grows", "from ≈ 3.2π (non-adhesive) to ≈ 2.2π (Fig. 5b)", &CaseOverSeeds::omega_over_pi, "",
+                                 [](double) { return true; }, "π"));
     {
         // The model draws neighbours until one constant Omega*_tot (the paper, after Clusel et al.
         // 2009 and Newhall et al. 2011): a <Omega_tot> that changes with r biases n_b(r).
@@ -576,7 +568,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         return c;
     };
     out.push_back(same_size(same_curve_claim(s, "⟨φ_local⟩(r): Ad = 0.015 close to non-adhesive", "quite close (Fig. 2a)", phi, low_ad_pair, true)));
-    out.push_back(monotone_claim(s, "global φ rises as Ad falls", "⟨φ_local⟩(r) rises as Ad falls (Fig. 2a)", &RunStats::phi_global, "",
+    out.push_back(monotone_claim(s, "global φ rises as Ad falls", "⟨φ_local⟩(r) rises as Ad falls (Fig. 2a)", &CaseOverSeeds::phi_global, "",
                                  [](double) { return true; }));
     out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): one curve for all Ad ≥ 0.48", "one curve (Fig. 2b)", z,
                                    [&](size_t i, size_t j) { return s.cases[i].key.ad >= 0.48 && s.cases[j].key.ad >= 0.48; }, true));
@@ -589,9 +581,9 @@ std::vector<Claim> evaluate_claims(const Study& s) {
     // Global values against the adhesive loose packing (ALP) limits phi = 1/8, Z = 2 (Liu et al.
     // 2015, the paper's ref. Liu15) and random loose packing (Onoda & Liniger 1990: 0.555; Song,
     // Wang & Makse 2008: 0.536).
-    out.push_back(monotone_claim(s, "global φ falls towards 1/8 (ALP) as Ad grows", "φ → 1/8 as Ad grows", &RunStats::phi_global,
+    out.push_back(monotone_claim(s, "global φ falls towards 1/8 (ALP) as Ad grows", "φ → 1/8 as Ad grows", &CaseOverSeeds::phi_global,
                                  ", and each case's φ at its largest Ad > 1/8", [](double last) { return last > literature::alp_phi; }));
-    out.push_back(monotone_claim(s, "⟨Z⟩ falls towards 2 (ALP) as Ad grows", "Z → 2 as Ad grows", &RunStats::z_mean,
+    out.push_back(monotone_claim(s, "⟨Z⟩ falls towards 2 (ALP) as Ad grows", "Z → 2 as Ad grows", &CaseOverSeeds::z_mean,
                                  ", and each case's ⟨Z⟩ at its largest Ad > 2", [](double last) { return last > literature::alp_z; }));
     {
         constexpr double mid = 0.5 * (literature::rlp_phi_lo + literature::rlp_phi_hi), half = 0.5 * (literature::rlp_phi_hi - literature::rlp_phi_lo);
