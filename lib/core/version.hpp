@@ -3,8 +3,8 @@
 // It is a 64-byte array in a section of its own, .sizetopo.version, so that two builds of the same
 // code at different commits differ in that section and the build id only: scripts/code_stamp.sh
 // hashes a binary without them, and the study's fits, model runs and report re-run when a tool's
-// code changed, not whenever a commit relinked it. A version of 64 characters or more does not
-// compile.
+// code changed, not whenever a commit relinked it. scripts/version.sh keeps the version within 63
+// characters.
 #pragma once
 namespace sizetopo {
 const char* version_string();
