@@ -134,6 +134,43 @@ Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, d
     return c;
 }
 
+// A number the paper gives for a range of Ad at once ("around 0.3 for the adhesive particles,
+// slightly different between Ad"): each Ad's runs against it, as numeric_claim, so that the
+// study's mix of Ad (the subset has nine σ at Ad = 12 and one at each Ad between) cannot make a
+// mean over Ad agree where the single Ad do not. Agrees if every Ad agrees, differs if one
+// differs, undecided otherwise; its number (value, se) is the Ad farthest from the paper's.
+Claim per_ad_claim(const Study& s, std::string claim, std::string paper_text, double expected, double rounding, const RunPick& which,
+                   double RunStats::*field) {
+    Claim c;
+    c.claim = std::move(claim);
+    c.paper = std::move(paper_text);
+    c.expected = expected;
+    std::map<double, std::vector<double>> by_ad;
+    for (const auto& r : s.runs) if (which(r)) by_ad[r.key.ad].push_back(r.*field);
+    int with_data = 0, agreeing = 0, differing = 0;
+    double farthest = -1;
+    for (const auto& [ad, values] : by_ad) {
+        const Estimate e = across_runs(values);
+        const Verdict v = numeric_verdict(e, expected, rounding);
+        if (v == Verdict::no_data) continue;
+        ++with_data;
+        agreeing += v == Verdict::agrees;
+        differing += v == Verdict::differs;
+        c.n += e.n;
+        c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + " " + estimate_text(e) + ", " + verdict_text(v);
+        if (std::abs(e.mean - expected) > farthest) {
+            farthest = std::abs(e.mean - expected);
+            c.value = e.mean;
+            c.se = e.se;
+        }
+    }
+    if (with_data > 0) c.ours += "; " + std::to_string(agreeing) + " of " + std::to_string(with_data) + " Ad agree";
+    c.verdict = with_data == 0 ? Verdict::no_data : differing > 0 ? Verdict::differs : agreeing == with_data ? Verdict::agrees : Verdict::undecided;
+    c.rule = "the runs at each Ad, mean ± SE; agrees if |ours − paper| ≤ 2 SE + " + num(rounding) +
+             " (half the paper's last digit) at every Ad, differs if it is more at one; each run one measurement";
+    return c;
+}
+
 // The profiles of the study's cases for one quantity.
 std::vector<Profile> profiles(const Study& s, std::vector<double> DemCase::*field) {
     std::vector<Profile> p;
@@ -447,10 +484,10 @@ std::vector<Claim> evaluate_claims(const Study& s) {
     out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12, σ = 0.4 (both distributions)", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12_sigma04,
                                 &RunStats::rayleigh_scale, " r_p0"));
     const RunPick adhesive = [](const RunStats& r) { return r.key.ad > 0; };
-    out.push_back(numeric_claim(s, "p_c, adhesive (every Ad > 0), pooled ΣZ/Σn_b", "≈ 0.3, slightly different between Ad (Fig. 5c)",
-                                paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_pooled));
-    out.push_back(numeric_claim(s, "p_c, adhesive (every Ad > 0), Bernoulli, as fitparams", "≈ 0.3, slightly different between Ad (Fig. 5c)",
-                                paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_bernoulli));
+    out.push_back(per_ad_claim(s, "p_c, adhesive (each Ad > 0), pooled ΣZ/Σn_b", "≈ 0.3, slightly different between Ad (Fig. 5c)",
+                               paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_pooled));
+    out.push_back(per_ad_claim(s, "p_c, adhesive (each Ad > 0), Bernoulli, as fitparams", "≈ 0.3, slightly different between Ad (Fig. 5c)",
+                               paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_bernoulli));
     out.push_back(monotone_claim(s, "⟨Ω_tot⟩ falls as Ad grows", "from ≈ 3.2π (non-adhesive) to ≈ 2.2π (Fig. 5b)", &CaseOverSeeds::omega_over_pi, "",
                                  [](double) { return true; }, "π"));
     {

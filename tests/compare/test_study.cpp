@@ -793,9 +793,40 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     EXPECT_EQ(s.verdict, Verdict::fails);
     EXPECT_NEAR(s.value, 0.5 * 0.7 / 2.5, 0.01);
     EXPECT_EQ(find_claim(sloped, "⟨Ω_tot⟩ falls as Ad grows").verdict, Verdict::fails);
-    // p_c over every adhesive run: three seeds at Ad = 12 (5/11) and one at 2.4 (6/12).
+    // p_c of the adhesive runs, Ad by Ad: three seeds at Ad = 12 (5/11, SE 0: differs from 0.3)
+    // and one at 2.4 (6/12, no SE); the number is the Ad farthest from 0.3. (A copy: the claims
+    // are a temporary.)
     const Study two = two_case_study(3);
-    const Claim& pc = find_claim(evaluate_claims(two), "p_c, adhesive (every Ad > 0), pooled ΣZ/Σn_b");
+    const Claim pc = find_claim(evaluate_claims(two), "p_c, adhesive (each Ad > 0), pooled ΣZ/Σn_b");
     EXPECT_EQ(pc.n, 4);
-    EXPECT_NEAR(pc.value, (3 * 5.0 / 11 + 0.5) / 4, 1e-12);
+    EXPECT_EQ(pc.verdict, Verdict::differs);
+    EXPECT_NEAR(pc.value, 0.5, 1e-12);
+    EXPECT_NE(pc.ours.find("Ad = 2.4 0.5 (no SE) (1 run), undecided"), std::string::npos) << pc.ours;
+}
+
+TEST(CompareClaims, AdhesivePcIsReadAdByAdNotAsAMeanOverTheStudysMixOfAd) {
+    // p_c 0.2 at Ad = 12 and 0.4 at Ad = 0.48, two seeds each: the mean over the four runs is
+    // 0.3 ± 0.058 and would agree with the paper's 0.3; each Ad alone is 0.1 off with SE 0.
+    auto study = [](double z12, double z048) {
+        CompareOptions o;
+        int k = 0;
+        for (auto [ad, z] : {std::pair{12.0, z12}, {0.48, z048}})
+            for (int seed = 0; seed < 2; ++seed) {
+                const std::string p = dir() + "/pc" + std::to_string(k++) + ".h5";
+                write_local(p, "gaussian", 0.4, ad, 0.3, 10, 10, z, z, 4000 + 10 * seed);
+                o.dem.push_back(p);
+            }
+        write_model(dir() + "/mpc.h5", "gaussian", 0.4, "sigma=0.4,distribution=gaussian");
+        o.model = {dir() + "/mpc.h5"};
+        o.report = dir() + "/compare/report.md";
+        return load_study(o);
+    };
+    const Claim split = find_claim(evaluate_claims(study(2, 4)), "p_c, adhesive (each Ad > 0), pooled ΣZ/Σn_b");
+    EXPECT_EQ(split.verdict, Verdict::differs) << split.ours;
+    EXPECT_EQ(split.n, 4);
+    EXPECT_NEAR(std::abs(split.value - 0.3), 0.1, 1e-12);
+    EXPECT_NE(split.ours.find("0 of 2 Ad agree"), std::string::npos) << split.ours;
+    const Claim both = find_claim(evaluate_claims(study(3, 3)), "p_c, adhesive (each Ad > 0), pooled ΣZ/Σn_b");
+    EXPECT_EQ(both.verdict, Verdict::agrees) << both.ours;
+    EXPECT_NE(both.ours.find("Ad = 0.48 0.3 ± 0 (2 runs), agrees; Ad = 12 0.3 ± 0 (2 runs), agrees; 2 of 2 Ad agree"), std::string::npos) << both.ours;
 }
