@@ -69,6 +69,7 @@ std::string verdict_text(Verdict v) {
     switch (v) {
         case Verdict::agrees: return "agrees";
         case Verdict::differs: return "differs";
+        case Verdict::partly: return "partly";
         case Verdict::holds: return "holds";
         case Verdict::fails: return "does not hold";
         case Verdict::undecided: return "undecided";
@@ -79,8 +80,10 @@ std::string verdict_text(Verdict v) {
 
 Verdict numeric_verdict(const Estimate& ours, double expected, double rounding) {
     if (ours.n == 0) return Verdict::no_data;
+    const double d = std::abs(ours.mean - expected);
+    if (d <= rounding) return Verdict::agrees;  // whatever the SE: the rule below holds for any SE >= 0
     if (!std::isfinite(ours.se)) return Verdict::undecided;
-    return std::abs(ours.mean - expected) <= 2 * ours.se + rounding ? Verdict::agrees : Verdict::differs;
+    return d <= 2 * ours.se + rounding ? Verdict::agrees : Verdict::differs;
 }
 
 double profile_distance(const Profile& a, const Profile& b, double min_count) {
@@ -101,73 +104,67 @@ double profile_distance(const Profile& a, const Profile& b, double min_count) {
 
 namespace {
 std::string num(double v, int digits = 3) { return style::shown(v, digits); }
-// "2.08π ± 0.012π (4 runs)" style text of an estimate (scale 1/π gives the π unit).
-std::string estimate_text(const Estimate& e, const std::string& unit = "", double scale = 1) {
-    if (e.n == 0) return "–";
-    std::string s = num(e.mean * scale) + unit;
-    s += std::isfinite(e.se) ? " ± " + num(e.se * scale, 2) + unit : std::string(" (no SE)");
-    return s + " (" + std::to_string(e.n) + (e.n == 1 ? " run)" : " runs)");
-}
+using CasePick = std::function<bool(const CaseKey&)>;
 
-using RunPick = std::function<bool(const RunStats&)>;
-Estimate pick(const Study& s, const RunPick& which, double RunStats::*field) {
-    std::vector<double> v;
-    for (const auto& r : s.runs) if (which(r)) v.push_back(r.*field);
-    return across_runs(v);
-}
-
-Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, double expected, double rounding, const RunPick& which,
-                    double RunStats::*field, const std::string& unit = "", double scale = 1) {
-    Claim c;
-    c.claim = std::move(claim);
-    c.paper = std::move(paper_text);
-    const Estimate e = pick(s, which, field);
-    c.value = e.mean * scale;
-    c.se = e.se * scale;
-    c.n = e.n;
-    c.expected = expected;
-    c.ours = estimate_text(e, unit, scale);
-    c.verdict = numeric_verdict(Estimate{e.mean * scale, e.se * scale, e.n}, expected, rounding);
-    if (std::isfinite(c.value) && c.verdict != Verdict::no_data)
-        c.ours += ", " + std::string(c.value >= expected ? "+" : "−") + num(std::abs(c.value / expected - 1) * 100, 2) + " %";
-    c.rule = "agrees if |ours − paper| ≤ 2 SE + " + num(rounding) + unit + " (half the paper's last digit); each run one measurement";
-    return c;
-}
-
-// A number the paper gives for a range of Ad at once ("around 0.3 for the adhesive particles,
-// slightly different between Ad"): each Ad's runs against it, as numeric_claim, so that the
-// study's mix of Ad (the subset has nine σ at Ad = 12 and one at each Ad between) cannot make a
-// mean over Ad agree where the single Ad do not. Agrees if every Ad agrees, differs if one
-// differs, undecided otherwise; its number (value, se) is the Ad farthest from the paper's.
-Claim per_ad_claim(const Study& s, std::string claim, std::string paper_text, double expected, double rounding, const RunPick& which,
-                   double RunStats::*field) {
+// A number of the paper's against each case (distribution, σ, Ad) the claim speaks of, by the
+// case's mean ± SE over its seeds. Runs of different cases are not repeats of one measurement:
+// pooled, their SE would measure how the cases differ (σ moves ⟨Ω_tot⟩ and p_c at one Ad) and
+// the study's mix of cases (nine σ at Ad = 12, one in between) would set the mean. The row agrees
+// if every case agrees, partly if some agree and some differ, differs if none agrees and one
+// differs, undecided otherwise. Its number is the mean of the case means, ± their SE (one case:
+// its own SE over seeds; n: cases).
+Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, double expected, double rounding, const CasePick& which,
+                    Estimate CaseOverSeeds::*field, const std::string& unit = "",
+                    const std::string& tolerance = "") {
     Claim c;
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
     c.expected = expected;
-    std::map<double, std::vector<double>> by_ad;
-    for (const auto& r : s.runs) if (which(r)) by_ad[r.key.ad].push_back(r.*field);
-    int with_data = 0, agreeing = 0, differing = 0;
-    double farthest = -1;
-    for (const auto& [ad, values] : by_ad) {
-        const Estimate e = across_runs(values);
+    struct Judged { const CaseOverSeeds* k; Estimate e; Verdict v; };
+    std::vector<Judged> judged;
+    const std::vector<CaseOverSeeds> cases = cases_over_seeds(s);
+    for (const auto& k : cases) {
+        if (!which(k.key)) continue;
+        const Estimate& e = k.*field;
         const Verdict v = numeric_verdict(e, expected, rounding);
-        if (v == Verdict::no_data) continue;
-        ++with_data;
-        agreeing += v == Verdict::agrees;
-        differing += v == Verdict::differs;
-        c.n += e.n;
-        c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + " " + estimate_text(e) + ", " + verdict_text(v);
-        if (std::abs(e.mean - expected) > farthest) {
-            farthest = std::abs(e.mean - expected);
-            c.value = e.mean;
-            c.se = e.se;
+        if (v != Verdict::no_data) judged.push_back({&k, e, v});
+    }
+    const auto count = [&](Verdict v) { return int(std::count_if(judged.begin(), judged.end(), [v](const Judged& j) { return j.v == v; })); };
+    const int agreeing = count(Verdict::agrees), differing = count(Verdict::differs), total = int(judged.size());
+    c.n = total;
+    c.verdict = total == 0                    ? Verdict::no_data
+                : agreeing == total           ? Verdict::agrees
+                : agreeing > 0 && differing > 0 ? Verdict::partly
+                : differing > 0               ? Verdict::differs
+                                              : Verdict::undecided;
+    auto shown = [&](const Judged& j) {
+        return num(j.e.mean) + unit + (std::isfinite(j.e.se) ? " ± " + num(j.e.se, 2) + unit : std::string()) + " (" +
+               style::size_label(j.k->key.distribution, j.k->key.sigma) + (j.e.n == 1 ? ", 1 seed" : "") +
+               ")";
+    };
+    if (total == 0) {
+        c.ours = "–";
+    } else {
+        std::vector<double> means;
+        for (const auto& j : judged) means.push_back(j.e.mean);
+        const Estimate over = across_runs(means);
+        c.value = over.mean;
+        c.se = total == 1 ? judged.front().e.se : over.se;  // one case: its SE over seeds
+        const auto [lo, hi] = std::minmax_element(judged.begin(), judged.end(), [](const Judged& a, const Judged& b) { return a.e.mean < b.e.mean; });
+        const std::string off = " (" + std::string(over.mean >= expected ? "+" : "−") + num(std::abs(over.mean / expected - 1) * 100, 2) + " %)";
+        if (total == 1) {
+            c.ours = shown(*lo) + off + ", " + std::to_string(lo->e.n) + (lo->e.n == 1 ? " seed" : " seeds");
+        } else {
+            c.ours = num(over.mean) + unit + " ± " + num(over.se, 2) + unit + off + " over " + std::to_string(total) + " cases, " + shown(*lo) +
+                     " to " + shown(*hi) + "; " + std::to_string(agreeing) + " of " + std::to_string(total) + " agree";
+            if (const int open = total - agreeing - differing; open > 0)
+                c.ours += ", " + std::to_string(differing) + " differ, " + std::to_string(open) + " undecided (1 seed, beyond the paper's digit)";
         }
     }
-    if (with_data > 0) c.ours += "; " + std::to_string(agreeing) + " of " + std::to_string(with_data) + " Ad agree";
-    c.verdict = with_data == 0 ? Verdict::no_data : differing > 0 ? Verdict::differs : agreeing == with_data ? Verdict::agrees : Verdict::undecided;
-    c.rule = "the runs at each Ad, mean ± SE; agrees if |ours − paper| ≤ 2 SE + " + num(rounding) +
-             " (half the paper's last digit) at every Ad, differs if it is more at one; each run one measurement";
+    c.rule = "each case (distribution, σ, Ad), mean ± SE over its seeds: it agrees if |ours − paper| ≤ 2 SE + " +
+             (tolerance.empty() ? num(rounding) + unit + " (half the paper's last digit)" : tolerance) +
+             " (within that digit whatever the SE; beyond it, undecided without an SE); the row agrees if every case agrees, partly if "
+             "some agree and some differ, differs if none agrees; ours: the mean of the cases ± SE across them (one case: its own)";
     return c;
 }
 
@@ -206,7 +203,7 @@ Line weighted_line(const Profile& p) {
         res += w * std::pow(p.mean[k] - l.a - l.b * p.r[k], 2);
         tot += w * std::pow(p.mean[k] - ybar, 2);
     }
-    l.r2 = tot > 0 ? 1 - res / tot : NAN;
+    l.r2 = tot > 0 ? 1 - res / tot : 1.0;  // every bin at the mean: the flat line through them is exact
     l.r_lo = p.r[use.front()];
     l.r_hi = p.r[use.back()];
     return l;
@@ -376,9 +373,10 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
 
 // A model parameter the paper takes as set by Ad alone ("the model parameters <Omega_tot> and p_c
 // can be readily accessed by estimating the Ad"): at each Ad, every pair of cases (sigma,
-// distribution), each a mean over its seeds. `rounding(ad)` is half the paper's last digit there.
+// distribution), each a mean over its seeds. `digit(ad)` is one unit of the paper's last digit
+// there: two values that both print as the paper's (3.2π: 3.15π to 3.25π) can be that far apart.
 Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text, Estimate CaseOverSeeds::*field,
-                      const std::function<double(double ad)>& rounding, const std::string& rounding_text, const std::string& unit = "") {
+                      const std::function<double(double ad)>& digit, const std::string& digit_text, const std::string& unit = "") {
     Claim c;
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
@@ -395,9 +393,9 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
             for (size_t j = i + 1; j < members.size(); ++j) {
                 const Estimate &x = members[i]->*field, &y = members[j]->*field;
                 const double d = std::abs(x.mean - y.mean), se = std::hypot(x.se, y.se);
-                if (d <= rounding(ad)) continue;
+                if (d <= digit(ad)) continue;
                 if (!std::isfinite(se)) undecided = true;
-                else if (d > rounding(ad) + 2 * se) fails = true;
+                else if (d > digit(ad) + 2 * se) fails = true;
             }
         const auto [lo, hi] = std::minmax_element(members.begin(), members.end(),
                                                   [&](auto* a, auto* b) { return (a->*field).mean < (b->*field).mean; });
@@ -414,7 +412,7 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
     c.verdict = c.n == 0 ? Verdict::no_data : fails ? Verdict::fails : undecided ? Verdict::undecided : Verdict::holds;
     if (c.n == 0) c.ours = "no Ad with two cases";
     c.rule = "per Ad with ≥ 2 cases, every pair of case means (over seeds; the text names the two farthest apart); holds if each "
-             "pair differs by ≤ 2 combined SE + " + rounding_text + " at every Ad; does not hold if a pair differs by more; "
+             "pair differs by ≤ 2 combined SE + " + digit_text + " at every Ad; does not hold if a pair differs by more; "
              "undecided where a pair differs by more than that digit and one of its cases has no SE (fewer than 2 seeds with a value)";
     return c;
 }
@@ -458,36 +456,38 @@ io::CsvWriter claims_csv(const Study& s, const std::vector<Claim>& claims) {
 
 std::vector<Claim> evaluate_claims(const Study& s) {
     std::vector<Claim> out;
-    const RunPick nonadh = [](const RunStats& r) { return r.key.ad == 0; };
-    const RunPick ad12 = [](const RunStats& r) { return r.key.ad == 12; };
+    const CasePick nonadh = [](const CaseKey& k) { return k.ad == 0; };
+    const CasePick ad12 = [](const CaseKey& k) { return k.ad == 12; };
     out.push_back(numeric_claim(s, "⟨Ω_tot⟩, non-adhesive", "≈ 3.2π (jammed packings)", paper::omega_nonadhesive_over_pi, 0.05, nonadh,
-                                &RunStats::omega_mean, "π", 1 / M_PI));
-    out.push_back(numeric_claim(s, "⟨Ω_tot⟩ at Ad = 12", "≈ 2.2π", paper::omega_ad12_over_pi, 0.05, ad12, &RunStats::omega_mean, "π", 1 / M_PI));
-    out.push_back(numeric_claim(s, "p_c non-adhesive, pooled ΣZ/Σn_b", "≈ 0.41", paper::p_c_nonadhesive, 0.005, nonadh, &RunStats::p_c_pooled));
-    out.push_back(numeric_claim(s, "p_c non-adhesive, Bernoulli (⟨Z⟩−z_min)/(⟨n_b⟩−z_min)", "≈ 0.41", paper::p_c_nonadhesive, 0.005, nonadh,
-                                &RunStats::p_c_bernoulli));
-    out.push_back(numeric_claim(s, "p_c at Ad = 12, pooled ΣZ/Σn_b", "≈ 0.3", paper::p_c_ad12, 0.05, ad12, &RunStats::p_c_pooled));
+                                &CaseOverSeeds::omega_over_pi, "π"));
+    out.push_back(numeric_claim(s, "⟨Ω_tot⟩ at Ad = 12", "≈ 2.2π", paper::omega_ad12_over_pi, 0.05, ad12, &CaseOverSeeds::omega_over_pi, "π"));
+    // Non-adhesive, z_min = 0 (fitparams: z_min = 2 from Ad > 0.48 on), so the Bernoulli reading
+    // (⟨Z⟩ − z_min)/(⟨n_b⟩ − z_min) is the pooled one: one row for both.
+    out.push_back(numeric_claim(s, "p_c non-adhesive, pooled ΣZ/Σn_b (= the Bernoulli reading, z_min = 0)", "≈ 0.41", paper::p_c_nonadhesive, 0.005,
+                                nonadh, &CaseOverSeeds::p_c_pooled));
+    out.push_back(numeric_claim(s, "p_c at Ad = 12, pooled ΣZ/Σn_b", "≈ 0.3", paper::p_c_ad12, 0.05, ad12, &CaseOverSeeds::p_c_pooled));
     out.push_back(numeric_claim(s, "p_c at Ad = 12, Bernoulli (z_min = 2), as fitparams", "≈ 0.3", paper::p_c_ad12, 0.05, ad12,
-                                &RunStats::p_c_bernoulli));
-    out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12, &RunStats::rayleigh_scale,
+                                &CaseOverSeeds::p_c_bernoulli));
+    out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12, &CaseOverSeeds::rayleigh_scale,
                                 " r_p0"));
     // The paper's Monte Carlo example at Ad = 12 (2.2π, 0.3, Rayleigh 1.28) is what it sets beside
     // its σ = 0.4 beds (Fig. 7; Fig. 1a is σ = 0.4 too), so the same numbers on those beds alone,
     // both distributions; the rows above take every σ at Ad = 12, as "set by Ad" would allow.
-    const RunPick ad12_sigma04 = [](const RunStats& r) { return r.key.ad == 12 && std::abs(r.key.sigma - 0.4) < 1e-9; };
+    const CasePick ad12_sigma04 = [](const CaseKey& k) { return k.ad == 12 && std::abs(k.sigma - 0.4) < 1e-9; };
     out.push_back(numeric_claim(s, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (both distributions)", "≈ 2.2π", paper::omega_ad12_over_pi, 0.05,
-                                ad12_sigma04, &RunStats::omega_mean, "π", 1 / M_PI));
+                                ad12_sigma04, &CaseOverSeeds::omega_over_pi, "π"));
     out.push_back(numeric_claim(s, "p_c at Ad = 12, σ = 0.4 (both distributions), pooled ΣZ/Σn_b", "≈ 0.3", paper::p_c_ad12, 0.05, ad12_sigma04,
-                                &RunStats::p_c_pooled));
+                                &CaseOverSeeds::p_c_pooled));
     out.push_back(numeric_claim(s, "p_c at Ad = 12, σ = 0.4 (both distributions), Bernoulli (z_min = 2), as fitparams", "≈ 0.3", paper::p_c_ad12, 0.05,
-                                ad12_sigma04, &RunStats::p_c_bernoulli));
+                                ad12_sigma04, &CaseOverSeeds::p_c_bernoulli));
     out.push_back(numeric_claim(s, "d_s Rayleigh scale at Ad = 12, σ = 0.4 (both distributions)", "1.28 r_p0", paper::rayleigh_ad12, 0.005, ad12_sigma04,
-                                &RunStats::rayleigh_scale, " r_p0"));
-    const RunPick adhesive = [](const RunStats& r) { return r.key.ad > 0; };
-    out.push_back(per_ad_claim(s, "p_c, adhesive (each Ad > 0), pooled ΣZ/Σn_b", "≈ 0.3, slightly different between Ad (Fig. 5c)",
-                               paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_pooled));
-    out.push_back(per_ad_claim(s, "p_c, adhesive (each Ad > 0), Bernoulli, as fitparams", "≈ 0.3, slightly different between Ad (Fig. 5c)",
-                               paper::p_c_ad12, 0.05, adhesive, &RunStats::p_c_bernoulli));
+                                &CaseOverSeeds::rayleigh_scale, " r_p0"));
+    // "around 0.3 for the adhesive particles, slightly different between Ad": every adhesive case.
+    const CasePick adhesive = [](const CaseKey& k) { return k.ad > 0; };
+    out.push_back(numeric_claim(s, "p_c, adhesive (every case at Ad > 0), pooled ΣZ/Σn_b", "≈ 0.3, slightly different between Ad (Fig. 5c)",
+                                paper::p_c_ad12, 0.05, adhesive, &CaseOverSeeds::p_c_pooled));
+    out.push_back(numeric_claim(s, "p_c, adhesive (every case at Ad > 0), Bernoulli, as fitparams", "≈ 0.3, slightly different between Ad (Fig. 5c)",
+                                paper::p_c_ad12, 0.05, adhesive, &CaseOverSeeds::p_c_bernoulli));
     out.push_back(monotone_claim(s, "⟨Ω_tot⟩ falls as Ad grows", "from ≈ 3.2π (non-adhesive) to ≈ 2.2π (Fig. 5b)", &CaseOverSeeds::omega_over_pi, "",
                                  [](double) { return true; }, "π"));
     {
@@ -502,7 +502,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         for (const auto& dc : s.cases) {
             const Line l = weighted_line(size_profile(dc.r, dc.omega, s.options.bin_width));
             if (l.bins < 3) continue;
-            const double change = std::abs(l.b) * (l.r_hi - l.r_lo) / mean_of(dc.omega);
+            const double change = std::abs(l.b) * (l.r_hi - l.r_lo) / across_runs(dc.omega).mean;  // (NaN Ω skipped, as in the profile)
             ++fitted;
             flat += change <= 0.05;
             if (!std::isfinite(worst) || change > worst) worst = change, where = style::case_label(dc.key);
@@ -519,11 +519,11 @@ std::vector<Claim> evaluate_claims(const Study& s) {
     }
     out.push_back(set_by_ad_claim(s, "⟨Ω_tot⟩ set by Ad alone, whatever σ and distribution",
                                   "one value per Ad: \"readily accessed by estimating the Ad\" (Fig. 5b)", &CaseOverSeeds::omega_over_pi,
-                                  [](double) { return 0.05; }, "0.05π (half the paper's last digit)", "π"));
+                                  [](double) { return 0.1; }, "0.1π (one unit of the paper's last digit)", "π"));
     out.push_back(set_by_ad_claim(s, "p_c (pooled ΣZ/Σn_b) set by Ad alone, whatever σ and distribution",
                                   "one value per Ad: \"readily accessed by estimating the Ad\" (Fig. 5c, d)", &CaseOverSeeds::p_c_pooled,
-                                  [](double ad) { return ad == 0 ? 0.005 : 0.05; },
-                                  "half the paper's last digit (0.005 non-adhesive, ≈ 0.41; 0.05 adhesive, ≈ 0.3)"));
+                                  [](double ad) { return ad == 0 ? 0.01 : 0.1; },
+                                  "one unit of the paper's last digit (0.01 non-adhesive, ≈ 0.41; 0.1 adhesive, ≈ 0.3)"));
     const auto gaps = gaps_by_ad(s);
     const PiecewiseCdf uniform = PiecewiseCdf::from_histogram({0.0, 1.0}, {1.0});
     out.push_back(gap_law_claim(
@@ -624,10 +624,8 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                  ", and each case's ⟨Z⟩ at its largest Ad > 2", [](double last) { return last > literature::alp_z; }));
     {
         constexpr double mid = 0.5 * (literature::rlp_phi_lo + literature::rlp_phi_hi), half = 0.5 * (literature::rlp_phi_hi - literature::rlp_phi_lo);
-        Claim c = numeric_claim(s, "global φ, non-adhesive, vs random loose packing", "near RLP, 0.536–0.555", mid, half, nonadh,
-                                &RunStats::phi_global);
-        c.rule = "agrees if |ours − " + num(mid, 4) + "| ≤ 2 SE + " + num(half, 2) + " (half the span of the two RLP values)";
-        out.push_back(c);
+        out.push_back(numeric_claim(s, "global φ, non-adhesive, vs random loose packing", "near RLP, 0.536–0.555", mid, half, nonadh,
+                                    &CaseOverSeeds::phi_global, "", num(half, 2) + " (half the span of the two RLP values, about " + num(mid, 4) + ")"));
     }
     // Model against DEM, per quantity: the KS distance against its 5 % value for n independent particles.
     struct Quantity { const char* name; double Agreement::*ks; double Agreement::*profile; const char* paper_distribution; const char* paper_profile; };
@@ -642,7 +640,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         int ok = 0, n = 0;
         double worst = 0;
         for (const auto& a : s.rows) {
-            if (!std::isfinite(a.*q.profile)) continue;
+            if (!std::isfinite(a.*q.profile) || !a.distribution_matches) continue;  // a model of another case says nothing of this one
             ++n;
             ok += a.*q.profile <= 2;
             worst = std::max(worst, a.*q.profile);
@@ -661,7 +659,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         int ok = 0, n = 0;
         double worst = 0;
         for (const auto& a : s.rows) {
-            if (!std::isfinite(a.*q.ks) || a.n_particles == 0) continue;
+            if (!std::isfinite(a.*q.ks) || a.n_particles == 0 || !a.distribution_matches) continue;
             ++n;
             const double crit = 1.36 / std::sqrt(double(a.n_particles));
             ok += a.*q.ks <= crit;

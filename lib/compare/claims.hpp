@@ -33,7 +33,7 @@ struct Estimate {
 };
 Estimate across_runs(const std::vector<double>& values);
 
-enum class Verdict { agrees, differs, holds, fails, undecided, no_data };
+enum class Verdict { agrees, partly, differs, holds, fails, undecided, no_data };
 std::string verdict_text(Verdict v);
 
 struct Claim {
@@ -44,7 +44,9 @@ struct Claim {
 };
 
 /// Verdict of a number against the paper's: agrees when |ours - paper| <= 2 SE + half a unit of
-/// the paper's last printed digit (`rounding`); undecided with fewer than 2 runs; no data without any.
+/// the paper's last printed digit (`rounding`), and so within `rounding` whatever the SE;
+/// undecided beyond it without an SE (fewer than 2 runs); no data without any. (`partly` is a
+/// row's: some of its cases agree, some differ.)
 Verdict numeric_verdict(const Estimate& ours, double expected, double rounding);
 
 /// rms over the shared size bins (>= `min_count` particles in both) of the difference of two

@@ -96,21 +96,25 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
           std::to_string(particles) + " bulk particles; " + std::to_string(s.models.size()) + " model runs" +
           (s.variants.empty() ? std::string() : " and " + std::to_string(s.variants.size()) + " of the variant with " + variant_name(s)) + ".\n";
     if (*seeds_per_case.rbegin() == 1)
-        md += "- **Errors:** each case has one seed, so no case has an across-seed standard error; a claim at one Ad takes each run "
-              "at that Ad (every σ and distribution, which the paper reads as equivalent) as one measurement.\n";
-    int agree = 0, differ = 0, open = 0;
+        md += "- **Errors:** each case has one seed, so no case has an across-seed standard error: a case's number agrees with the "
+              "paper's within half its last digit and is undecided beyond it.\n";
+    int agree = 0, partly = 0, differ = 0, open = 0;
     std::string numbers, shapes;
     std::map<Verdict, std::string> by_verdict;   // the shape claims, grouped
     for (const auto& c : claims) {
         if (c.verdict == Verdict::no_data) continue;
         const bool numeric = std::isfinite(c.expected);
-        (c.verdict == Verdict::agrees || c.verdict == Verdict::holds ? agree : c.verdict == Verdict::undecided ? open : differ)++;
+        (c.verdict == Verdict::agrees || c.verdict == Verdict::holds ? agree
+         : c.verdict == Verdict::partly                               ? partly
+         : c.verdict == Verdict::undecided                            ? open
+                                                                      : differ)++;
         if (numeric) numbers += "  - " + c.claim + ": ours " + c.ours + "; paper " + c.paper + " — **" + verdict_text(c.verdict) + "**\n";
         else by_verdict[c.verdict] += std::string(by_verdict[c.verdict].empty() ? "" : "; ") + c.claim;
     }
     for (auto& [v, list] : by_verdict) shapes += "  - **" + verdict_text(v) + ":** " + list + ".\n";
-    md += "- **The paper's claims** (table below): " + std::to_string(agree) + " agree or hold, " + std::to_string(differ) +
-          " differ or do not hold, " + std::to_string(open) + " undecided; the others have no data here.\n" + numbers + shapes;
+    md += "- **The paper's claims** (table below): " + std::to_string(agree) + " agree or hold, " + std::to_string(partly) +
+          " agree in part of their cases, " + std::to_string(differ) + " differ or do not hold, " + std::to_string(open) +
+          " undecided; the others have no data here.\n" + numbers + shapes;
     md += against_model(s.rows, "the model");
     md += against_model(s.variant_rows, "the model variant with " + variant_name(s));
     return md + "\n";
@@ -118,7 +122,9 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
 
 std::string claims_table(const std::vector<Claim>& claims) {
     std::string md = "## The paper's claims\n\nComputed from the data at every run of `compare` (a re-analysis regenerates them). "
-                     "Ours: mean ± standard error over runs (each run, i.e. each seed of each case, one measurement).\n\n"
+                     "A case is one size distribution, σ and Ad; its value is the mean ± standard error over its seeds. A number of the "
+                     "paper's is tested on each case it speaks of (ours: the mean of those cases ± the standard error across them, "
+                     "their range and how many agree); **partly**: some of its cases agree, some differ.\n\n"
                      "| claim | paper | ours | verdict | rule |\n|---|---|---|---|---|\n";
     for (const auto& c : claims) md += "| " + c.claim + " | " + c.paper + " | " + c.ours + " | **" + verdict_text(c.verdict) + "** | " + c.rule + " |\n";
     return md + "\n";

@@ -516,7 +516,9 @@ TEST(CompareFigures, RenderedFigureCarriesTheLegend) {
 TEST(CompareClaims, VerdictsFollowTheirRules) {
     EXPECT_EQ(numeric_verdict({2.25, 0.01, 3}, 2.2, 0.05), Verdict::agrees);
     EXPECT_EQ(numeric_verdict({2.40, 0.01, 3}, 2.2, 0.05), Verdict::differs);
-    EXPECT_EQ(numeric_verdict({2.2, NAN, 1}, 2.2, 0.05), Verdict::undecided);
+    // One run: within half the paper's last digit it agrees whatever its SE; beyond, undecided.
+    EXPECT_EQ(numeric_verdict({2.24, NAN, 1}, 2.2, 0.05), Verdict::agrees);
+    EXPECT_EQ(numeric_verdict({2.3, NAN, 1}, 2.2, 0.05), Verdict::undecided);
     EXPECT_EQ(numeric_verdict({}, 2.2, 0.05), Verdict::no_data);
     const Estimate e = across_runs({1, 2, 3});
     EXPECT_DOUBLE_EQ(e.mean, 2);
@@ -524,12 +526,13 @@ TEST(CompareClaims, VerdictsFollowTheirRules) {
 }
 
 TEST(CompareClaims, OmegaAtAd12IsPooledOverSeeds) {
-    // Every constructed particle has Omega_tot = 2.2 pi: the claim agrees exactly, with SE 0 over 3 seeds.
+    // Every constructed particle has Omega_tot = 2.2 pi: the claim agrees exactly, with SE 0 over
+    // the 3 seeds of its one case.
     const Study s = two_case_study(3);
     const auto claims = evaluate_claims(s);
     const auto it = std::find_if(claims.begin(), claims.end(), [](const Claim& c) { return c.claim == "⟨Ω_tot⟩ at Ad = 12"; });
     ASSERT_NE(it, claims.end());
-    EXPECT_EQ(it->n, 3);
+    EXPECT_EQ(it->n, 1) << "one case";
     EXPECT_NEAR(it->value, 2.2, 1e-12);
     EXPECT_NEAR(it->se, 0, 1e-12);
     EXPECT_EQ(it->verdict, Verdict::agrees);
@@ -541,7 +544,11 @@ TEST(CompareClaims, OmegaAtAd12IsPooledOverSeeds) {
     EXPECT_EQ(nonadh->verdict, Verdict::no_data);
     const Study one = two_case_study(1);
     const auto c1 = evaluate_claims(one);
-    EXPECT_EQ(std::find_if(c1.begin(), c1.end(), [](const Claim& c) { return c.claim == "⟨Ω_tot⟩ at Ad = 12"; })->verdict, Verdict::undecided);
+    // One seed: 2.2π exactly agrees (within the paper's digit, whatever the SE); p_c 5/11, 0.15
+    // from 0.3 with no SE, is undecided.
+    EXPECT_EQ(std::find_if(c1.begin(), c1.end(), [](const Claim& c) { return c.claim == "⟨Ω_tot⟩ at Ad = 12"; })->verdict, Verdict::agrees);
+    EXPECT_EQ(std::find_if(c1.begin(), c1.end(), [](const Claim& c) { return c.claim == "p_c at Ad = 12, pooled ΣZ/Σn_b"; })->verdict,
+              Verdict::undecided);
 }
 
 TEST(CompareReport, SummaryFirstProvenanceCompact) {
@@ -635,15 +642,19 @@ const Quantile exponential = [](double u) { return -0.3 * std::log(1 - u); };   
 
 TEST(CompareClaims, TheMonteCarloExampleIsAlsoTestedOnThePapersBeds) {
     // The paper's beds alone: σ = 0.4 at 2.2π and σ = 0.1 at 2.0π, two seeds each. Over every σ
-    // the mean is 2.1π (4 runs); the σ = 0.4 row takes its 2 runs, 2.2π with SE 0 (agrees).
+    // the mean of the two cases is 2.1π, σ = 0.4 agreeing and σ = 0.1 not (partly); the σ = 0.4
+    // row takes its one case, 2.2π with SE 0 over its seeds (agrees).
     const auto flat = [](double v) { return [v](double) { return v * M_PI; }; };
     const auto mixed = evaluate_claims(study_of({{12, {}, flat(2.2)}, {12, {}, flat(2.2), 0.4, 4010}, {12, {}, flat(2.0), 0.1},
                                                  {12, {}, flat(2.0), 0.1, 4010}}));
     const Claim& every_sigma = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12");
-    EXPECT_EQ(every_sigma.n, 4);
+    EXPECT_EQ(every_sigma.n, 2);
     EXPECT_NEAR(every_sigma.value, 2.1, 1e-9);
+    EXPECT_EQ(every_sigma.verdict, Verdict::partly) << every_sigma.ours;
+    EXPECT_NE(every_sigma.ours.find("2.1π ± 0.1π (−4.5 %) over 2 cases, 2π ± 0π (Gaussian σ = 0.1) to 2.2π ± "), std::string::npos) << every_sigma.ours;
+    EXPECT_NE(every_sigma.ours.find("(Gaussian σ = 0.4); 1 of 2 agree"), std::string::npos) << every_sigma.ours;
     const Claim& papers = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (both distributions)");
-    EXPECT_EQ(papers.n, 2);
+    EXPECT_EQ(papers.n, 1);
     EXPECT_NEAR(papers.value, 2.2, 1e-9);
     EXPECT_NEAR(papers.se, 0, 1e-9);
     EXPECT_EQ(papers.verdict, Verdict::agrees);
@@ -688,7 +699,7 @@ TEST(CompareClaims, OmegaAndPcSetByAdAloneCompareTheCasesAtOneAd) {
     EXPECT_EQ(find_claim(same, omega_claim).verdict, Verdict::holds);
     EXPECT_EQ(find_claim(same, omega_claim).n, 1) << "one Ad with two cases";
     EXPECT_EQ(find_claim(same, pc_claim).verdict, Verdict::holds) << "write_local's Z and n_b are the same in every case";
-    // 2.2π against 2.4π with SE 0: 0.2π apart, beyond 0.05π.
+    // 2.2π against 2.4π with SE 0: 0.2π apart, beyond one unit of the paper's digit (0.1π).
     const auto apart = evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.2), 0.4, 4010}, {12, {}, omega_of(2.4), 0.2},
                                                  {12, {}, omega_of(2.4), 0.2, 4010}}));
     const Claim& a = find_claim(apart, omega_claim);
@@ -697,14 +708,18 @@ TEST(CompareClaims, OmegaAndPcSetByAdAloneCompareTheCasesAtOneAd) {
     EXPECT_EQ(a.ours.rfind("Ad = 12: 2.2π ± ", 0), 0u) << a.ours;
     EXPECT_NE(a.ours.find("π (Gaussian σ = 0.4) to 2.4π ± "), std::string::npos) << a.ours;
     EXPECT_NE(a.ours.find("π (Gaussian σ = 0.2) over 2 cases"), std::string::npos) << a.ours;
-    // One seed each: 0.2π apart cannot be told from seed-to-seed scatter; 0.02π is within the digit.
+    // One seed each: 0.2π apart cannot be told from seed-to-seed scatter; 0.02π and 0.08π are
+    // within the digit (2.2π and 2.28π both print as 2.2π, or 2.3π: not told apart at the paper's
+    // precision).
     EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.4), 0.2}})), omega_claim).verdict,
               Verdict::undecided);
     EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.22), 0.2}})), omega_claim).verdict,
               Verdict::holds);
+    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.28), 0.2}})), omega_claim).verdict,
+              Verdict::holds);
     // One case per Ad: nothing to compare.
     EXPECT_EQ(find_claim(evaluate_claims(two_case_study(2)), omega_claim).verdict, Verdict::no_data);
-    // Seeds that scatter: 2.25π ± 0.05π against 2.4π ± 0.05π, 0.15π apart, within 0.05π + 2 · 0.071π.
+    // Seeds that scatter: 2.25π ± 0.05π against 2.4π ± 0.05π, 0.15π apart, within 0.1π + 2 · 0.071π.
     EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.3), 0.4, 4010}, {12, {}, omega_of(2.35), 0.2},
                                                    {12, {}, omega_of(2.45), 0.2, 4010}})),
                          omega_claim).verdict,
@@ -793,20 +808,20 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     EXPECT_EQ(s.verdict, Verdict::fails);
     EXPECT_NEAR(s.value, 0.5 * 0.7 / 2.5, 0.01);
     EXPECT_EQ(find_claim(sloped, "⟨Ω_tot⟩ falls as Ad grows").verdict, Verdict::fails);
-    // p_c of the adhesive runs, Ad by Ad: three seeds at Ad = 12 (5/11, SE 0: differs from 0.3)
-    // and one at 2.4 (6/12, no SE); the number is the Ad farthest from 0.3. (A copy: the claims
-    // are a temporary.)
+    // p_c of the adhesive cases: three seeds at Ad = 12 (5/11, SE 0: differs from 0.3) and one at
+    // 2.4 (6/12, 0.2 off with no SE: undecided), so the row differs; its number is the mean of
+    // the two cases. (A copy: the claims are a temporary.)
     const Study two = two_case_study(3);
-    const Claim pc = find_claim(evaluate_claims(two), "p_c, adhesive (each Ad > 0), pooled ΣZ/Σn_b");
-    EXPECT_EQ(pc.n, 4);
+    const Claim pc = find_claim(evaluate_claims(two), "p_c, adhesive (every case at Ad > 0), pooled ΣZ/Σn_b");
+    EXPECT_EQ(pc.n, 2);
     EXPECT_EQ(pc.verdict, Verdict::differs);
-    EXPECT_NEAR(pc.value, 0.5, 1e-12);
-    EXPECT_NE(pc.ours.find("Ad = 2.4 0.5 (no SE) (1 run), undecided"), std::string::npos) << pc.ours;
+    EXPECT_NEAR(pc.value, (5.0 / 11 + 0.5) / 2, 1e-12);
+    EXPECT_NE(pc.ours.find("(Gaussian σ = 0.4) to 0.5 (Gaussian σ = 0.4, 1 seed); 0 of 2 agree, 1 differ, 1 undecided"), std::string::npos) << pc.ours;
 }
 
-TEST(CompareClaims, AdhesivePcIsReadAdByAdNotAsAMeanOverTheStudysMixOfAd) {
+TEST(CompareClaims, NumbersAreTestedCaseByCaseNotAsAMeanOverTheStudysMixOfCases) {
     // p_c 0.2 at Ad = 12 and 0.4 at Ad = 0.48, two seeds each: the mean over the four runs is
-    // 0.3 ± 0.058 and would agree with the paper's 0.3; each Ad alone is 0.1 off with SE 0.
+    // 0.3 ± 0.058 and would agree with the paper's 0.3; each case alone is 0.1 off with SE 0.
     auto study = [](double z12, double z048) {
         CompareOptions o;
         int k = 0;
@@ -821,12 +836,33 @@ TEST(CompareClaims, AdhesivePcIsReadAdByAdNotAsAMeanOverTheStudysMixOfAd) {
         o.report = dir() + "/compare/report.md";
         return load_study(o);
     };
-    const Claim split = find_claim(evaluate_claims(study(2, 4)), "p_c, adhesive (each Ad > 0), pooled ΣZ/Σn_b");
+    const std::string row = "p_c, adhesive (every case at Ad > 0), pooled ΣZ/Σn_b";
+    const Claim split = find_claim(evaluate_claims(study(2, 4)), row);
     EXPECT_EQ(split.verdict, Verdict::differs) << split.ours;
-    EXPECT_EQ(split.n, 4);
-    EXPECT_NEAR(std::abs(split.value - 0.3), 0.1, 1e-12);
-    EXPECT_NE(split.ours.find("0 of 2 Ad agree"), std::string::npos) << split.ours;
-    const Claim both = find_claim(evaluate_claims(study(3, 3)), "p_c, adhesive (each Ad > 0), pooled ΣZ/Σn_b");
+    EXPECT_EQ(split.n, 2);
+    EXPECT_NEAR(split.value, 0.3, 1e-12) << "the mean of the cases";
+    EXPECT_NE(split.ours.find("0 of 2 agree"), std::string::npos) << split.ours;
+    const Claim one_of_two = find_claim(evaluate_claims(study(3, 4)), row);
+    EXPECT_EQ(one_of_two.verdict, Verdict::partly) << one_of_two.ours;
+    EXPECT_NE(one_of_two.ours.find("0.3 ± 0 (Gaussian σ = 0.4) to 0.4 ± 0 (Gaussian σ = 0.4); 1 of 2 agree"), std::string::npos) << one_of_two.ours;
+    const Claim both = find_claim(evaluate_claims(study(3, 3)), row);
     EXPECT_EQ(both.verdict, Verdict::agrees) << both.ours;
-    EXPECT_NE(both.ours.find("Ad = 0.48 0.3 ± 0 (2 runs), agrees; Ad = 12 0.3 ± 0 (2 runs), agrees; 2 of 2 Ad agree"), std::string::npos) << both.ours;
+    EXPECT_NE(both.ours.find("2 of 2 agree"), std::string::npos) << both.ours;
+}
+
+TEST(CompareClaims, ANaNOmegaAndAModelOfAnotherCaseDoNotDecideARow) {
+    // Ω = 2.2π (1 ± 1 %, ripples within each size bin, none across) but one NaN (its particle is
+    // left out, as in the size profile): flat; before, the NaN mean made it "not flat".
+    const auto nan_one = evaluate_claims(
+        study_of({{12, {}, [](double r) { return r < 0.6002 ? NAN : 2.2 * M_PI * (1 + 0.01 * std::sin(2000 * r)); }}}));
+    const Claim flat = find_claim(nan_one, "⟨Ω_tot⟩ does not depend on the particle radius");
+    EXPECT_EQ(flat.verdict, Verdict::holds) << flat.ours;
+    EXPECT_LT(flat.value, 0.01);
+    // Two cases and the one model run, of Gaussian σ = 0.4: the σ = 0.1 case is set against it
+    // (labelled in the agreement table) but the model-vs-DEM rows judge the matching case only.
+    const Study s = study_of({{12, {}, {}}, {12, {}, {}, 0.1}});
+    ASSERT_EQ(s.rows.size(), 2u);
+    EXPECT_EQ(std::count_if(s.rows.begin(), s.rows.end(), [](const Agreement& a) { return !a.distribution_matches; }), 1);
+    for (const char* row : {"model vs DEM: ⟨φ_local⟩(r) profiles", "model vs DEM: φ_local distributions"})
+        EXPECT_EQ(find_claim(evaluate_claims(s), row).n, 1) << row;
 }
