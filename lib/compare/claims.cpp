@@ -86,8 +86,8 @@ Verdict numeric_verdict(const Estimate& ours, double expected, double rounding) 
     return d <= 2 * ours.se + rounding ? Verdict::agrees : Verdict::differs;
 }
 
-double profile_distance(const Profile& a, const Profile& b, double min_count) {
-    double sum = 0;
+double profile_distance(const Profile& a, const Profile& b, double min_count, double* rms_difference) {
+    double sum = 0, sum_d2 = 0;
     int bins = 0;
     for (size_t i = 0; i < a.r.size(); ++i)
         for (size_t j = 0; j < b.r.size(); ++j) {
@@ -97,8 +97,10 @@ double profile_distance(const Profile& a, const Profile& b, double min_count) {
             if (!(se > 0)) continue;
             const double z = (a.mean[i] - b.mean[j]) / se;
             sum += z * z;
+            sum_d2 += (a.mean[i] - b.mean[j]) * (a.mean[i] - b.mean[j]);
             ++bins;
         }
+    if (rms_difference) *rms_difference = bins ? std::sqrt(sum_d2 / bins) : NAN;
     return bins ? std::sqrt(sum / bins) : NAN;
 }
 
@@ -250,7 +252,8 @@ Claim gap_law_claim(const std::map<double, std::vector<double>>& gaps, std::stri
 // Largest (or smallest) distance(i, j) over the pairs of cases the predicate accepts (a NaN
 // distance skips the pair); n = pairs.
 std::pair<double, int> pair_distance(const Study& s, const std::function<double(size_t, size_t)>& distance,
-                                     const std::function<bool(size_t, size_t)>& accept, bool largest, std::string* which = nullptr) {
+                                     const std::function<bool(size_t, size_t)>& accept, bool largest, std::string* which = nullptr,
+                                     std::pair<size_t, size_t>* at = nullptr) {
     double best = NAN;
     int pairs = 0;
     for (size_t i = 0; i < s.cases.size(); ++i)
@@ -262,6 +265,7 @@ std::pair<double, int> pair_distance(const Study& s, const std::function<double(
             if (!std::isfinite(best) || (largest ? d > best : d < best)) {
                 best = d;
                 if (which) *which = style::case_label(s.cases[i].key) + " vs " + style::case_label(s.cases[j].key);
+                if (at) *at = {i, j};
             }
         }
     return {best, pairs};
@@ -273,7 +277,8 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
     std::string which;
-    const auto [d, pairs] = pair_distance(s, [&](size_t i, size_t j) { return profile_distance(p[i], p[j]); }, accept, expect_same, &which);
+    std::pair<size_t, size_t> at;
+    const auto [d, pairs] = pair_distance(s, [&](size_t i, size_t j) { return profile_distance(p[i], p[j]); }, accept, expect_same, &which, &at);
     c.n = pairs;
     c.value = d;
     if (pairs == 0) {
@@ -281,8 +286,13 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
         c.ours = "no pair of cases to compare";
     } else {
         c.verdict = (expect_same ? d <= 2 : d > 2) ? Verdict::holds : Verdict::fails;
+        // The SE of a bin shrinks with the particles, so the distance alone cannot tell a small
+        // difference measured on many particles from a large one; the rms difference in the
+        // quantity's own units says how far apart the curves are.
+        double rms = NAN;
+        profile_distance(p[at.first], p[at.second], 10, &rms);
         c.ours = std::string(expect_same ? "largest" : "smallest") + " profile distance " + num(d) + " SE over " + std::to_string(pairs) +
-                 (pairs == 1 ? " pair" : " pairs") + " (" + which + ")";
+                 (pairs == 1 ? " pair" : " pairs") + " (" + which + "; rms difference " + num(rms, 2) + ")";
     }
     c.rule = std::string("profile distance: rms over shared size bins (≥ 10 particles each) of the difference in combined SE; ") +
              (expect_same ? "holds if every pair ≤ 2" : "holds if every pair > 2");
@@ -368,6 +378,52 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
              "of every case falls by > 2 combined SE (the one SE known if an end has one seed; by its sign if neither has an SE)" +
              extra_rule + "; does not hold if a step rises by more" + (extra_rule.empty() ? "" : " or that check fails") +
              "; undecided otherwise";
+    return c;
+}
+
+// A trend of a size profile with Ad, at every r (the paper's Fig. 2a: "⟨φ_local⟩(r) rises as Ad
+// falls"): within each size distribution and σ, at each size bin two successive Ad share (≥ 10
+// particles in both; the case's seeds pooled), the larger Ad's mean below the smaller's by more
+// than 2 combined SE of the two bins. Holds if every such step falls by more, does not hold if
+// one rises by more, undecided otherwise; its number is the smallest step in SE.
+Claim profile_trend_claim(const Study& s, std::string claim, std::string paper_text, const std::vector<Profile>& p) {
+    Claim c;
+    c.claim = std::move(claim);
+    c.paper = std::move(paper_text);
+    std::map<std::pair<std::string, double>, std::map<double, size_t>> series;  // (distribution, σ) → Ad → case
+    for (size_t i = 0; i < s.cases.size(); ++i) series[{s.cases[i].key.distribution, s.cases[i].key.sigma}][s.cases[i].key.ad] = i;
+    int steps = 0, falling = 0, rising = 0;
+    std::string smallest;
+    for (const auto& [size, by_ad] : series) {
+        if (by_ad.size() < 2) continue;
+        ++c.n;
+        for (auto lo = by_ad.begin(), hi = std::next(lo); hi != by_ad.end(); ++lo, ++hi) {
+            const Profile &a = p[lo->second], &b = p[hi->second];
+            for (size_t i = 0; i < a.r.size(); ++i)
+                for (size_t j = 0; j < b.r.size(); ++j) {
+                    if (std::abs(a.r[i] - b.r[j]) > 1e-9 * std::max(1.0, std::abs(a.r[i])) || a.count[i] < 10 || b.count[j] < 10) continue;
+                    const double se = std::hypot(a.sem[i], b.sem[j]);
+                    if (!(se > 0)) continue;
+                    const double z = (a.mean[i] - b.mean[j]) / se;
+                    ++steps;
+                    falling += z > 2;
+                    rising += z < -2;
+                    if (!std::isfinite(c.value) || z < c.value) {
+                        c.value = z;
+                        smallest = style::size_label(size.first, size.second) + ", " + style::ad_label(lo->first) + " → " +
+                                   style::ad_label(hi->first) + " at r = " + num(a.r[i], 3) + " r_p0";
+                    }
+                }
+        }
+    }
+    c.verdict = steps == 0 ? Verdict::no_data : rising > 0 ? Verdict::fails : falling == steps ? Verdict::holds : Verdict::undecided;
+    c.ours = steps == 0 ? "no size bin shared by two Ad of one case"
+                        : std::to_string(steps) + " steps of a size bin from one Ad to the next in " + std::to_string(c.n) + " cases: " +
+                              std::to_string(falling) + " fall by > 2 SE, " + std::to_string(rising) + " rise by > 2 SE; the smallest step " +
+                              num(c.value) + " SE (" + smallest + ")";
+    c.rule = "within each case (distribution and σ) at ≥ 2 Ad, each size bin (≥ 10 particles at both Ad, seeds pooled) from one Ad to the "
+             "next larger; holds if every such step falls by > 2 combined SE of the two bins, does not hold if one rises by more, "
+             "undecided otherwise";
     return c;
 }
 
@@ -600,13 +656,25 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         const CaseKey &a = s.cases[i].key, &b = s.cases[j].key;
         return a.distribution == b.distribution && a.sigma == b.sigma && ((a.ad == 0 && b.ad == 0.015) || (b.ad == 0 && a.ad == 0.015));
     };
-    const auto same_size = [](Claim c) {
+    // "Close" wants a scale: the same size distribution's step from Ad = 0.015 to the next Ad, 0.48.
+    const auto same_size = [&](Claim c, const std::vector<Profile>& p) {
         c.rule = "pairs of one distribution and σ; " + c.rule;
+        std::string scale;
+        for (size_t i = 0; i < s.cases.size(); ++i)
+            for (size_t j = 0; j < s.cases.size(); ++j) {
+                const CaseKey &a = s.cases[i].key, &b = s.cases[j].key;
+                if (a.distribution != b.distribution || a.sigma != b.sigma || a.ad != 0.015 || b.ad != 0.48) continue;
+                double rms = NAN;
+                const double d = profile_distance(p[i], p[j], 10, &rms);
+                scale += (scale.empty() ? "" : ", ") + style::size_label(a.distribution, a.sigma) + " " + num(d) + " SE (rms difference " +
+                         num(rms, 2) + ")";
+            }
+        if (!scale.empty()) c.ours += "; for scale, Ad = 0.015 to Ad = 0.48 of one distribution and σ: " + scale;
         return c;
     };
-    out.push_back(same_size(same_curve_claim(s, "⟨φ_local⟩(r): Ad = 0.015 close to non-adhesive", "quite close (Fig. 2a)", phi, low_ad_pair, true)));
-    out.push_back(monotone_claim(s, "global φ rises as Ad falls", "⟨φ_local⟩(r) rises as Ad falls (Fig. 2a)", &CaseOverSeeds::phi_global, "",
-                                 [](double) { return true; }));
+    out.push_back(same_size(same_curve_claim(s, "⟨φ_local⟩(r): Ad = 0.015 close to non-adhesive", "quite close (Fig. 2a)", phi, low_ad_pair, true), phi));
+    // (The global φ falling with Ad is the row "global φ falls towards 1/8" below.)
+    out.push_back(profile_trend_claim(s, "⟨φ_local⟩(r) rises as Ad falls, at every r", "⟨φ_local⟩(r) rises as Ad falls (Fig. 2a)", phi));
     out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): one curve for all Ad ≥ 0.48", "one curve (Fig. 2b)", z,
                                    [&](size_t i, size_t j) { return s.cases[i].key.ad >= 0.48 && s.cases[j].key.ad >= 0.48; }, true));
     out.push_back(same_curve_claim(s, "⟨Z_local⟩(r): non-adhesive a separate branch", "separate from Ad ≥ 0.48 (Fig. 2b)", z,
@@ -614,7 +682,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                        const double a = s.cases[i].key.ad, b = s.cases[j].key.ad;
                                        return (a == 0 && b >= 0.48) || (b == 0 && a >= 0.48);
                                    }, false));
-    out.push_back(same_size(same_curve_claim(s, "⟨Z_local⟩(r): Ad = 0.015 close to non-adhesive", "close (Fig. 2b)", z, low_ad_pair, true)));
+    out.push_back(same_size(same_curve_claim(s, "⟨Z_local⟩(r): Ad = 0.015 close to non-adhesive", "close (Fig. 2b)", z, low_ad_pair, true), z));
     // Global values against the adhesive loose packing (ALP) limits phi = 1/8, Z = 2 (Liu et al.
     // 2015, the paper's ref. Liu15) and random loose packing (Onoda & Liniger 1990: 0.555; Song,
     // Wang & Makse 2008: 0.536).

@@ -50,8 +50,9 @@ struct Claim {
 Verdict numeric_verdict(const Estimate& ours, double expected, double rounding);
 
 /// rms over the shared size bins (>= `min_count` particles in both) of the difference of two
-/// profiles in units of their combined standard error; NaN without shared bins.
-double profile_distance(const Profile& a, const Profile& b, double min_count = 10);
+/// profiles in units of their combined standard error; NaN without shared bins. With
+/// `rms_difference`, also the rms of the difference itself over those bins (the quantity's units).
+double profile_distance(const Profile& a, const Profile& b, double min_count = 10, double* rms_difference = nullptr);
 
 /// Every claim row the data can speak to, in a fixed order.
 std::vector<Claim> evaluate_claims(const Study& study);

@@ -797,10 +797,14 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     // Ad = 0.015 against non-adhesive, each size distribution against itself: σ = 0.4 at both Ad
     // with one φ_local profile holds, though σ = 0.1 non-adhesive is far denser (across σ the
     // pair would measure σ).
-    const auto low = evaluate_claims(study_of({{0, {}, {}}, {0.015, {}, {}}, {0, {}, {}, 0.1, 4000, 0.5}}));
+    // With σ = 0.4 at Ad = 0.48 too, 0.1 looser in every bin, the row gives that step for scale.
+    const auto low = evaluate_claims(study_of({{0, {}, {}}, {0.015, {}, {}}, {0, {}, {}, 0.1, 4000, 0.5}, {0.48, {}, {}, 0.4, 4000, 0.2}}));
     const Claim& close = find_claim(low, "⟨φ_local⟩(r): Ad = 0.015 close to non-adhesive");
     EXPECT_EQ(close.n, 1);
     EXPECT_EQ(close.verdict, Verdict::holds) << close.ours;
+    EXPECT_NE(close.ours.find("(Gaussian σ = 0.4, non-adhesive vs Gaussian σ = 0.4, Ad = 0.015; rms difference 0)"), std::string::npos) << close.ours;
+    EXPECT_NE(close.ours.find("; for scale, Ad = 0.015 to Ad = 0.48 of one distribution and σ: Gaussian σ = 0.4 "), std::string::npos) << close.ours;
+    EXPECT_NE(close.ours.find(" SE (rms difference 0.1)"), std::string::npos) << close.ours;
     // Omega = (2 + 0.5 r) pi on r in [0.6, 1.4]: the line changes by 0.5 * 0.7 (the bin centres
     // used, 0.65 .. 1.35) / 2.5 = 14 % of its mean; and rising with Ad.
     const auto sloped = evaluate_claims(study_of({{12, {}, [](double r) { return (2 + 0.5 * r) * M_PI; }}, {0, {}, [](double) { return 2.0 * M_PI; }}}));
@@ -865,4 +869,21 @@ TEST(CompareClaims, ANaNOmegaAndAModelOfAnotherCaseDoNotDecideARow) {
     EXPECT_EQ(std::count_if(s.rows.begin(), s.rows.end(), [](const Agreement& a) { return !a.distribution_matches; }), 1);
     for (const char* row : {"model vs DEM: ⟨φ_local⟩(r) profiles", "model vs DEM: φ_local distributions"})
         EXPECT_EQ(find_claim(evaluate_claims(s), row).n, 1) << row;
+}
+
+TEST(CompareClaims, PhiLocalRisesAsAdFallsAtEverySize) {
+    // Gaussian σ = 0.4, φ_local 0.1 lower at each larger Ad in every size bin: every step falls.
+    const std::string row = "⟨φ_local⟩(r) rises as Ad falls, at every r";
+    const Claim falls = find_claim(evaluate_claims(study_of({{0, {}, {}, 0.4, 4000, 0.5}, {0.48, {}, {}, 0.4, 4000, 0.4}, {12, {}, {}, 0.4, 4000, 0.3}})), row);
+    EXPECT_EQ(falls.verdict, Verdict::holds) << falls.ours;
+    EXPECT_EQ(falls.n, 1);
+    EXPECT_GT(falls.value, 2);
+    // Ad = 12 as dense as Ad = 0.48: those steps are within noise (undecided); denser: a rise.
+    const Claim level = find_claim(evaluate_claims(study_of({{0, {}, {}, 0.4, 4000, 0.5}, {0.48, {}, {}, 0.4, 4000, 0.4}, {12, {}, {}, 0.4, 4000, 0.4}})), row);
+    EXPECT_EQ(level.verdict, Verdict::undecided) << level.ours;
+    const Claim rises = find_claim(evaluate_claims(study_of({{0, {}, {}, 0.4, 4000, 0.5}, {0.48, {}, {}, 0.4, 4000, 0.4}, {12, {}, {}, 0.4, 4000, 0.45}})), row);
+    EXPECT_EQ(rises.verdict, Verdict::fails) << rises.ours;
+    EXPECT_NE(rises.ours.find("(Gaussian σ = 0.4, Ad = 0.48 → Ad = 12 at r = "), std::string::npos) << rises.ours;
+    // A σ = 0.1 case at one Ad has no step.
+    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, {}, 0.1}})), row).verdict, Verdict::no_data);
 }
