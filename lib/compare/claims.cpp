@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "fit/group_params.hpp"
 #include "fit/run_input.hpp"
+#include "fit/special_functions.hpp"
 #include "io/h5.hpp"
 
 namespace sizetopo::compare {
@@ -78,12 +79,31 @@ std::string verdict_text(Verdict v) {
     return "";
 }
 
+double t95(double dof) { return dof > 0 ? fit::students_t_quantile(0.975, dof) : NAN; }
+
+Spread spread_of(const Estimate& e) { return {e.se, t95(e.n - 1)}; }
+
+Spread combined(const Estimate& a, const Estimate& b) {
+    const bool ka = std::isfinite(a.se) && a.n >= 2, kb = std::isfinite(b.se) && b.n >= 2;
+    if (ka && kb) {
+        // Welch–Satterthwaite: dof = (va + vb)² / (va²/(na − 1) + vb²/(nb − 1)), v = SE²
+        const double va = a.se * a.se, vb = b.se * b.se;
+        const double den = va * va / (a.n - 1) + vb * vb / (b.n - 1);
+        const double dof = den > 0 ? (va + vb) * (va + vb) / den : double(a.n + b.n - 2);
+        return {std::sqrt(va + vb), t95(dof)};
+    }
+    if (ka) return spread_of(a);
+    if (kb) return spread_of(b);
+    return {};
+}
+
 Verdict numeric_verdict(const Estimate& ours, double expected, double rounding) {
     if (ours.n == 0) return Verdict::no_data;
     const double d = std::abs(ours.mean - expected);
     if (d <= rounding) return Verdict::agrees;  // whatever the SE: the rule below holds for any SE >= 0
-    if (!std::isfinite(ours.se)) return Verdict::undecided;
-    return d <= 2 * ours.se + rounding ? Verdict::agrees : Verdict::differs;
+    const Spread sp = spread_of(ours);
+    if (!sp.known()) return Verdict::undecided;
+    return d <= sp.half_width() + rounding ? Verdict::agrees : Verdict::differs;
 }
 
 double profile_distance(const Profile& a, const Profile& b, double min_count, double* rms_difference) {
@@ -163,7 +183,8 @@ Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, d
                 c.ours += ", " + std::to_string(differing) + " differ, " + std::to_string(open) + " undecided (1 seed, beyond the paper's digit)";
         }
     }
-    c.rule = "each case (distribution, σ, Ad), mean ± SE over its seeds: it agrees if |ours − paper| ≤ 2 SE + " +
+    c.rule = "each case (distribution, σ, Ad), mean ± SE over its seeds: it agrees if |ours − paper| ≤ t SE (Student's t, 95 %, "
+             "n − 1 degrees of freedom: 12.7 at two seeds) + " +
              (tolerance.empty() ? num(rounding) + unit + " (half the paper's last digit)" : tolerance) +
              " (within that digit whatever the SE; beyond it, undecided without an SE); the row agrees if every case agrees, partly if "
              "some agree and some differ, differs if none agrees; ours: the mean of the cases ± SE across them (one case: its own)";
@@ -302,11 +323,11 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
 // A trend with Ad (the paper's Fig. 2 and 5 follow one size distribution through every Ad), so
 // it is read within each case, a distribution and sigma at two Ad or more: pooling every sigma at
 // Ad = 12 and non-adhesive against sigma = 0.4 alone in between would compare size
-// distributions, not Ad. Each step from one Ad to the next larger is a fall or a rise beyond 2
-// combined SE (the SE of the end that has one when the other has a single seed), or within that:
-// a step with no SE at either end counts by its sign. Holds if every step of every case falls
-// beyond 2 SE and `end_check` passes at each case's largest Ad; does not hold if a step rises
-// beyond 2 SE or an end check fails; otherwise undecided. The text lists the cases with the most
+// distributions, not Ad. Each step from one Ad to the next larger is a fall or a rise beyond t
+// combined SE (combined(): Welch's; the SE of the end that has one when the other has a single
+// seed), or within that: a step with no SE at either end counts by its sign. Holds if every step
+// of every case falls beyond t SE and `end_check` passes at each case's largest Ad; does not hold
+// if a step rises beyond t SE or an end check fails; otherwise undecided. The text lists the cases with the most
 // Ad values in full and counts the others, naming those that do not fall.
 Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, Estimate CaseOverSeeds::*field, const std::string& extra_rule,
                      const std::function<bool(double last)>& end_check, const std::string& unit = "") {
@@ -339,11 +360,10 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
                     (std::isfinite(est.se) ? " ± " + num(est.se, 2) + unit : std::string(" (1 seed)"));
             if (prev) {
                 const double step = prev->mean - est.mean;
-                const double se = std::isfinite(prev->se) && std::isfinite(est.se) ? std::hypot(prev->se, est.se)
-                                  : std::isfinite(prev->se)                        ? prev->se
-                                                                                   : est.se;
-                const Step k = std::isfinite(se) ? (step > 2 * se ? Step::falls : step < -2 * se ? Step::rises : Step::unclear)
-                                                 : (step > 0 ? Step::falls : Step::rises);
+                const Spread sp = combined(*prev, est);
+                const double w = sp.half_width();
+                const Step k = sp.known() ? (step > w ? Step::falls : step < -w ? Step::rises : Step::unclear)
+                                          : (step > 0 ? Step::falls : Step::rises);
                 worst = std::max(worst, k);
             }
             prev = &est;
@@ -358,7 +378,7 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         } else {
             ++short_series;
             if (worst == Step::falls && end) ++short_falling;
-            else not_falling.push_back(name + (worst == Step::rises ? " rises" : worst == Step::unclear ? " within 2 SE" : " fails the end check"));
+            else not_falling.push_back(name + (worst == Step::rises ? " rises" : worst == Step::unclear ? " within t SE" : " fails the end check"));
         }
     }
     if (c.n == 0) {
@@ -375,7 +395,8 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         c.verdict = rises || !ends_ok ? Verdict::fails : unclear ? Verdict::undecided : Verdict::holds;
     }
     c.rule = "within each case (distribution and σ) at ≥ 2 Ad, mean ± SE over its seeds, step by step as Ad grows; holds if every step "
-             "of every case falls by > 2 combined SE (the one SE known if an end has one seed; by its sign if neither has an SE)" +
+             "of every case falls by > t combined SE (Student's t, 95 %, Welch's degrees of freedom; the one SE known if an end has one "
+             "seed; by its sign if neither has an SE)" +
              extra_rule + "; does not hold if a step rises by more" + (extra_rule.empty() ? "" : " or that check fails") +
              "; undecided otherwise";
     return c;
@@ -448,10 +469,11 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
         for (size_t i = 0; i < members.size(); ++i)
             for (size_t j = i + 1; j < members.size(); ++j) {
                 const Estimate &x = members[i]->*field, &y = members[j]->*field;
-                const double d = std::abs(x.mean - y.mean), se = std::hypot(x.se, y.se);
+                const double d = std::abs(x.mean - y.mean);
+                const Spread sp = x.n >= 2 && y.n >= 2 ? combined(x, y) : Spread{};
                 if (d <= digit(ad)) continue;
-                if (!std::isfinite(se)) undecided = true;
-                else if (d > digit(ad) + 2 * se) fails = true;
+                if (!sp.known()) undecided = true;
+                else if (d > digit(ad) + sp.half_width()) fails = true;
             }
         const auto [lo, hi] = std::minmax_element(members.begin(), members.end(),
                                                   [&](auto* a, auto* b) { return (a->*field).mean < (b->*field).mean; });
@@ -468,7 +490,7 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
     c.verdict = c.n == 0 ? Verdict::no_data : fails ? Verdict::fails : undecided ? Verdict::undecided : Verdict::holds;
     if (c.n == 0) c.ours = "no Ad with two cases";
     c.rule = "per Ad with ≥ 2 cases, every pair of case means (over seeds; the text names the two farthest apart); holds if each "
-             "pair differs by ≤ 2 combined SE + " + digit_text + " at every Ad; does not hold if a pair differs by more; "
+             "pair differs by ≤ t combined SE (Student's t, 95 %, Welch's degrees of freedom) + " + digit_text + " at every Ad; does not hold if a pair differs by more; "
              "undecided where a pair differs by more than that digit and one of its cases has no SE (fewer than 2 seeds with a value)";
     return c;
 }

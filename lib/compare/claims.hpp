@@ -33,6 +33,22 @@ struct Estimate {
 };
 Estimate across_runs(const std::vector<double>& values);
 
+/// An SE with the factor of its two-sided 95 % interval, Student's t at its degrees of freedom:
+/// with two seeds an SE has one, and 2 SE would cover 70 % of the mean's scatter, not 95 %
+/// (t = 12.7; 4.3 at three seeds, 1.96 for many). Unknown (NaN) without two values.
+struct Spread {
+    double se = NAN, t = NAN;
+    bool known() const { return std::isfinite(se) && std::isfinite(t); }
+    double half_width() const { return t * se; }
+};
+/// Student's t quantile for a two-sided 95 % interval (NaN for dof <= 0).
+double t95(double dof);
+/// The spread of one estimate (n − 1 degrees of freedom).
+Spread spread_of(const Estimate& e);
+/// The spread of the difference of two estimates: √(SE_a² + SE_b²) with Welch–Satterthwaite's
+/// degrees of freedom; the one that is known when the other has fewer than two values.
+Spread combined(const Estimate& a, const Estimate& b);
+
 enum class Verdict { agrees, partly, differs, holds, fails, undecided, no_data };
 std::string verdict_text(Verdict v);
 
@@ -43,8 +59,8 @@ struct Claim {
     int n = 0;                                     ///< runs (numeric claims) or cases (shape claims)
 };
 
-/// Verdict of a number against the paper's: agrees when |ours - paper| <= 2 SE + half a unit of
-/// the paper's last printed digit (`rounding`), and so within `rounding` whatever the SE;
+/// Verdict of a number against the paper's: agrees when |ours - paper| <= t SE + half a unit of
+/// the paper's last printed digit (`rounding`; t of spread_of), and so within `rounding` whatever the SE;
 /// undecided beyond it without an SE (fewer than 2 runs); no data without any. (`partly` is a
 /// row's: some of its cases agree, some differ.)
 Verdict numeric_verdict(const Estimate& ours, double expected, double rounding);

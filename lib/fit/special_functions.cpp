@@ -1,4 +1,4 @@
-// Regularized incomplete gamma, chi-square and normal quantiles (Boost.Math), and the
+// Regularized incomplete gamma, chi-square, normal and Student's t quantiles (Boost.Math), and the
 // Kolmogorov survival function (not in Debian's Boost: written here).
 #include "fit/special_functions.hpp"
 
@@ -7,6 +7,7 @@
 
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <boost/math/special_functions/gamma.hpp>
 
 #include "core/error.hpp"
@@ -38,6 +39,11 @@ double kolmogorov_survival(double lambda) {
 double normal_quantile(double p) {
     if (!(p > 0.0 && p < 1.0)) internal_error("normal_quantile: needs 0 < p < 1");
     return boost::math::quantile(boost::math::normal_distribution<double>(), p);
+}
+
+double students_t_quantile(double p, double dof) {
+    if (!(p > 0.0 && p < 1.0) || !(dof > 0.0)) internal_error("students_t_quantile: needs 0 < p < 1 and dof > 0");
+    return boost::math::quantile(boost::math::students_t_distribution<double>(dof), p);
 }
 
 }  // namespace sizetopo::fit

@@ -1,5 +1,5 @@
-// Special functions the fits need: regularized incomplete gamma, chi-square quantiles, the
-// Kolmogorov distribution's survival function.
+// Special functions the fits need: regularized incomplete gamma, chi-square, normal and Student's
+// t quantiles, the Kolmogorov distribution's survival function.
 #pragma once
 
 namespace sizetopo::fit {
@@ -19,5 +19,9 @@ double kolmogorov_survival(double lambda);
 
 /// Standard normal quantile (inverse CDF; boost::math::quantile of normal_distribution).
 double normal_quantile(double p);
+
+/// Quantile of Student's t distribution with `dof` > 0 degrees of freedom (boost::math::quantile
+/// of students_t_distribution; real dof for Welch–Satterthwaite).
+double students_t_quantile(double p, double dof);
 
 }  // namespace sizetopo::fit

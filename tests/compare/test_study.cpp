@@ -520,6 +520,19 @@ TEST(CompareClaims, VerdictsFollowTheirRules) {
     EXPECT_EQ(numeric_verdict({2.24, NAN, 1}, 2.2, 0.05), Verdict::agrees);
     EXPECT_EQ(numeric_verdict({2.3, NAN, 1}, 2.2, 0.05), Verdict::undecided);
     EXPECT_EQ(numeric_verdict({}, 2.2, 0.05), Verdict::no_data);
+    // Two seeds: the SE has one degree of freedom, t = 12.7: 0.1 off with SE 0.01 agrees
+    // (0.1 ≤ 0.127 + 0.05; at 2 SE it would differ), 0.2 off differs; with 4 seeds, t = 3.18.
+    EXPECT_EQ(numeric_verdict({2.30, 0.01, 2}, 2.2, 0.05), Verdict::agrees);
+    EXPECT_EQ(numeric_verdict({2.40, 0.01, 2}, 2.2, 0.05), Verdict::differs);
+    EXPECT_EQ(numeric_verdict({2.30, 0.01, 4}, 2.2, 0.05), Verdict::differs);
+    EXPECT_NEAR(spread_of({0, 1, 4}).half_width(), 3.182446, 1e-5);
+    // Welch: two means of two seeds with SE 1: √2, dof (1 + 1)² / (1 + 1) = 2, t = 4.303; a
+    // single seed leaves the other's SE and dof; two single seeds, nothing.
+    const Spread w = combined({0, 1, 2}, {0, 1, 2});
+    EXPECT_NEAR(w.se, std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(w.t, 4.302653, 1e-5);
+    EXPECT_NEAR(combined({0, NAN, 1}, {0, 0.5, 3}).half_width(), 0.5 * 4.302653, 1e-5);
+    EXPECT_FALSE(combined({0, NAN, 1}, {0, NAN, 1}).known());
     const Estimate e = across_runs({1, 2, 3});
     EXPECT_DOUBLE_EQ(e.mean, 2);
     EXPECT_DOUBLE_EQ(e.se, 1 / std::sqrt(3.0));

@@ -38,6 +38,12 @@ TEST(SpecialFunctions, ChiSquareQuantilesMatchTables) {
     const double wh = k * std::pow(1 - 2 / (9 * k) + z * std::sqrt(2 / (9 * k)), 3);
     EXPECT_NEAR(chi_square_quantile(0.975, k) / wh, 1.0, 1e-5);
     EXPECT_NEAR(normal_quantile(0.975), 1.959963985, 1e-9);
+    // Student's t, 97.5 % (two-sided 95 %): 12.7062 at 1, 4.3027 at 2, 2.2281 at 10 dof (the
+    // tables, e.g. NIST e-Handbook 1.3.6.7.2); towards the normal quantile for many.
+    EXPECT_NEAR(students_t_quantile(0.975, 1), 12.7062047, 1e-6);
+    EXPECT_NEAR(students_t_quantile(0.975, 2), 4.3026527, 1e-6);
+    EXPECT_NEAR(students_t_quantile(0.975, 10), 2.2281389, 1e-6);
+    EXPECT_NEAR(students_t_quantile(0.975, 1e6), normal_quantile(0.975), 1e-5);
     EXPECT_NEAR(regularized_gamma_p(1.0, 2.0), 1 - std::exp(-2.0), 1e-14);
     // At fit_rayleigh's 2n ~ 1e5 degrees of freedom the quantile inverts the CDF closely.
     for (double p : {0.025, 0.5, 0.975}) EXPECT_NEAR(regularized_gamma_p(1e5, 0.5 * chi_square_quantile(p, 2e5)), p, 1e-12) << p;
