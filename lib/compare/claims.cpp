@@ -365,6 +365,9 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
                 const Step k = sp.known() ? (step > w ? Step::falls : step < -w ? Step::rises : Step::unclear)
                                           : (step > 0 ? Step::falls : Step::rises);
                 worst = std::max(worst, k);
+                // Name the steps that decide the verdict, so a reader sees which one it is.
+                if (k == Step::unclear) text += " (step within t SE)";
+                if (k == Step::rises) text += sp.known() ? " (rises beyond t SE)" : " (rises; no SE)";
             }
             prev = &est;
         }

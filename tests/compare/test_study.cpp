@@ -785,9 +785,19 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     EXPECT_EQ(two_seeds(2.3, 2.2, 0.2), Verdict::undecided);
     EXPECT_EQ(two_seeds(2.3, 2.2, 0.02), Verdict::holds);
     EXPECT_EQ(two_seeds(2.2, 2.3, 0.02), Verdict::fails);
-    EXPECT_EQ(two_seeds(2.2, 2.25, 0.2), Verdict::undecided) << "a rise within 2 SE";
+    EXPECT_EQ(two_seeds(2.2, 2.25, 0.2), Verdict::undecided) << "a rise within t SE";
+    // The text marks the step that decides: within t SE, or a rise.
+    const auto marked = [&](double nonadh, double at12, double spread) {
+        return find_claim(evaluate_claims(study_of({{0, {}, omega_of(nonadh - spread / 2)}, {0, {}, omega_of(nonadh + spread / 2), 0.4, 4010},
+                                                    {12, {}, omega_of(at12 - spread / 2)}, {12, {}, omega_of(at12 + spread / 2), 0.4, 4010}})),
+                          "⟨Ω_tot⟩ falls as Ad grows")
+            .ours;
+    };
+    EXPECT_NE(marked(2.3, 2.2, 0.2).find("Ad = 12 2.2π ± 0.1π (step within t SE)"), std::string::npos) << marked(2.3, 2.2, 0.2);
+    EXPECT_NE(marked(2.2, 2.3, 0.02).find("Ad = 12 2.3π ± 0.01π (rises beyond t SE)"), std::string::npos) << marked(2.2, 2.3, 0.02);
+    EXPECT_EQ(marked(2.3, 2.2, 0.02).find("(step"), std::string::npos) << "a clear fall is not marked";
     // One seed at Ad = 12 against two 0.2π apart non-adhesive (SE 0.1π): a fall of 0.1π is within
-    // the known SE's 2, so undecided, not counted by its sign.
+    // t (12.7) times the known SE, so undecided, not counted by its sign.
     const auto one_end = evaluate_claims(study_of({{0, {}, omega_of(2.2)}, {0, {}, omega_of(2.4), 0.4, 4010}, {12, {}, omega_of(2.2)}}));
     EXPECT_EQ(find_claim(one_end, "⟨Ω_tot⟩ falls as Ad grows").verdict, Verdict::undecided);
     // Every case counts: σ = 0.4 falls, σ = 0.1 rises (one seed each, by sign): does not hold, and
