@@ -181,6 +181,16 @@ Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, d
                      " to " + shown(*hi) + "; " + std::to_string(agreeing) + " of " + std::to_string(total) + " agree";
             if (const int open = total - agreeing - differing; open > 0)
                 c.ours += ", " + std::to_string(differing) + " differ, " + std::to_string(open) + " undecided (1 seed, beyond the paper's digit)";
+            // A partial verdict names its smaller side, so a reader sees which cases it is.
+            if (c.verdict == Verdict::partly) {
+                const bool one_ad = std::all_of(judged.begin(), judged.end(), [&](const Judged& j) { return j.k->key.ad == judged.front().k->key.ad; });
+                const Verdict named = agreeing <= differing ? Verdict::agrees : Verdict::differs;
+                std::string list;
+                for (const auto& j : judged)
+                    if (j.v == named)
+                        list += (list.empty() ? "" : ", ") + (one_ad ? style::size_label(j.k->key.distribution, j.k->key.sigma) : style::case_label(j.k->key));
+                c.ours += std::string(named == Verdict::agrees ? " (agree: " : " (differ: ") + list + ")";
+            }
         }
     }
     c.rule = "each case (distribution, σ, Ad), mean ± SE over its seeds: it agrees if |ours − paper| ≤ t SE (Student's t, 95 %, "

@@ -665,7 +665,7 @@ TEST(CompareClaims, TheMonteCarloExampleIsAlsoTestedOnThePapersBeds) {
     EXPECT_NEAR(every_sigma.value, 2.1, 1e-9);
     EXPECT_EQ(every_sigma.verdict, Verdict::partly) << every_sigma.ours;
     EXPECT_NE(every_sigma.ours.find("2.1π ± 0.1π (−4.5 %) over 2 cases, 2π ± 0π (Gaussian σ = 0.1) to 2.2π ± "), std::string::npos) << every_sigma.ours;
-    EXPECT_NE(every_sigma.ours.find("(Gaussian σ = 0.4); 1 of 2 agree"), std::string::npos) << every_sigma.ours;
+    EXPECT_NE(every_sigma.ours.find("(Gaussian σ = 0.4); 1 of 2 agree (agree: Gaussian σ = 0.4)"), std::string::npos) << every_sigma.ours;
     const Claim& papers = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (both distributions)");
     EXPECT_EQ(papers.n, 1);
     EXPECT_NEAR(papers.value, 2.2, 1e-9);
@@ -871,7 +871,8 @@ TEST(CompareClaims, NumbersAreTestedCaseByCaseNotAsAMeanOverTheStudysMixOfCases)
     EXPECT_NE(split.ours.find("0 of 2 agree"), std::string::npos) << split.ours;
     const Claim one_of_two = find_claim(evaluate_claims(study(3, 4)), row);
     EXPECT_EQ(one_of_two.verdict, Verdict::partly) << one_of_two.ours;
-    EXPECT_NE(one_of_two.ours.find("0.3 ± 0 (Gaussian σ = 0.4) to 0.4 ± 0 (Gaussian σ = 0.4); 1 of 2 agree"), std::string::npos) << one_of_two.ours;
+    EXPECT_NE(one_of_two.ours.find("0.3 ± 0 (Gaussian σ = 0.4) to 0.4 ± 0 (Gaussian σ = 0.4); 1 of 2 agree (agree: Gaussian σ = 0.4, Ad = 12)"),
+              std::string::npos) << one_of_two.ours;
     const Claim both = find_claim(evaluate_claims(study(3, 3)), row);
     EXPECT_EQ(both.verdict, Verdict::agrees) << both.ours;
     EXPECT_NE(both.ours.find("2 of 2 agree"), std::string::npos) << both.ours;
