@@ -188,7 +188,7 @@ Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, d
                 std::string list;
                 for (const auto& j : judged)
                     if (j.v == named)
-                        list += (list.empty() ? "" : ", ") + (one_ad ? style::size_label(j.k->key.distribution, j.k->key.sigma) : style::case_label(j.k->key));
+                        list += (list.empty() ? "" : "; ") + (one_ad ? style::size_label(j.k->key.distribution, j.k->key.sigma) : style::case_label(j.k->key));
                 c.ours += std::string(named == Verdict::agrees ? " (agree: " : " (differ: ") + list + ")";
             }
         }
