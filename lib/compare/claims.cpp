@@ -242,10 +242,10 @@ Line weighted_line(const Profile& p) {
     return l;
 }
 
-// The gaps d_s / r_p0 of every run at each Ad, pooled (non-adhesive first).
-std::map<double, std::vector<double>> gaps_by_ad(const Study& s) {
-    std::map<double, std::vector<double>> out;
-    for (const auto& r : s.runs) out[r.key.ad].insert(out[r.key.ad].end(), r.gaps.begin(), r.gaps.end());
+// The gaps d_s / r_p0 of each case, its runs pooled (fitparams' sample: each pair once).
+std::map<CaseKey, std::vector<double>> gaps_by_case(const Study& s) {
+    std::map<CaseKey, std::vector<double>> out;
+    for (const auto& r : s.runs) out[r.key].insert(out[r.key].end(), r.gaps.begin(), r.gaps.end());
     return out;
 }
 
@@ -259,24 +259,39 @@ double histogram_mode(const std::vector<double>& x, double w) {
     return (double(best) + 0.5) * w;
 }
 
-// A claim about the law of the gaps at some Ad values: `test` decides each Ad's pooled gaps (and
-// says what it found); holds when every Ad with data passes.
-Claim gap_law_claim(const std::map<double, std::vector<double>>& gaps, std::string claim, std::string paper_text, const std::string& rule,
-                    const std::function<bool(double ad)>& at, const std::function<bool(const std::vector<double>&, std::string&)>& test) {
+// A claim about the law of the gaps at some Ad values, case by case (the gaps' law moves with σ,
+// the row "independent of σ"; pooled, the study's mix of cases would set it): `test` decides one
+// case's gaps and gives its two figures (`first`, `second`), shown per Ad as their ranges over
+// the cases; holds when every case at those Ad passes, and names those that do not.
+struct GapFinding { bool ok; double first, second; };
+Claim gap_law_claim(const std::map<CaseKey, std::vector<double>>& gaps, std::string claim, std::string paper_text, const std::string& rule,
+                    const std::function<bool(double ad)>& at, const std::function<GapFinding(const std::vector<double>&)>& test,
+                    const std::function<std::string(double first_lo, double first_hi, double second_lo, double second_hi)>& describe) {
     Claim c;
     c.claim = std::move(claim);
     c.paper = std::move(paper_text);
+    struct AtAd { int cases = 0, ok = 0; double lo1 = INFINITY, hi1 = -INFINITY, lo2 = INFINITY, hi2 = -INFINITY; std::string failing; };
+    std::map<double, AtAd> by_ad;
     int ok = 0;
-    for (const auto& [ad, g] : gaps) {
-        if (!at(ad) || g.empty()) continue;
-        std::string text;
+    for (const auto& [key, g] : gaps) {
+        if (!at(key.ad) || g.empty()) continue;
+        const GapFinding f = test(g);
+        AtAd& a = by_ad[key.ad];
+        ++a.cases;
         ++c.n;
-        ok += test(g, text);
-        c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + text;
+        a.lo1 = std::min(a.lo1, f.first), a.hi1 = std::max(a.hi1, f.first);
+        a.lo2 = std::min(a.lo2, f.second), a.hi2 = std::max(a.hi2, f.second);
+        if (f.ok) ++a.ok, ++ok;
+        else a.failing += (a.failing.empty() ? "" : "; ") + style::size_label(key.distribution, key.sigma) + " " + describe(f.first, f.first, f.second, f.second);
+    }
+    for (const auto& [ad, a] : by_ad) {
+        c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + std::to_string(a.ok) + " of " + std::to_string(a.cases) +
+                  (a.cases == 1 ? " case, " : " cases, ") + describe(a.lo1, a.hi1, a.lo2, a.hi2);
+        if (!a.failing.empty()) c.ours += " (not: " + a.failing + ")";
     }
     c.verdict = c.n == 0 ? Verdict::no_data : ok == c.n ? Verdict::holds : Verdict::fails;
     if (c.n == 0) c.ours = "–";
-    c.rule = "gaps of every run at that Ad pooled; holds if " + rule + ", at each Ad with data";
+    c.rule = "each case's gaps (its runs pooled); holds if " + rule + " in every case at those Ad";
     return c;
 }
 
@@ -615,28 +630,35 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                                   "one value per Ad: \"readily accessed by estimating the Ad\" (Fig. 5c, d)", &CaseOverSeeds::p_c_pooled,
                                   [](double ad) { return ad == 0 ? 0.01 : 0.1; },
                                   "one unit of the paper's last digit (0.01 non-adhesive, ≈ 0.41; 0.1 adhesive, ≈ 0.3)"));
-    const auto gaps = gaps_by_ad(s);
+    const auto gaps = gaps_by_case(s);
     const PiecewiseCdf uniform = PiecewiseCdf::from_histogram({0.0, 1.0}, {1.0});
+    const auto range = [](double lo, double hi, int digits, double scale = 1) {
+        return lo == hi ? num(lo * scale, digits) : num(lo * scale, digits) + "–" + num(hi * scale, digits);
+    };
     out.push_back(gap_law_claim(
         gaps, "d_s: a peak near r_p0, gone beyond 4 r_p0, at Ad = 12 and 2.4", "peak at d_s = r_p0, decays to zero after 4 r_p0 (Fig. 6a, b)",
         "the fullest bin of 0.1 r_p0 is within 0.5–1.5 r_p0 and < 5 % of the gaps exceed 4 r_p0",
         [](double ad) { return ad == 12 || ad == 2.4; },
-        [](const std::vector<double>& g, std::string& text) {
+        [](const std::vector<double>& g) {
             const double mode = histogram_mode(g, 0.1);
             const double beyond = double(std::count_if(g.begin(), g.end(), [](double x) { return x > 4; })) / double(g.size());
-            text = "peak at " + num(mode, 2) + " r_p0, " + num(beyond * 100, 2) + " % beyond 4 r_p0";
-            return mode >= 0.5 && mode <= 1.5 && beyond < 0.05;
+            return GapFinding{mode >= 0.5 && mode <= 1.5 && beyond < 0.05, mode, beyond};
+        },
+        [&](double m_lo, double m_hi, double b_lo, double b_hi) {
+            return "peak at " + range(m_lo, m_hi, 2) + " r_p0, " + range(b_lo, b_hi, 2, 100) + " % beyond 4 r_p0";
         }));
     out.push_back(gap_law_claim(
         gaps, "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive", "almost constant on 0–r_p0, drops to zero beyond r_p0 (Fig. 6c, d)",
         "≥ 90 % are ≤ r_p0 and those are within KS 0.1 of uniform on [0, r_p0]", [](double ad) { return ad <= 0.48; },
-        [&uniform](const std::vector<double>& g, std::string& text) {
+        [&uniform](const std::vector<double>& g) {
             std::vector<double> inside;
             for (double x : g) if (x <= 1) inside.push_back(x);
             const double share = double(inside.size()) / double(g.size());
             const double ks = inside.empty() ? 1.0 : ks_distance(PiecewiseCdf::from_samples(inside), uniform);
-            text = num(share * 100, 3) + " % ≤ r_p0, KS to uniform " + num(ks, 2);
-            return share >= 0.9 && ks <= 0.1;
+            return GapFinding{share >= 0.9 && ks <= 0.1, share, ks};
+        },
+        [&](double s_lo, double s_hi, double k_lo, double k_hi) {
+            return range(s_lo, s_hi, 3, 100) + " % ≤ r_p0, KS to uniform " + range(k_lo, k_hi, 2);
         }));
     {
         Claim c;

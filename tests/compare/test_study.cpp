@@ -684,8 +684,8 @@ TEST(CompareClaims, TheGapLawClaimsFollowTheGapsDistribution) {
     EXPECT_NE(peak.ours.find("peak at 0.95 r_p0"), std::string::npos) << peak.ours;  // the bin [0.9, 1.0) holds the mode 1
     const Claim& flat = find_claim(ok, "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive");
     EXPECT_EQ(flat.verdict, Verdict::holds) << flat.ours;
-    EXPECT_EQ(flat.n, 2);
-    EXPECT_NE(flat.ours.find("100 % ≤ r_p0"), std::string::npos) << flat.ours;
+    EXPECT_EQ(flat.n, 3) << "cases: σ = 0.4 and 0.2 at Ad = 0.48, σ = 0.4 non-adhesive";
+    EXPECT_NE(flat.ours.find("Ad = 0.48: 2 of 2 cases, 100 % ≤ r_p0"), std::string::npos) << flat.ours;
     const Claim& same = find_claim(ok, "d_s distribution at one Ad independent of σ and distribution");
     EXPECT_EQ(same.n, 1);
     EXPECT_NEAR(same.value, 0, 1e-12);
@@ -695,8 +695,10 @@ TEST(CompareClaims, TheGapLawClaimsFollowTheGapsDistribution) {
     EXPECT_EQ(find_claim(bad, "d_s: a peak near r_p0, gone beyond 4 r_p0, at Ad = 12 and 2.4").verdict, Verdict::fails);
     const Claim& notflat = find_claim(bad, "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive");
     EXPECT_EQ(notflat.verdict, Verdict::fails) << notflat.ours;
-    // Pooled at Ad = 0.48: half Rayleigh (1 - e^-1/2 = 39.3 % of them <= 1), half uniform.
-    EXPECT_NE(notflat.ours.find("69.7 % ≤ r_p0"), std::string::npos) << notflat.ours;
+    // Case by case at Ad = 0.48: σ = 0.2 uniform holds, σ = 0.4 Rayleigh (1 - e^-1/2 = 39.3 % of
+    // them <= 1) does not and is named; pooled they would read 69.7 %.
+    EXPECT_NE(notflat.ours.find("Ad = 0.48: 1 of 2 cases, 39.4–100 % ≤ r_p0"), std::string::npos) << notflat.ours;
+    EXPECT_NE(notflat.ours.find("(not: Gaussian σ = 0.4 39.4 % ≤ r_p0, KS to uniform 0.21)"), std::string::npos) << notflat.ours;
     const Claim& differ = find_claim(bad, "d_s distribution at one Ad independent of σ and distribution");
     EXPECT_EQ(differ.verdict, Verdict::fails);
     EXPECT_GT(differ.value, 0.3);  // sup |F_Rayleigh - F_uniform| = 0.39 at 1 (sampled)
