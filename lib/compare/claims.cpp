@@ -209,10 +209,9 @@ std::vector<Profile> profiles(const Study& s, std::vector<double> DemCase::*fiel
 }
 
 // A weighted straight line mean = a + b r through a profile's bins with >= 10 particles (weights
-// 1/SEM²): its coefficients, weighted R² and the radii of the first and last bin used; `bins` < 3
-// means no line.
+// 1/SEM²): its coefficients and weighted R²; `bins` < 3 means no line.
 struct Line {
-    double a = NAN, b = NAN, r2 = NAN, r_lo = NAN, r_hi = NAN;
+    double a = NAN, b = NAN, r2 = NAN;
     int bins = 0;
 };
 Line weighted_line(const Profile& p) {
@@ -237,8 +236,6 @@ Line weighted_line(const Profile& p) {
         tot += w * std::pow(p.mean[k] - ybar, 2);
     }
     l.r2 = tot > 0 ? 1 - res / tot : 1.0;  // every bin at the mean: the flat line through them is exact
-    l.r_lo = p.r[use.front()];
-    l.r_hi = p.r[use.back()];
     return l;
 }
 
@@ -608,7 +605,16 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         for (const auto& dc : s.cases) {
             const Line l = weighted_line(size_profile(dc.r, dc.omega, s.options.bin_width));
             if (l.bins < 3) continue;
-            const double change = std::abs(l.b) * (l.r_hi - l.r_lo) / across_runs(dc.omega).mean;  // (NaN Ω skipped, as in the profile)
+            // Over the middle 90 % of the radii: the bins with >= 10 particles would reach further
+            // out with more seeds and make the same slope a larger change.
+            std::vector<double> r = dc.r;
+            const auto at = [&](double q) {
+                auto it = r.begin() + std::ptrdiff_t(q * double(r.size() - 1));
+                std::nth_element(r.begin(), it, r.end());
+                return *it;
+            };
+            const double r_lo = at(0.05), r_hi = at(0.95);
+            const double change = std::abs(l.b) * (r_hi - r_lo) / across_runs(dc.omega).mean;  // (NaN Ω skipped, as in the profile)
             ++fitted;
             flat += change <= 0.05;
             if (!std::isfinite(worst) || change > worst) worst = change, where = style::case_label(dc.key);
@@ -620,7 +626,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
                               " % (" + where + ")"
                         : "–";
         c.rule = "weighted straight line through the size bins (≥ 10 particles); holds if it changes by ≤ 5 % of ⟨Ω_tot⟩ "
-                 "across them in every case";
+                 "between the 5th and 95th percentiles of the radii in every case";
         out.push_back(c);
     }
     out.push_back(set_by_ad_claim(s, "⟨Ω_tot⟩ set by Ad alone, whatever σ and distribution",

@@ -830,12 +830,13 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     EXPECT_NE(close.ours.find("(Gaussian σ = 0.4, non-adhesive vs Gaussian σ = 0.4, Ad = 0.015; rms difference 0)"), std::string::npos) << close.ours;
     EXPECT_NE(close.ours.find("; for scale, Ad = 0.015 to Ad = 0.48 of one distribution and σ: Gaussian σ = 0.4 "), std::string::npos) << close.ours;
     EXPECT_NE(close.ours.find(" SE (rms difference 0.1)"), std::string::npos) << close.ours;
-    // Omega = (2 + 0.5 r) pi on r in [0.6, 1.4]: the line changes by 0.5 * 0.7 (the bin centres
-    // used, 0.65 .. 1.35) / 2.5 = 14 % of its mean; and rising with Ad.
+    // Omega = (2 + 0.5 r) pi on r uniform in [0.6, 1.4]: between the 5th and 95th percentiles of
+    // r (0.64, 1.36) the line changes by 0.5 * 0.72 / 2.5 = 14.4 % of its mean (the outer bin
+    // centres, 0.65 .. 1.35, would give 14 %); and rising with Ad.
     const auto sloped = evaluate_claims(study_of({{12, {}, [](double r) { return (2 + 0.5 * r) * M_PI; }}, {0, {}, [](double) { return 2.0 * M_PI; }}}));
     const Claim& s = find_claim(sloped, "⟨Ω_tot⟩ does not depend on the particle radius");
     EXPECT_EQ(s.verdict, Verdict::fails);
-    EXPECT_NEAR(s.value, 0.5 * 0.7 / 2.5, 0.01);
+    EXPECT_NEAR(s.value, 0.5 * 0.72 / 2.5, 0.001);
     EXPECT_EQ(find_claim(sloped, "⟨Ω_tot⟩ falls as Ad grows").verdict, Verdict::fails);
     // p_c of the adhesive cases: three seeds at Ad = 12 (5/11, SE 0: differs from 0.3) and one at
     // 2.4 (6/12, 0.2 off with no SE: undecided), so the row differs; its number is the mean of
