@@ -259,7 +259,7 @@ double histogram_mode(const std::vector<double>& x, double w) {
 // A claim about the law of the gaps at some Ad values, case by case (the gaps' law moves with σ,
 // the row "independent of σ"; pooled, the study's mix of cases would set it): `test` decides one
 // case's gaps and gives its two figures (`first`, `second`), shown per Ad as their ranges over
-// the cases; holds when every case at those Ad passes, and names those that do not.
+// the cases; holds when every case at those Ad passes, and names those that do not (where some do).
 struct GapFinding { bool ok; double first, second; };
 Claim gap_law_claim(const std::map<CaseKey, std::vector<double>>& gaps, std::string claim, std::string paper_text, const std::string& rule,
                     const std::function<bool(double ad)>& at, const std::function<GapFinding(const std::vector<double>&)>& test,
@@ -284,7 +284,7 @@ Claim gap_law_claim(const std::map<CaseKey, std::vector<double>>& gaps, std::str
     for (const auto& [ad, a] : by_ad) {
         c.ours += (c.ours.empty() ? "" : "; ") + style::ad_label(ad) + ": " + std::to_string(a.ok) + " of " + std::to_string(a.cases) +
                   (a.cases == 1 ? " case, " : " cases, ") + describe(a.lo1, a.hi1, a.lo2, a.hi2);
-        if (!a.failing.empty()) c.ours += " (not: " + a.failing + ")";
+        if (a.ok > 0 && !a.failing.empty()) c.ours += " (not: " + a.failing + ")";  // (none passing: the ranges say it)
     }
     c.verdict = c.n == 0 ? Verdict::no_data : ok == c.n ? Verdict::holds : Verdict::fails;
     if (c.n == 0) c.ours = "–";
@@ -651,7 +651,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
             return GapFinding{mode >= 0.5 && mode <= 1.5 && beyond < 0.05, mode, beyond};
         },
         [&](double m_lo, double m_hi, double b_lo, double b_hi) {
-            return "peak at " + range(m_lo, m_hi, 2) + " r_p0, " + range(b_lo, b_hi, 2, 100) + " % beyond 4 r_p0";
+            return "peak at " + range(m_lo, m_hi, 3) + " r_p0, " + range(b_lo, b_hi, 2, 100) + " % beyond 4 r_p0";
         }));
     out.push_back(gap_law_claim(
         gaps, "d_s: uniform on [0, r_p0] at Ad ≤ 0.48 and non-adhesive", "almost constant on 0–r_p0, drops to zero beyond r_p0 (Fig. 6c, d)",
