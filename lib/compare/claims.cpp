@@ -92,8 +92,10 @@ Spread combined(const Estimate& a, const Estimate& b) {
         const double dof = den > 0 ? (va + vb) * (va + vb) / den : double(a.n + b.n - 2);
         return {std::sqrt(va + vb), t95(dof)};
     }
-    if (ka) return spread_of(a);
-    if (kb) return spread_of(b);
+    // One end a single seed: its value scatters like one seed of the other end, SD = SE·√n, so the
+    // difference has SE·√(1 + n), at the known end's degrees of freedom.
+    if (ka) return {a.se * std::sqrt(1.0 + (b.n == 1 ? a.n : 0)), t95(a.n - 1)};
+    if (kb) return {b.se * std::sqrt(1.0 + (a.n == 1 ? b.n : 0)), t95(b.n - 1)};
     return {};
 }
 
@@ -175,7 +177,7 @@ Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, d
         const auto [lo, hi] = std::minmax_element(judged.begin(), judged.end(), [](const Judged& a, const Judged& b) { return a.e.mean < b.e.mean; });
         const std::string off = " (" + std::string(over.mean >= expected ? "+" : "−") + num(std::abs(over.mean / expected - 1) * 100, 2) + " %)";
         if (total == 1) {
-            c.ours = shown(*lo) + off + ", " + std::to_string(lo->e.n) + (lo->e.n == 1 ? " seed" : " seeds");
+            c.ours = shown(*lo) + off + (lo->e.n == 1 ? std::string() : ", " + std::to_string(lo->e.n) + " seeds");  // (shown() marks 1 seed)
         } else {
             c.ours = num(over.mean) + unit + " ± " + num(over.se, 2) + unit + off + " over " + std::to_string(total) + " cases, " + shown(*lo) +
                      " to " + shown(*hi) + "; " + std::to_string(agreeing) + " of " + std::to_string(total) + " agree";
@@ -197,7 +199,8 @@ Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, d
              "n − 1 degrees of freedom: 12.7 at two seeds) + " +
              (tolerance.empty() ? num(rounding) + unit + " (half the paper's last digit)" : tolerance) +
              " (within that digit whatever the SE; beyond it, undecided without an SE); the row agrees if every case agrees, partly if "
-             "some agree and some differ, differs if none agrees; ours: the mean of the cases ± SE across them (one case: its own)";
+             "some agree and some differ, differs if none agrees and one differs, undecided otherwise; ours: the mean of the cases ± SE "
+             "across them (one case: its own)";
     return c;
 }
 
@@ -346,8 +349,8 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
 // it is read within each case, a distribution and sigma at two Ad or more: pooling every sigma at
 // Ad = 12 and non-adhesive against sigma = 0.4 alone in between would compare size
 // distributions, not Ad. Each step from one Ad to the next larger is a fall or a rise beyond t
-// combined SE (combined(): Welch's; the SE of the end that has one when the other has a single
-// seed), or within that: a step with no SE at either end counts by its sign. Holds if every step
+// combined SE (combined(): Welch's; the known end's, widened, when the other has a single seed),
+// or within that: a step with no SE at either end counts by its sign. Holds if every step
 // of every case falls beyond t SE and `end_check` passes at each case's largest Ad; does not hold
 // if a step rises beyond t SE or an end check fails; otherwise undecided. The text lists the cases with the most
 // Ad values in full and counts the others, naming those that do not fall.
@@ -411,7 +414,7 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         c.ours = s.runs.empty() ? "no runs" : "no case at two Ad";
     } else {
         if (short_series) {
-            c.ours += "; " + std::to_string(short_series) + " more case" + (short_series == 1 ? "" : "s") + " at fewer Ad: " +
+            c.ours += "; " + std::to_string(short_series) + " more size distribution" + (short_series == 1 ? "" : "s") + " at fewer Ad: " +
                       std::to_string(short_falling) + " of " + std::to_string(short_series) + " falling";
             for (size_t i = 0; i < not_falling.size(); ++i) c.ours += (i ? ", " : " (") + not_falling[i];
             if (!not_falling.empty()) c.ours += ")";
@@ -420,8 +423,8 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         c.verdict = rises || !ends_ok ? Verdict::fails : unclear ? Verdict::undecided : Verdict::holds;
     }
     c.rule = "within each case (distribution and σ) at ≥ 2 Ad, mean ± SE over its seeds, step by step as Ad grows; holds if every step "
-             "of every case falls by > t combined SE (Student's t, 95 %, Welch's degrees of freedom; the one SE known if an end has one "
-             "seed; by its sign if neither has an SE)" +
+             "of every case falls by > t combined SE (Student's t, 95 %, Welch's degrees of freedom; the known end's SE × √(1 + n) if the "
+             "other has one seed; by its sign if neither has an SE)" +
              extra_rule + "; does not hold if a step rises by more" + (extra_rule.empty() ? "" : " or that check fails") +
              "; undecided otherwise";
     return c;
@@ -464,7 +467,7 @@ Claim profile_trend_claim(const Study& s, std::string claim, std::string paper_t
     }
     c.verdict = steps == 0 ? Verdict::no_data : rising > 0 ? Verdict::fails : falling == steps ? Verdict::holds : Verdict::undecided;
     c.ours = steps == 0 ? "no size bin shared by two Ad of one case"
-                        : std::to_string(steps) + " steps of a size bin from one Ad to the next in " + std::to_string(c.n) + " cases: " +
+                        : std::to_string(steps) + " steps of a size bin from one Ad to the next in " + std::to_string(c.n) + " size distributions: " +
                               std::to_string(falling) + " fall by > 2 SE, " + std::to_string(rising) + " rise by > 2 SE; the smallest step " +
                               num(c.value) + " SE (" + smallest + ")";
     c.rule = "within each case (distribution and σ) at ≥ 2 Ad, each size bin (≥ 10 particles at both Ad, seeds pooled) from one Ad to the "
@@ -607,7 +610,9 @@ std::vector<Claim> evaluate_claims(const Study& s) {
             if (l.bins < 3) continue;
             // Over the middle 90 % of the radii: the bins with >= 10 particles would reach further
             // out with more seeds and make the same slope a larger change.
-            std::vector<double> r = dc.r;
+            std::vector<double> r;  // the particles the profile holds (a NaN Ω is left out there)
+            for (size_t k = 0; k < dc.r.size(); ++k)
+                if (std::isfinite(dc.omega[k])) r.push_back(dc.r[k]);
             const auto at = [&](double q) {
                 auto it = r.begin() + std::ptrdiff_t(q * double(r.size() - 1));
                 std::nth_element(r.begin(), it, r.end());

@@ -46,7 +46,8 @@ double t95(double dof);
 /// The spread of one estimate (n − 1 degrees of freedom).
 Spread spread_of(const Estimate& e);
 /// The spread of the difference of two estimates: √(SE_a² + SE_b²) with Welch–Satterthwaite's
-/// degrees of freedom; the one that is known when the other has fewer than two values.
+/// degrees of freedom; with one end a single seed, the other's SE × √(1 + n) (a single seed
+/// scatters like one of its n) at its degrees of freedom.
 Spread combined(const Estimate& a, const Estimate& b);
 
 enum class Verdict { agrees, partly, differs, holds, fails, undecided, no_data };
@@ -56,7 +57,7 @@ struct Claim {
     std::string claim, paper, ours, rule;
     Verdict verdict = Verdict::no_data;
     double value = NAN, se = NAN, expected = NAN;  ///< numeric claims: ours, its SE, the paper's
-    int n = 0;                                     ///< runs (numeric claims) or cases (shape claims)
+    int n = 0;                                     ///< cases (number claims), or what the shape claim counts (cases, pairs, size distributions)
 };
 
 /// Verdict of a number against the paper's: agrees when |ours - paper| <= t SE + half a unit of

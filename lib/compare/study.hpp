@@ -78,7 +78,7 @@ struct RunStats {
     int z_min = 0;
     double rayleigh_scale = NAN;            ///< maximum-likelihood Rayleigh scale of d_s, r_p0
     double phi_global = NAN, z_mean = NAN, nb_mean = NAN;
-    std::vector<double> gaps;               ///< d_s / r_p0 > 0 of each bulk particle's non-contacting neighbours (a bulk–bulk pair from both sides; fitparams' sample, RunStats::gaps, holds each pair once) (Fig. 6)
+    std::vector<double> gaps;               ///< d_s / r_p0 > 0 of non-contacting neighbour pairs, each pair once (fitparams' reader; Fig. 6)
     /// Mean over the bulk cells of the model's cones on the cell's own neighbours over its
     /// tessellated phi_local (localstats' phi_cone, phi_cone_faces, phi_cone_occlusion; NaN when
     /// the local.h5 has no such column): the model's geometry alone (docs/model.md).

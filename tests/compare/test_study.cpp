@@ -526,12 +526,13 @@ TEST(CompareClaims, VerdictsFollowTheirRules) {
     EXPECT_EQ(numeric_verdict({2.40, 0.01, 2}, 2.2, 0.05), Verdict::differs);
     EXPECT_EQ(numeric_verdict({2.30, 0.01, 4}, 2.2, 0.05), Verdict::differs);
     EXPECT_NEAR(spread_of({0, 1, 4}).half_width(), 3.182446, 1e-5);
-    // Welch: two means of two seeds with SE 1: √2, dof (1 + 1)² / (1 + 1) = 2, t = 4.303; a
-    // single seed leaves the other's SE and dof; two single seeds, nothing.
+    // Welch: two means of two seeds with SE 1: √2, dof (1 + 1)² / (1 + 1) = 2, t = 4.303; against
+    // a single seed the other's SE × √(1 + 3) at its dof (the seed scatters like one of three);
+    // two single seeds, nothing.
     const Spread w = combined({0, 1, 2}, {0, 1, 2});
     EXPECT_NEAR(w.se, std::sqrt(2.0), 1e-12);
     EXPECT_NEAR(w.t, 4.302653, 1e-5);
-    EXPECT_NEAR(combined({0, NAN, 1}, {0, 0.5, 3}).half_width(), 0.5 * 4.302653, 1e-5);
+    EXPECT_NEAR(combined({0, NAN, 1}, {0, 0.5, 3}).half_width(), 0.5 * 2 * 4.302653, 1e-5);
     EXPECT_FALSE(combined({0, NAN, 1}, {0, NAN, 1}).known());
     const Estimate e = across_runs({1, 2, 3});
     EXPECT_DOUBLE_EQ(e.mean, 2);
@@ -671,6 +672,13 @@ TEST(CompareClaims, TheMonteCarloExampleIsAlsoTestedOnThePapersBeds) {
     EXPECT_NEAR(papers.value, 2.2, 1e-9);
     EXPECT_NEAR(papers.se, 0, 1e-9);
     EXPECT_EQ(papers.verdict, Verdict::agrees);
+    // Two cases agree (one seed each, within the digit), one differs (two seeds, SE 0): partly,
+    // and the smaller side, the differing case, is named.
+    const Claim two_one = find_claim(evaluate_claims(study_of({{12, {}, flat(2.2)}, {12, {}, flat(2.21), 0.2}, {12, {}, flat(2.0), 0.1},
+                                                               {12, {}, flat(2.0), 0.1, 4010}})),
+                                     "⟨Ω_tot⟩ at Ad = 12");
+    EXPECT_EQ(two_one.verdict, Verdict::partly) << two_one.ours;
+    EXPECT_NE(two_one.ours.find("2 of 3 agree (differ: Gaussian σ = 0.1)"), std::string::npos) << two_one.ours;
 }
 
 TEST(CompareClaims, TheGapLawClaimsFollowTheGapsDistribution) {
@@ -808,7 +816,7 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
                                                      {0, {}, omega_of(2.0), 0.1}, {12, {}, omega_of(2.3), 0.1}}));
     const Claim& r = find_claim(one_rises, "⟨Ω_tot⟩ falls as Ad grows");
     EXPECT_EQ(r.verdict, Verdict::fails);
-    EXPECT_NE(r.ours.find("1 more case at fewer Ad: 0 of 1 falling (Gaussian σ = 0.1 rises)"), std::string::npos) << r.ours;
+    EXPECT_NE(r.ours.find("1 more size distribution at fewer Ad: 0 of 1 falling (Gaussian σ = 0.1 rises)"), std::string::npos) << r.ours;
     EXPECT_NEAR(r.value, 2.25, 1e-9) << "both cases reach Ad = 12";
     // An Ad without a finite value (both seeds NaN) leaves the series: σ = 0.4 is read from
     // non-adhesive to Ad = 12 (falls); σ = 0.1 keeps one Ad and drops out (n = 1).
