@@ -3,6 +3,7 @@
 # only (the study's running deposits rewrite their checkpoints there), and never more than the
 # 63 characters the tools' 64-byte version array holds (lib/core/version.hpp).
 source "$(dirname "$0")/common.bash"
+command -v git > /dev/null || { skip "version.sh" "git is not installed"; exit 0; }
 repo=$WORK/repo
 mkdir -p $repo/scripts $repo/runs && cp "$ROOT/scripts/version.sh" $repo/scripts/
 g() { git -C $repo -c user.name=t -c user.email=t@t "$@"; }
