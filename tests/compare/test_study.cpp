@@ -747,6 +747,12 @@ TEST(CompareClaims, OmegaAndPcSetByAdAloneCompareTheCasesAtOneAd) {
                                                    {12, {}, omega_of(2.45), 0.2, 4010}})),
                          omega_claim).verdict,
               Verdict::holds);
+    // 2.2π ± 0.01π against 2.345π ± 0.01π (two seeds each): 0.145π apart, beyond 0.1π + 2 combined
+    // SE (0.128π) but within 0.1π + t = 4.30 of them (0.161π): holds.
+    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.19)}, {12, {}, omega_of(2.21), 0.4, 4010}, {12, {}, omega_of(2.335), 0.2},
+                                                   {12, {}, omega_of(2.355), 0.2, 4010}})),
+                         omega_claim).verdict,
+              Verdict::holds);
     // Every pair counts: the extremes 2.2π ± 0.2π and 2.5π ± 0.2π are within their errors, but two
     // inner cases without scatter, 2.25π and 2.45π, are not.
     EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.0)}, {12, {}, omega_of(2.4), 0.4, 4010}, {12, {}, omega_of(2.25), 0.3},
@@ -796,6 +802,9 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     EXPECT_EQ(two_seeds(2.3, 2.2, 0.02), Verdict::holds);
     EXPECT_EQ(two_seeds(2.2, 2.3, 0.02), Verdict::fails);
     EXPECT_EQ(two_seeds(2.2, 2.25, 0.2), Verdict::undecided) << "a rise within t SE";
+    // A fall of 0.045π against SE 0.01π at each end: beyond 2 combined SE (0.028π) but within
+    // t = 4.30 of them (Welch's 2 degrees of freedom: 0.061π), so undecided.
+    EXPECT_EQ(two_seeds(2.245, 2.2, 0.02), Verdict::undecided);
     // The text marks the step that decides: within t SE, or a rise.
     const auto marked = [&](double nonadh, double at12, double spread) {
         return find_claim(evaluate_claims(study_of({{0, {}, omega_of(nonadh - spread / 2)}, {0, {}, omega_of(nonadh + spread / 2), 0.4, 4010},
