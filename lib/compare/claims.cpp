@@ -108,20 +108,30 @@ Verdict numeric_verdict(const Estimate& ours, double expected, double rounding) 
     return d <= sp.half_width() + rounding ? Verdict::agrees : Verdict::differs;
 }
 
-double profile_distance(const Profile& a, const Profile& b, double min_count, double* rms_difference) {
-    double sum = 0, sum_d2 = 0;
-    int bins = 0;
+namespace {
+// Calls `f(i, j, se)` for each size bin the two profiles share (the same centre, >= `min_count`
+// particles in both, a positive combined SE of the two means).
+template <class F>
+void for_each_shared_bin(const Profile& a, const Profile& b, double min_count, F&& f) {
     for (size_t i = 0; i < a.r.size(); ++i)
         for (size_t j = 0; j < b.r.size(); ++j) {
             if (std::abs(a.r[i] - b.r[j]) > 1e-9 * std::max(1.0, std::abs(a.r[i]))) continue;
             if (a.count[i] < min_count || b.count[j] < min_count) continue;
             const double se = std::hypot(a.sem[i], b.sem[j]);
-            if (!(se > 0)) continue;
-            const double z = (a.mean[i] - b.mean[j]) / se;
-            sum += z * z;
-            sum_d2 += (a.mean[i] - b.mean[j]) * (a.mean[i] - b.mean[j]);
-            ++bins;
+            if (se > 0) f(i, j, se);
         }
+}
+}  // namespace
+
+double profile_distance(const Profile& a, const Profile& b, double min_count, double* rms_difference) {
+    double sum = 0, sum_d2 = 0;
+    int bins = 0;
+    for_each_shared_bin(a, b, min_count, [&](size_t i, size_t j, double se) {
+        const double z = (a.mean[i] - b.mean[j]) / se;
+        sum += z * z;
+        sum_d2 += (a.mean[i] - b.mean[j]) * (a.mean[i] - b.mean[j]);
+        ++bins;
+    });
     if (rms_difference) *rms_difference = bins ? std::sqrt(sum_d2 / bins) : NAN;
     return bins ? std::sqrt(sum / bins) : NAN;
 }
@@ -448,21 +458,17 @@ Claim profile_trend_claim(const Study& s, std::string claim, std::string paper_t
         ++c.n;
         for (auto lo = by_ad.begin(), hi = std::next(lo); hi != by_ad.end(); ++lo, ++hi) {
             const Profile &a = p[lo->second], &b = p[hi->second];
-            for (size_t i = 0; i < a.r.size(); ++i)
-                for (size_t j = 0; j < b.r.size(); ++j) {
-                    if (std::abs(a.r[i] - b.r[j]) > 1e-9 * std::max(1.0, std::abs(a.r[i])) || a.count[i] < 10 || b.count[j] < 10) continue;
-                    const double se = std::hypot(a.sem[i], b.sem[j]);
-                    if (!(se > 0)) continue;
-                    const double z = (a.mean[i] - b.mean[j]) / se;
-                    ++steps;
-                    falling += z > 2;
-                    rising += z < -2;
-                    if (!std::isfinite(c.value) || z < c.value) {
-                        c.value = z;
-                        smallest = style::size_label(size.first, size.second) + ", " + style::ad_label(lo->first) + " → " +
-                                   style::ad_label(hi->first) + " at r = " + num(a.r[i], 3) + " r_p0";
-                    }
+            for_each_shared_bin(a, b, 10, [&](size_t i, size_t j, double se) {
+                const double z = (a.mean[i] - b.mean[j]) / se;
+                ++steps;
+                falling += z > 2;
+                rising += z < -2;
+                if (!std::isfinite(c.value) || z < c.value) {
+                    c.value = z;
+                    smallest = style::size_label(size.first, size.second) + ", " + style::ad_label(lo->first) + " → " +
+                               style::ad_label(hi->first) + " at r = " + num(a.r[i], 3) + " r_p0";
                 }
+            });
         }
     }
     c.verdict = steps == 0 ? Verdict::no_data : rising > 0 ? Verdict::fails : falling == steps ? Verdict::holds : Verdict::undecided;
