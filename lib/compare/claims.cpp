@@ -79,23 +79,66 @@ std::string verdict_text(Verdict v) {
     return "";
 }
 
+SeedScatter pooled_scatter(const std::vector<Estimate>& own) {
+    SeedScatter p;
+    double ss = 0, inverse_dof = 0, log_terms = 0;
+    bool any_zero = false;
+    for (const Estimate& e : own) {
+        if (e.n < 2 || !std::isfinite(e.se)) continue;
+        const double var = double(e.n) * e.se * e.se;  // the sample variance s_k² (SE = s_k/√n_k)
+        ++p.cases;
+        p.dof += e.n - 1;
+        ss += (e.n - 1) * var;
+        inverse_dof += 1.0 / (e.n - 1);
+        if (var > 0) log_terms += (e.n - 1) * std::log(var);
+        else any_zero = true;
+    }
+    if (p.dof == 0) return p;
+    const double pooled = ss / p.dof;
+    p.sd = std::sqrt(pooled);
+    // Bartlett (1937): T = [D ln s_p² − Σ(n_k − 1) ln s_k²] / C, C = 1 + (Σ 1/(n_k − 1) − 1/D) / (3(k − 1)),
+    // D = Σ(n_k − 1); T ~ χ² at k − 1 degrees of freedom under equal variances.
+    if (p.cases >= 2 && !any_zero && pooled > 0) {
+        const double k1 = p.cases - 1;
+        const double t = (p.dof * std::log(pooled) - log_terms) / (1 + (inverse_dof - 1 / p.dof) / (3 * k1));
+        p.equal_variance_p = 1 - fit::regularized_gamma_p(k1 / 2, std::max(t, 0.0) / 2);
+    }
+    return p;
+}
+
+void pool_seed_scatter(std::vector<Estimate*> estimates, int pool) {
+    std::vector<Estimate> own;
+    for (const Estimate* e : estimates) own.push_back(*e);
+    const SeedScatter p = pooled_scatter(own);
+    if (p.dof == 0) return;
+    for (Estimate* e : estimates) {
+        if (e->n == 0) continue;
+        e->se = p.sd / std::sqrt(double(e->n));
+        e->dof = p.dof;
+        e->pool = pool;
+    }
+}
+
 double t95(double dof) { return dof > 0 ? fit::students_t_quantile(0.975, dof) : NAN; }
 
-Spread spread_of(const Estimate& e) { return {e.se, t95(e.n - 1)}; }
+Spread spread_of(const Estimate& e) { return {e.se, t95(e.se_dof())}; }
 
 Spread combined(const Estimate& a, const Estimate& b) {
-    const bool ka = std::isfinite(a.se) && a.n >= 2, kb = std::isfinite(b.se) && b.n >= 2;
+    const bool ka = std::isfinite(a.se) && a.se_dof() > 0, kb = std::isfinite(b.se) && b.se_dof() > 0;
     if (ka && kb) {
-        // Welch–Satterthwaite: dof = (va + vb)² / (va²/(na − 1) + vb²/(nb − 1)), v = SE²
         const double va = a.se * a.se, vb = b.se * b.se;
-        const double den = va * va / (a.n - 1) + vb * vb / (b.n - 1);
-        const double dof = den > 0 ? (va + vb) * (va + vb) / den : double(a.n + b.n - 2);
+        // one pooled scatter: the difference's SE is s_p √(1/n_a + 1/n_b) at the pool's degrees of freedom
+        if (a.pool >= 0 && a.pool == b.pool) return {std::sqrt(va + vb), t95(a.se_dof())};
+        // Welch–Satterthwaite: dof = (va + vb)² / (va²/dof_a + vb²/dof_b), v = SE²
+        const double den = va * va / a.se_dof() + vb * vb / b.se_dof();
+        const double dof = den > 0 ? (va + vb) * (va + vb) / den : a.se_dof() + b.se_dof();
         return {std::sqrt(va + vb), t95(dof)};
     }
-    // One end a single seed: its value scatters like one seed of the other end, SD = SE·√n, so the
-    // difference has SE·√(1 + n), at the known end's degrees of freedom.
-    if (ka) return {a.se * std::sqrt(1.0 + (b.n == 1 ? a.n : 0)), t95(a.n - 1)};
-    if (kb) return {b.se * std::sqrt(1.0 + (a.n == 1 ? b.n : 0)), t95(b.n - 1)};
+    // One end a single seed without an SE (no case at its Ad has two): its value scatters like one
+    // seed of the other end, SD = SE·√n, so the difference has SE·√(1 + n), at the known end's
+    // degrees of freedom.
+    if (ka) return {a.se * std::sqrt(1.0 + (b.n == 1 ? a.n : 0)), t95(a.se_dof())};
+    if (kb) return {b.se * std::sqrt(1.0 + (a.n == 1 ? b.n : 0)), t95(b.se_dof())};
     return {};
 }
 
@@ -141,7 +184,7 @@ std::string num(double v, int digits = 3) { return style::shown(v, digits); }
 using CasePick = std::function<bool(const CaseKey&)>;
 
 // A number of the paper's against each case (distribution, σ, Ad) the claim speaks of, by the
-// case's mean ± SE over its seeds. Runs of different cases are not repeats of one measurement:
+// case's mean over its seeds ± its SE (the seeds' scatter pooled over the cases at its Ad). Runs of different cases are not repeats of one measurement:
 // pooled, their SE would measure how the cases differ (σ moves ⟨Ω_tot⟩ and p_c at one Ad) and
 // the study's mix of cases (nine σ at Ad = 12, one in between) would set the mean. The row agrees
 // if every case agrees, partly if some agree and some differ, differs if none agrees and one
@@ -205,10 +248,11 @@ Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, d
             }
         }
     }
-    c.rule = "each case (distribution, σ, Ad), mean ± SE over its seeds: it agrees if |ours − paper| ≤ t SE (Student's t, 95 %, "
-             "n − 1 degrees of freedom: 12.7 at two seeds) + " +
+    c.rule = "each case (distribution, σ, Ad), mean over its seeds ± SE from the seeds' scatter pooled over the cases at its Ad "
+             "(SE = s_p/√n, Σ(n − 1) degrees of freedom): it agrees if |ours − paper| ≤ t SE (Student's t, 95 %, at those degrees of "
+             "freedom) + " +
              (tolerance.empty() ? num(rounding) + unit + " (half the paper's last digit)" : tolerance) +
-             " (within that digit whatever the SE; beyond it, undecided without an SE); the row agrees if every case agrees, partly if "
+             " (within that digit whatever the SE; beyond it, undecided without an SE: no case at its Ad with two seeds); the row agrees if every case agrees, partly if "
              "some agree and some differ, differs if none agrees and one differs, undecided otherwise; ours: the mean of the cases ± SE "
              "across them (one case: its own)";
     return c;
@@ -359,7 +403,8 @@ Claim same_curve_claim(const Study& s, std::string claim, std::string paper_text
 // it is read within each case, a distribution and sigma at two Ad or more: pooling every sigma at
 // Ad = 12 and non-adhesive against sigma = 0.4 alone in between would compare size
 // distributions, not Ad. Each step from one Ad to the next larger is a fall or a rise beyond t
-// combined SE (combined(): Welch's; the known end's, widened, when the other has a single seed),
+// combined SE (combined(): Welch's over the two Ad's pooled scatters; the known end's, widened,
+// when the other is a single seed without one),
 // or within that: a step with no SE at either end counts by its sign. Holds if every step
 // of every case falls beyond t SE and `end_check` passes at each case's largest Ad; does not hold
 // if a step rises beyond t SE or an end check fails; otherwise undecided. The text lists the cases with the most
@@ -432,9 +477,10 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         c.value = mean_of(at_largest_ad);  // the cases that reach the study's largest Ad, there
         c.verdict = rises || !ends_ok ? Verdict::fails : unclear ? Verdict::undecided : Verdict::holds;
     }
-    c.rule = "within each case (distribution and σ) at ≥ 2 Ad, mean ± SE over its seeds, step by step as Ad grows; holds if every step "
-             "of every case falls by > t combined SE (Student's t, 95 %, Welch's degrees of freedom; the known end's SE × √(1 + n) if the "
-             "other has one seed; by its sign if neither has an SE)" +
+    c.rule = "within each case (distribution and σ) at ≥ 2 Ad, mean over its seeds ± SE from the seeds' scatter pooled over the cases "
+             "at each Ad, step by step as Ad grows; holds if every step of every case falls by > t combined SE (Student's t, 95 %, "
+             "Welch's degrees of freedom; the known end's SE × √(1 + n) if the other is one seed without an SE; by its sign if neither "
+             "has an SE)" +
              extra_rule + "; does not hold if a step rises by more" + (extra_rule.empty() ? "" : " or that check fails") +
              "; undecided otherwise";
     return c;
@@ -466,7 +512,8 @@ Claim profile_trend_claim(const Study& s, std::string claim, std::string paper_t
                 if (!std::isfinite(c.value) || z < c.value) {
                     c.value = z;
                     smallest = style::size_label(size.first, size.second) + ", " + style::ad_label(lo->first) + " → " +
-                               style::ad_label(hi->first) + " at r = " + num(a.r[i], 3) + " r_p0";
+                               style::ad_label(hi->first) + " at r = " + num(a.r[i], 3) + " r_p0, " + num(a.count[i]) + " and " +
+                               num(b.count[j]) + " particles";
                 }
             });
         }
@@ -478,7 +525,7 @@ Claim profile_trend_claim(const Study& s, std::string claim, std::string paper_t
                               num(c.value) + " SE (" + smallest + ")";
     c.rule = "within each case (distribution and σ) at ≥ 2 Ad, each size bin (≥ 10 particles at both Ad, seeds pooled) from one Ad to the "
              "next larger; holds if every such step falls by > 2 combined SE of the two bins, does not hold if one rises by more, "
-             "undecided otherwise";
+             "undecided otherwise (so the sparsest bins, whose SEs are widest, decide it; the text gives the smallest step's particles)";
     return c;
 }
 
@@ -504,7 +551,7 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
             for (size_t j = i + 1; j < members.size(); ++j) {
                 const Estimate &x = members[i]->*field, &y = members[j]->*field;
                 const double d = std::abs(x.mean - y.mean);
-                const Spread sp = x.n >= 2 && y.n >= 2 ? combined(x, y) : Spread{};
+                const Spread sp = combined(x, y);
                 if (d <= digit(ad)) continue;
                 if (!sp.known()) undecided = true;
                 else if (d > digit(ad) + sp.half_width()) fails = true;
@@ -524,13 +571,21 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
     c.verdict = c.n == 0 ? Verdict::no_data : fails ? Verdict::fails : undecided ? Verdict::undecided : Verdict::holds;
     if (c.n == 0) c.ours = "no Ad with two cases";
     c.rule = "per Ad with ≥ 2 cases, every pair of case means (over seeds; the text names the two farthest apart); holds if each "
-             "pair differs by ≤ t combined SE (Student's t, 95 %, Welch's degrees of freedom) + " + digit_text + " at every Ad; does not hold if a pair differs by more; "
-             "undecided where a pair differs by more than that digit and one of its cases has no SE (fewer than 2 seeds with a value)";
+             "pair differs by ≤ t combined SE (the seeds' scatter pooled over the cases at that Ad; Student's t, 95 %, at the pool's "
+             "degrees of freedom) + " + digit_text + " at every Ad; does not hold if a pair differs by more; "
+             "undecided where a pair differs by more than that digit and there is no SE (no case at that Ad with two seeds)";
     return c;
 }
 }  // namespace
 
-std::vector<CaseOverSeeds> cases_over_seeds(const Study& s) {
+const std::vector<CaseQuantity> case_quantities = {
+    {"⟨Ω_tot⟩/π", &CaseOverSeeds::omega_over_pi},     {"p_c pooled", &CaseOverSeeds::p_c_pooled},
+    {"p_c Bernoulli", &CaseOverSeeds::p_c_bernoulli},  {"Rayleigh scale/r_p0", &CaseOverSeeds::rayleigh_scale},
+    {"φ_global", &CaseOverSeeds::phi_global},          {"⟨Z⟩", &CaseOverSeeds::z_mean},
+    {"cone, paper's shares", &CaseOverSeeds::cone_paper}, {"cone, true faces' shares", &CaseOverSeeds::cone_faces},
+    {"cone, occlusion shares", &CaseOverSeeds::cone_occlusion}};
+
+std::vector<CaseOverSeeds> cases_over_seeds(const Study& s, SeedErrors errors) {
     std::map<CaseKey, std::vector<const RunStats*>> by_case;
     for (const auto& r : s.runs) by_case[r.key].push_back(&r);
     std::vector<CaseOverSeeds> out;
@@ -554,6 +609,17 @@ std::vector<CaseOverSeeds> cases_over_seeds(const Study& s) {
         c.cone_occlusion = est(&RunStats::cone_occlusion);
         out.push_back(c);
     }
+    if (errors == SeedErrors::own) return out;
+    // Cases at one Ad share each quantity's pooled seed scatter (tags: Ad group × quantity).
+    std::map<double, std::vector<CaseOverSeeds*>> at_ad;
+    for (auto& c : out) at_ad[c.key.ad].push_back(&c);
+    int pool = 0;
+    for (auto& [ad, members] : at_ad)
+        for (const auto& q : case_quantities) {
+            std::vector<Estimate*> e;
+            for (auto* c : members) e.push_back(&(c->*q.field));
+            pool_seed_scatter(e, pool++);
+        }
     return out;
 }
 

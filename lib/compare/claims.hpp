@@ -27,11 +27,34 @@ inline constexpr double rlp_z = 4.0;      ///< random loose packing of frictiona
 }  // namespace literature
 
 /// Mean and standard error over independent runs (SE = sample SD / sqrt(n); NaN below 2 runs).
+/// A case's estimate over its seeds may take its SE from the seeds' scatter pooled over the cases
+/// at its Ad (pool_seed_scatter): then `dof` is the pool's and `pool` tags the estimates sharing it.
 struct Estimate {
     double mean = NAN, se = NAN;
     int n = 0;
+    double dof = NAN;  ///< degrees of freedom of `se`; NaN: n − 1, its own values'
+    int pool = -1;     ///< >= 0: the SE comes from the pooled scatter so tagged (one per Ad and quantity)
+    double se_dof() const { return std::isfinite(dof) ? dof : double(n - 1); }
 };
 Estimate across_runs(const std::vector<double>& values);
+
+/// The scatter of one quantity from seed to seed, pooled over cases (ANOVA's within-group
+/// variance): s_p² = Σ(n_k − 1) s_k² / Σ(n_k − 1) over the cases with n_k >= 2 seeds, at Σ(n_k − 1)
+/// degrees of freedom, and Bartlett's test of the cases' equal variance (NaN with fewer than two
+/// such cases or a case without scatter; its chi-square approximation is rough at one or two
+/// degrees of freedom per case). With two seeds a case's own SD has one degree of freedom and
+/// scatters by a factor of ~30 (χ²₁'s 5–95 % range), so a case whose two seeds happened to agree
+/// would otherwise be decided on luck.
+struct SeedScatter {
+    double sd = NAN, dof = 0, equal_variance_p = NAN;
+    int cases = 0;  ///< with two seeds or more
+};
+SeedScatter pooled_scatter(const std::vector<Estimate>& own);
+/// Every estimate gets SE = s_p / √n at the pool's degrees of freedom and the tag `pool` (where
+/// the pool has degrees of freedom; the others keep their own).
+void pool_seed_scatter(std::vector<Estimate*> estimates, int pool);
+/// The words a table or caption uses for these SEs.
+inline constexpr const char* pooled_se_words = "SE from the seeds' scatter pooled over the cases at each Ad";
 
 /// An SE with the factor of its two-sided 95 % interval, Student's t at its degrees of freedom:
 /// with two seeds an SE has one, and 2 SE would cover 70 % of the mean's scatter, not 95 %
@@ -45,9 +68,10 @@ struct Spread {
 double t95(double dof);
 /// The spread of one estimate (n − 1 degrees of freedom).
 Spread spread_of(const Estimate& e);
-/// The spread of the difference of two estimates: √(SE_a² + SE_b²) with Welch–Satterthwaite's
-/// degrees of freedom; with one end a single seed, the other's SE × √(1 + n) (a single seed
-/// scatters like one of its n) at its degrees of freedom.
+/// The spread of the difference of two estimates: √(SE_a² + SE_b²), at the pool's degrees of
+/// freedom when both SEs come from one pooled scatter, else with Welch–Satterthwaite's; with one end
+/// a single seed without an SE, the other's SE × √(1 + n) (a single seed scatters like one of its
+/// n) at its degrees of freedom.
 Spread combined(const Estimate& a, const Estimate& b);
 
 enum class Verdict { agrees, partly, differs, holds, fails, undecided, no_data };
@@ -76,13 +100,20 @@ std::vector<Claim> evaluate_claims(const Study& study);
 /// The claims as CSV (claims.csv: one row per claim, with provenance).
 io::CsvWriter claims_csv(const Study& study, const std::vector<Claim>& claims);
 
-/// One case's per-run values pooled over its seeds: mean ± SE across seeds.
+/// One case's per-run values over its seeds: mean ± SE across seeds.
 struct CaseOverSeeds {
     CaseKey key;
     int seeds = 0;
     Estimate omega_over_pi, p_c_pooled, p_c_bernoulli, rayleigh_scale, phi_global, z_mean;
     Estimate cone_paper, cone_faces, cone_occlusion;
 };
-std::vector<CaseOverSeeds> cases_over_seeds(const Study& study);
+/// The quantities of CaseOverSeeds, named, in its order.
+struct CaseQuantity { const char* name; Estimate CaseOverSeeds::*field; };
+extern const std::vector<CaseQuantity> case_quantities;
+enum class SeedErrors { pooled_per_ad, own };
+/// The study's cases, sorted by key. By default each quantity's SE comes from its seeds' scatter
+/// pooled over the cases at the case's Ad (pooled_scatter; cases at one Ad share the pool);
+/// `own`: each case's SE over its own seeds (NaN with one seed).
+std::vector<CaseOverSeeds> cases_over_seeds(const Study& study, SeedErrors errors = SeedErrors::pooled_per_ad);
 
 }  // namespace sizetopo::compare

@@ -522,16 +522,16 @@ Figure vs_sigma_figure(const Study& s, SigmaPanel panel) {
     const std::string common = " Colour: Ad; marker: size distribution (the monodisperse case is the σ = 0 end of every line; Gaussian and "
                                "log-normal set 0.004 apart in σ). Black lines: " + marks + ". " + cases_sentence(s) + ".";
     if (p_c)
-        f.caption = "The contact probability p_c of each case against its size variance σ (the paper's Fig. 5c), mean ± SE over seeds, in "
+        f.caption = "The contact probability p_c of each case against its size variance σ (the paper's Fig. 5c), mean over seeds ± " + std::string(pooled_se_words) + ", in "
                     "both readings: the pooled ratio ΣZ/Σn_b (filled markers, solid lines) and the Bernoulli reading (⟨Z⟩ − z_min)/(⟨n_b⟩ − "
                     "z_min) that fitparams gives the model (open markers, dashed lines; drawn where z_min > 0, elsewhere the two are one)." +
                     common;
     else if (omega)
-        f.caption = "⟨Ω_tot⟩/π of each case against its size variance σ, mean ± SE over seeds (not a figure of the paper: the model takes "
+        f.caption = "⟨Ω_tot⟩/π of each case against its size variance σ, mean over seeds ± " + std::string(pooled_se_words) + " (not a figure of the paper: the model takes "
                     "one Ω*_tot per Ad whatever σ and distribution, which reads best here)." + common;
     else
         f.caption = "The scale of the Rayleigh law fitted to each case's gaps d_s (fitparams), in r_p0, against its size variance σ, "
-                    "mean ± SE over seeds (not a figure of the paper, which reads the gap law as one per Ad whatever σ and "
+                    "mean over seeds ± " + std::string(pooled_se_words) + " (not a figure of the paper, which reads the gap law as one per Ad whatever σ and "
                     "distribution, Fig. 6)." + common;
     return f;
 }
@@ -573,8 +573,8 @@ Figure global_vs_ad_figure(const Study& s, GlobalQuantity q) {
     f.x_range = std::make_pair(x0, x1);
     f.key = "outside below center vertical maxcols 1 box";
     f.caption = std::string(phi ? "The global packing fraction ΣV_p/ΣV_c of the bulk" : "The mean contact number ⟨Z⟩ of the bulk") +
-                " against Ad (not a figure of the paper; its claims about global φ and Z read best here): one point per case, mean ± "
-                "SE over its seeds, coloured by Ad, marker by size distribution and σ (Gaussian and log-normal set a little apart in "
+                " against Ad (not a figure of the paper; its claims about global φ and Z read best here): one point per case, mean over "
+                "its seeds ± " + std::string(pooled_se_words) + ", coloured by Ad, marker by size distribution and σ (Gaussian and log-normal set a little apart in "
                 "Ad), the non-adhesive case at Ad = 10⁻⁵. Black lines: " +
                 (phi ? "the adhesive loose packing limit 1/8 (dotted; Liu et al. 2015) and random loose packing, 0.536–0.555 "
                        "(dash-dot; Song, Wang & Makse 2008; Onoda & Liniger 1990)"

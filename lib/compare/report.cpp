@@ -170,6 +170,35 @@ std::string agreement_section(const Study& s) {
     }
     return md + "\n";
 }
+// Each quantity's seed scatter pooled per Ad (what the SEs over seeds are made of), with
+// Bartlett's p for the cases' equal variance, so a reader can see whether pooling is fair.
+std::string seed_scatter_table(const Study& s) {
+    const std::vector<CaseOverSeeds> own = cases_over_seeds(s, SeedErrors::own);
+    std::map<double, std::vector<const CaseOverSeeds*>> at_ad;
+    for (const auto& c : own) at_ad[c.key.ad].push_back(&c);
+    const size_t shown = 6;  // the quantities of the table above (the cone shares have their own)
+    std::string md = "\nThe seeds' scatter (SD of one seed's value) pooled over the cases at each Ad, s_p² = Σ(n − 1)s²/Σ(n − 1), "
+                     "with its degrees of freedom and Bartlett's p for equal variance across those cases (a small p: the cases "
+                     "scatter differently and the pooled SE is too narrow for some; rough with one or two degrees of freedom per case; "
+                     "– where a case's seeds agree exactly or fewer than two cases have two seeds). A case's SE is s_p/√n.\n\n| Ad |";
+    for (size_t q = 0; q < shown; ++q) md += " " + std::string(case_quantities[q].name) + " |";
+    md += "\n|---|";
+    for (size_t q = 0; q < shown; ++q) md += "---|";
+    md += "\n";
+    for (const auto& [ad, members] : at_ad) {
+        md += "| " + style::ad_label(ad) + " |";
+        for (size_t q = 0; q < shown; ++q) {
+            std::vector<Estimate> e;
+            for (const auto* c : members) e.push_back(c->*case_quantities[q].field);
+            const SeedScatter p = pooled_scatter(e);
+            md += p.dof == 0 ? " – |"
+                             : " " + num(p.sd, 2) + " (" + num(p.dof) + " dof" +
+                                   (std::isfinite(p.equal_variance_p) ? ", p " + num(p.equal_variance_p, 2) : std::string()) + ") |";
+        }
+        md += "\n";
+    }
+    return md;
+}
 }  // namespace
 
 std::string compact_command(const std::string& command_line, const std::string& run_dir) {
@@ -260,13 +289,15 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
               " |\n";
     {
         md += "\n## Cases over seeds\n\nEach run's own values (p_c and the Rayleigh scale by fitparams' code on that run alone), "
-              "mean ± standard error across the case's seeds (no SE with one seed).\n\n"
+              "mean over the case's seeds ± standard error, " + std::string(pooled_se_words) + " (next table; no SE where no case at "
+              "that Ad has two seeds).\n\n"
               "| case | seeds | ⟨Ω_tot⟩/π | p_c pooled | p_c Bernoulli | Rayleigh scale/r_p0 | φ_global | ⟨Z⟩ |\n|---|---|---|---|---|---|---|---|\n";
         auto pm = [](const Estimate& e) { return num(e.mean) + (std::isfinite(e.se) ? " ± " + num(e.se, 2) : std::string()); };
         const auto cases = cases_over_seeds(s);
         for (const auto& c : cases)
             md += "| " + style::case_label(c.key) + " | " + std::to_string(c.seeds) + " | " + pm(c.omega_over_pi) + " | " + pm(c.p_c_pooled) + " | " +
                   pm(c.p_c_bernoulli) + " | " + pm(c.rayleigh_scale) + " | " + pm(c.phi_global) + " | " + pm(c.z_mean) + " |\n";
+        md += seed_scatter_table(s);
         if (std::any_of(cases.begin(), cases.end(), [](const CaseOverSeeds& c) { return c.cone_paper.n > 0; })) {
             md += "\n## The model's cone geometry on the DEM cells\n\nSteps (vi)–(vii) (Eqs. 5 and 7) applied to each bulk cell's own "
                   "neighbours, with their actual sizes and gaps, over the cell's tessellated φ_local (mean over the cells, then ± SE across "

@@ -219,6 +219,7 @@ TEST(CompareStudy, FiguresAndReportAreWritten) {
 #include "compare/figures.hpp"
 #include "compare/report.hpp"
 #include "compare/style.hpp"
+#include "fit/special_functions.hpp"
 
 namespace {
 // Two cases (Ad 12 and 2.4, Gaussian sigma 0.4), each with its model; `seeds` runs of the Ad 12 case.
@@ -539,6 +540,38 @@ TEST(CompareClaims, VerdictsFollowTheirRules) {
     EXPECT_DOUBLE_EQ(e.se, 1 / std::sqrt(3.0));
 }
 
+TEST(CompareClaims, SeedScatterIsPooledOverTheCasesAtOneAd) {
+    // Three cases of three seeds with sample variances 1, 2, 4 (SE = √(s²/3)): s_p² = 7/3 at 6
+    // degrees of freedom; Bartlett's T = [6 ln(7/3) − 2 ln 8] / (1 + (3/2 − 1/6)/6) = 0.75674,
+    // χ² at 2 dof: p = exp(−T/2) = 0.684977 (by hand).
+    const SeedScatter p = pooled_scatter({{0, std::sqrt(1 / 3.0), 3}, {0, std::sqrt(2 / 3.0), 3}, {0, std::sqrt(4 / 3.0), 3}, {5, NAN, 1}});
+    EXPECT_NEAR(p.sd, std::sqrt(7 / 3.0), 1e-12);
+    EXPECT_EQ(p.dof, 6);
+    EXPECT_EQ(p.cases, 3) << "the single seed adds no scatter";
+    EXPECT_NEAR(p.equal_variance_p, 0.684977, 1e-6);
+    EXPECT_TRUE(std::isnan(pooled_scatter({{0, 0.1, 2}}).equal_variance_p)) << "one case: nothing to compare";
+    EXPECT_TRUE(std::isnan(pooled_scatter({{0, 0.1, 2}, {0, 0, 2}}).equal_variance_p)) << "seeds that agree exactly";
+    EXPECT_EQ(pooled_scatter({{0, NAN, 1}}).dof, 0);
+    // Every estimate of the pool, the single seed too, gets s_p/√n at the pool's dof and its tag;
+    // two of one pool differ at that dof (not Welch's), across pools with Welch's.
+    Estimate a{0, 1, 2}, b{0, 0.001, 2}, c{1, NAN, 1}, none{};
+    pool_seed_scatter({&a, &b, &c, &none}, 3);
+    const double sp = std::sqrt((2.0 + 2e-6) / 2);
+    EXPECT_NEAR(a.se, sp / std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(b.se, sp / std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(c.se, sp, 1e-12);
+    EXPECT_EQ(c.se_dof(), 2);
+    EXPECT_EQ(c.pool, 3);
+    EXPECT_EQ(none.n, 0);
+    EXPECT_TRUE(std::isnan(none.se)) << "no value, no SE";
+    EXPECT_NEAR(combined(a, c).se, sp * std::sqrt(1.5), 1e-12);
+    EXPECT_NEAR(combined(a, c).t, 4.302653, 1e-5) << "the pool's 2 dof";
+    Estimate other{0, 1, 3};
+    other.dof = 2, other.pool = 4;
+    const double va = a.se * a.se;
+    EXPECT_NEAR(combined(a, other).t, fit::students_t_quantile(0.975, (va + 1) * (va + 1) / (va * va / 2 + 1.0 / 2)), 1e-9);
+}
+
 TEST(CompareClaims, OmegaAtAd12IsPooledOverSeeds) {
     // Every constructed particle has Omega_tot = 2.2 pi: the claim agrees exactly, with SE 0 over
     // the 3 seeds of its one case.
@@ -665,7 +698,8 @@ TEST(CompareClaims, TheMonteCarloExampleIsAlsoTestedOnThePapersBeds) {
     EXPECT_EQ(every_sigma.n, 2);
     EXPECT_NEAR(every_sigma.value, 2.1, 1e-9);
     EXPECT_EQ(every_sigma.verdict, Verdict::partly) << every_sigma.ours;
-    EXPECT_NE(every_sigma.ours.find("2.1π ± 0.1π (−4.5 %) over 2 cases, 2π ± 0π (Gaussian σ = 0.1) to 2.2π ± "), std::string::npos) << every_sigma.ours;
+    EXPECT_NE(every_sigma.ours.find("2.1π ± 0.1π (−4.5 %) over 2 cases, 2π ± "), std::string::npos) << every_sigma.ours;
+    EXPECT_NE(every_sigma.ours.find("(Gaussian σ = 0.1) to 2.2π ± "), std::string::npos) << every_sigma.ours;
     EXPECT_NE(every_sigma.ours.find("(Gaussian σ = 0.4); 1 of 2 agree (agree: Gaussian σ = 0.4)"), std::string::npos) << every_sigma.ours;
     const Claim& papers = find_claim(mixed, "⟨Ω_tot⟩ at Ad = 12, σ = 0.4 (both distributions)");
     EXPECT_EQ(papers.n, 1);
@@ -753,19 +787,44 @@ TEST(CompareClaims, OmegaAndPcSetByAdAloneCompareTheCasesAtOneAd) {
                                                    {12, {}, omega_of(2.355), 0.2, 4010}})),
                          omega_claim).verdict,
               Verdict::holds);
-    // Every pair counts: the extremes 2.2π ± 0.2π and 2.5π ± 0.2π are within their errors, but two
-    // inner cases without scatter, 2.25π and 2.45π, are not.
-    EXPECT_EQ(find_claim(evaluate_claims(study_of({{12, {}, omega_of(2.0)}, {12, {}, omega_of(2.4), 0.4, 4010}, {12, {}, omega_of(2.25), 0.3},
-                                                   {12, {}, omega_of(2.25), 0.3, 4010}, {12, {}, omega_of(2.45), 0.2},
-                                                   {12, {}, omega_of(2.45), 0.2, 4010}, {12, {}, omega_of(2.3), 0.1},
-                                                   {12, {}, omega_of(2.7), 0.1, 4010}})),
-                         omega_claim).verdict,
-              Verdict::fails);
+    // Every pair counts: the extremes, one seed each at 2.18π and 2.52π, are within their errors
+    // (SE s_p = 0.079π each, pooled from the inner cases' seeds: 0.34π ≤ 0.1π + t(8) 0.112π =
+    // 0.358π), but the two inner cases of five seeds each, 2.2π and 2.5π (SE 0.05π), are not
+    // (0.3π > 0.1π + t(8) 0.071π = 0.263π).
+    std::vector<RunSpec> every_pair{{12, {}, omega_of(2.18), 0.1}, {12, {}, omega_of(2.52), 0.4}};
+    for (int k = 0; k < 5; ++k) {
+        const double off = 0.05 * (k - 2);  // seeds' SD 0.079
+        every_pair.push_back({12, {}, omega_of(2.2 + off), 0.2, 4000 + 10 * k});
+        every_pair.push_back({12, {}, omega_of(2.5 + off), 0.3, 4000 + 10 * k});
+    }
+    const Claim pairs = find_claim(evaluate_claims(study_of(every_pair)), omega_claim);
+    EXPECT_EQ(pairs.verdict, Verdict::fails) << pairs.ours;
+    EXPECT_NE(pairs.ours.find("2.18π ± 0.079π (Gaussian σ = 0.1) to 2.52π ± 0.079π (Gaussian σ = 0.4) over 4 cases"), std::string::npos)
+        << pairs.ours;
     // Two Ads: one undecided (one seed each), one failing: it does not hold.
     const auto two_ads = evaluate_claims(study_of({{12, {}, omega_of(2.2)}, {12, {}, omega_of(2.2), 0.4, 4010}, {12, {}, omega_of(2.4), 0.2},
                                                    {12, {}, omega_of(2.4), 0.2, 4010}, {2.4, {}, omega_of(2.6)}, {2.4, {}, omega_of(2.8), 0.2}}));
     EXPECT_EQ(find_claim(two_ads, omega_claim).verdict, Verdict::fails);
     EXPECT_EQ(find_claim(two_ads, omega_claim).n, 2) << "two Ad values compared";
+}
+
+TEST(CompareClaims, ANoisyTwoSeedCaseNoLongerAgreesOnItsLuck) {
+    // At Ad = 12: 2.05π from seeds 2.04π and 2.06π (its own SE 0.01π, t(1) = 12.7: 0.15π ≤ 0.127π +
+    // 0.05π would agree) beside three cases whose seeds differ by 0.001π. Pooled: s_p = 0.0071π at
+    // 4 dof, SE 0.005π, t 2.78: 0.15π > 0.014π + 0.05π, it differs.
+    const auto omega_of = [](double v) { return [v](double) { return v * M_PI; }; };
+    const auto claims = evaluate_claims(study_of({{12, {}, omega_of(2.04), 0.1}, {12, {}, omega_of(2.06), 0.1, 4010},
+                                                  {12, {}, omega_of(2.2), 0.2}, {12, {}, omega_of(2.201), 0.2, 4010},
+                                                  {12, {}, omega_of(2.19), 0.3}, {12, {}, omega_of(2.191), 0.3, 4010},
+                                                  {12, {}, omega_of(2.21), 0.4}, {12, {}, omega_of(2.211), 0.4, 4010}}));
+    const Claim& c = find_claim(claims, "⟨Ω_tot⟩ at Ad = 12");
+    EXPECT_EQ(c.verdict, Verdict::partly) << c.ours;
+    EXPECT_NE(c.ours.find("3 of 4 agree (differ: Gaussian σ = 0.1)"), std::string::npos) << c.ours;
+    EXPECT_NE(c.ours.find("2.05π ± 0.005π (Gaussian σ = 0.1)"), std::string::npos) << c.ours;
+    // The report shows the pooled scatter per Ad: SD 0.0071π, 4 dof, and Bartlett's p.
+    const std::string md = report_markdown(study_of({{12, {}, omega_of(2.04), 0.1}, {12, {}, omega_of(2.06), 0.1, 4010},
+                                                     {12, {}, omega_of(2.2), 0.2}, {12, {}, omega_of(2.201), 0.2, 4010}}), {});
+    EXPECT_NE(md.find("| Ad = 12 | 0.01 (2 dof, p "), std::string::npos) << md.substr(md.find("The seeds' scatter"), 900);
 }
 
 TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) {
@@ -922,9 +981,13 @@ TEST(CompareClaims, PhiLocalRisesAsAdFallsAtEverySize) {
     EXPECT_EQ(falls.verdict, Verdict::holds) << falls.ours;
     EXPECT_EQ(falls.n, 1);
     EXPECT_GT(falls.value, 2);
-    // Ad = 12 as dense as Ad = 0.48: those steps are within noise (undecided); denser: a rise.
-    const Claim level = find_claim(evaluate_claims(study_of({{0, {}, {}, 0.4, 4000, 0.5}, {0.48, {}, {}, 0.4, 4000, 0.4}, {12, {}, {}, 0.4, 4000, 0.4}})), row);
+    // Ad = 12 0.0005 below Ad = 0.48 (≈ 1 combined SE in a full bin: the bins hold ≈ 500 particles
+    // whose φ spans 0.025, SEM ≈ 0.0003 each): those steps fall within noise (undecided); denser: a rise.
+    const Claim level = find_claim(evaluate_claims(study_of({{0, {}, {}, 0.4, 4000, 0.5}, {0.48, {}, {}, 0.4, 4000, 0.4}, {12, {}, {}, 0.4, 4000, 0.3995}})), row);
     EXPECT_EQ(level.verdict, Verdict::undecided) << level.ours;
+    EXPECT_NE(level.ours.find(" 0 rise by > 2 SE"), std::string::npos) << level.ours;
+    EXPECT_GT(level.value, 0) << "a fall, not a rise";
+    EXPECT_LT(level.value, 2);
     const Claim rises = find_claim(evaluate_claims(study_of({{0, {}, {}, 0.4, 4000, 0.5}, {0.48, {}, {}, 0.4, 4000, 0.4}, {12, {}, {}, 0.4, 4000, 0.45}})), row);
     EXPECT_EQ(rises.verdict, Verdict::fails) << rises.ours;
     EXPECT_NE(rises.ours.find("(Gaussian σ = 0.4, Ad = 0.48 → Ad = 12 at r = "), std::string::npos) << rises.ours;
