@@ -101,7 +101,7 @@ SeedScatter pooled_scatter(const std::vector<Estimate>& own) {
     if (p.cases >= 2 && !any_zero && pooled > 0) {
         const double k1 = p.cases - 1;
         const double t = (p.dof * std::log(pooled) - log_terms) / (1 + (inverse_dof - 1 / p.dof) / (3 * k1));
-        p.equal_variance_p = 1 - fit::regularized_gamma_p(k1 / 2, std::max(t, 0.0) / 2);
+        p.equal_variance_p = fit::chi_square_survival(std::max(t, 0.0), k1);
     }
     return p;
 }
@@ -235,7 +235,8 @@ Claim numeric_claim(const Study& s, std::string claim, std::string paper_text, d
             c.ours = num(over.mean) + unit + " ± " + num(over.se, 2) + unit + off + " over " + std::to_string(total) + " cases, " + shown(*lo) +
                      " to " + shown(*hi) + "; " + std::to_string(agreeing) + " of " + std::to_string(total) + " agree";
             if (const int open = total - agreeing - differing; open > 0)
-                c.ours += ", " + std::to_string(differing) + " differ, " + std::to_string(open) + " undecided (1 seed, beyond the paper's digit)";
+                c.ours += ", " + std::to_string(differing) + " differ, " + std::to_string(open) +
+                          " undecided (1 seed, beyond the paper's digit, no case at its Ad with two)";
             // A partial verdict names its smaller side, so a reader sees which cases it is.
             if (c.verdict == Verdict::partly) {
                 const bool one_ad = std::all_of(judged.begin(), judged.end(), [&](const Judged& j) { return j.k->key.ad == judged.front().k->key.ad; });
@@ -437,7 +438,7 @@ Claim monotone_claim(const Study& s, std::string claim, std::string paper_text, 
         const Estimate* prev = nullptr;
         for (auto& [ad, est] : e) {
             text += (text.empty() ? "" : ", ") + style::ad_label(ad) + " " + num(est.mean) + unit +
-                    (std::isfinite(est.se) ? " ± " + num(est.se, 2) + unit : std::string(" (1 seed)"));
+                    (std::isfinite(est.se) ? " ± " + num(est.se, 2) + unit : std::string()) + (est.n == 1 ? " (1 seed)" : "");
             if (prev) {
                 const double step = prev->mean - est.mean;
                 const Spread sp = combined(*prev, est);
@@ -577,13 +578,6 @@ Claim set_by_ad_claim(const Study& s, std::string claim, std::string paper_text,
     return c;
 }
 }  // namespace
-
-const std::vector<CaseQuantity> case_quantities = {
-    {"⟨Ω_tot⟩/π", &CaseOverSeeds::omega_over_pi},     {"p_c pooled", &CaseOverSeeds::p_c_pooled},
-    {"p_c Bernoulli", &CaseOverSeeds::p_c_bernoulli},  {"Rayleigh scale/r_p0", &CaseOverSeeds::rayleigh_scale},
-    {"φ_global", &CaseOverSeeds::phi_global},          {"⟨Z⟩", &CaseOverSeeds::z_mean},
-    {"cone, paper's shares", &CaseOverSeeds::cone_paper}, {"cone, true faces' shares", &CaseOverSeeds::cone_faces},
-    {"cone, occlusion shares", &CaseOverSeeds::cone_occlusion}};
 
 std::vector<CaseOverSeeds> cases_over_seeds(const Study& s, SeedErrors errors) {
     std::map<CaseKey, std::vector<const RunStats*>> by_case;

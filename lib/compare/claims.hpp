@@ -1,6 +1,7 @@
 // The paper's claims, tested on the data: each a row (claim, the paper's value or words, ours as
 // mean ± standard error over runs, a verdict by a stated rule). A re-analysis regenerates them.
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 #include "compare/study.hpp"
@@ -51,14 +52,15 @@ struct SeedScatter {
 };
 SeedScatter pooled_scatter(const std::vector<Estimate>& own);
 /// Every estimate gets SE = s_p / √n at the pool's degrees of freedom and the tag `pool` (where
-/// the pool has degrees of freedom; the others keep their own).
+/// the pool has degrees of freedom; the others keep their own). Tags are a study's own: estimates
+/// of two studies are never set against each other.
 void pool_seed_scatter(std::vector<Estimate*> estimates, int pool);
 /// The words a table or caption uses for these SEs.
 inline constexpr const char* pooled_se_words = "SE from the seeds' scatter pooled over the cases at each Ad";
 
 /// An SE with the factor of its two-sided 95 % interval, Student's t at its degrees of freedom:
 /// with two seeds an SE has one, and 2 SE would cover 70 % of the mean's scatter, not 95 %
-/// (t = 12.7; 4.3 at three seeds, 1.96 for many). Unknown (NaN) without two values.
+/// (t = 12.7; 4.3 at three seeds, 1.96 for many). Unknown (NaN) without an SE.
 struct Spread {
     double se = NAN, t = NAN;
     bool known() const { return std::isfinite(se) && std::isfinite(t); }
@@ -66,7 +68,7 @@ struct Spread {
 };
 /// Student's t quantile for a two-sided 95 % interval (NaN for dof <= 0).
 double t95(double dof);
-/// The spread of one estimate (n − 1 degrees of freedom).
+/// The spread of one estimate (at its SE's degrees of freedom, Estimate::se_dof).
 Spread spread_of(const Estimate& e);
 /// The spread of the difference of two estimates: √(SE_a² + SE_b²), at the pool's degrees of
 /// freedom when both SEs come from one pooled scatter, else with Welch–Satterthwaite's; with one end
@@ -86,7 +88,7 @@ struct Claim {
 
 /// Verdict of a number against the paper's: agrees when |ours - paper| <= t SE + half a unit of
 /// the paper's last printed digit (`rounding`; t of spread_of), and so within `rounding` whatever the SE;
-/// undecided beyond it without an SE (fewer than 2 runs); no data without any. (`partly` is a
+/// undecided beyond it without an SE (no case at its Ad with two seeds); no data without any. (`partly` is a
 /// row's: some of its cases agree, some differ.)
 Verdict numeric_verdict(const Estimate& ours, double expected, double rounding);
 
@@ -109,7 +111,13 @@ struct CaseOverSeeds {
 };
 /// The quantities of CaseOverSeeds, named, in its order.
 struct CaseQuantity { const char* name; Estimate CaseOverSeeds::*field; };
-extern const std::vector<CaseQuantity> case_quantities;
+inline constexpr std::array<CaseQuantity, 9> case_quantities{{
+    {"⟨Ω_tot⟩/π", &CaseOverSeeds::omega_over_pi},        {"p_c pooled", &CaseOverSeeds::p_c_pooled},
+    {"p_c Bernoulli", &CaseOverSeeds::p_c_bernoulli},     {"Rayleigh scale/r_p0", &CaseOverSeeds::rayleigh_scale},
+    {"φ_global", &CaseOverSeeds::phi_global},             {"⟨Z⟩", &CaseOverSeeds::z_mean},
+    {"φ_cone/φ_local, paper's shares", &CaseOverSeeds::cone_paper},
+    {"φ_cone/φ_local, true faces' shares", &CaseOverSeeds::cone_faces},
+    {"φ_cone/φ_local, occlusion shares", &CaseOverSeeds::cone_occlusion}}};
 enum class SeedErrors { pooled_per_ad, own };
 /// The study's cases, sorted by key. By default each quantity's SE comes from its seeds' scatter
 /// pooled over the cases at the case's Ad (pooled_scatter; cases at one Ad share the pool);

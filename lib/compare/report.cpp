@@ -122,7 +122,8 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
 
 std::string claims_table(const std::vector<Claim>& claims) {
     std::string md = "## The paper's claims\n\nComputed from the data at every run of `compare` (a re-analysis regenerates them). "
-                     "A case is one size distribution, σ and Ad; its value is the mean ± standard error over its seeds. A number of the "
+                     "A case is one size distribution, σ and Ad; its value is the mean over its seeds ± its standard error, the seeds' "
+                     "scatter pooled over the cases at its Ad (\"Cases over seeds\" below). A number of the "
                      "paper's is tested on each case it speaks of (ours: the mean of those cases ± the standard error across them, "
                      "their range and how many agree); **partly**: some of its cases agree, some differ.\n\n"
                      "| claim | paper | ours | verdict | rule |\n|---|---|---|---|---|\n";
@@ -176,26 +177,28 @@ std::string seed_scatter_table(const Study& s) {
     const std::vector<CaseOverSeeds> own = cases_over_seeds(s, SeedErrors::own);
     std::map<double, std::vector<const CaseOverSeeds*>> at_ad;
     for (const auto& c : own) at_ad[c.key.ad].push_back(&c);
-    const size_t shown = 6;  // the quantities of the table above (the cone shares have their own)
     std::string md = "\nThe seeds' scatter (SD of one seed's value) pooled over the cases at each Ad, s_p² = Σ(n − 1)s²/Σ(n − 1), "
-                     "with its degrees of freedom and Bartlett's p for equal variance across those cases (a small p: the cases "
-                     "scatter differently and the pooled SE is too narrow for some; rough with one or two degrees of freedom per case; "
-                     "– where a case's seeds agree exactly or fewer than two cases have two seeds). A case's SE is s_p/√n.\n\n| Ad |";
-    for (size_t q = 0; q < shown; ++q) md += " " + std::string(case_quantities[q].name) + " |";
+                     "with its degrees of freedom and Bartlett's p for equal scatter across those cases (a small p: the cases "
+                     "scatter differently and the pooled SE is too narrow for some; the test is rough with one or two degrees of "
+                     "freedom per case, and no verdict acts on it; no p where a case's seeds agree exactly or fewer than two cases "
+                     "have two seeds; – where no case at that Ad has two). A case's SE is s_p/√n.\n\n| quantity |";
+    for (const auto& [ad, members] : at_ad) md += " " + style::ad_label(ad) + " |";
     md += "\n|---|";
-    for (size_t q = 0; q < shown; ++q) md += "---|";
+    for (size_t k = 0; k < at_ad.size(); ++k) md += "---|";
     md += "\n";
-    for (const auto& [ad, members] : at_ad) {
-        md += "| " + style::ad_label(ad) + " |";
-        for (size_t q = 0; q < shown; ++q) {
+    for (const auto& q : case_quantities) {
+        std::string row = "| " + std::string(q.name) + " |";
+        bool any = false;
+        for (const auto& [ad, members] : at_ad) {
             std::vector<Estimate> e;
-            for (const auto* c : members) e.push_back(c->*case_quantities[q].field);
+            for (const auto* c : members) e.push_back(c->*q.field);
             const SeedScatter p = pooled_scatter(e);
-            md += p.dof == 0 ? " – |"
-                             : " " + num(p.sd, 2) + " (" + num(p.dof) + " dof" +
-                                   (std::isfinite(p.equal_variance_p) ? ", p " + num(p.equal_variance_p, 2) : std::string()) + ") |";
+            any = any || p.dof > 0;
+            row += p.dof == 0 ? " – |"
+                              : " " + num(p.sd, 2) + " (" + num(p.dof) + " dof" +
+                                    (std::isfinite(p.equal_variance_p) ? ", p " + num(p.equal_variance_p, 2) : std::string()) + ") |";
         }
-        md += "\n";
+        if (any) md += row + "\n";  // (a quantity no run has, e.g. the true faces' shares of an old tess.h5, is left out)
     }
     return md;
 }
@@ -300,8 +303,8 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
         md += seed_scatter_table(s);
         if (std::any_of(cases.begin(), cases.end(), [](const CaseOverSeeds& c) { return c.cone_paper.n > 0; })) {
             md += "\n## The model's cone geometry on the DEM cells\n\nSteps (vi)–(vii) (Eqs. 5 and 7) applied to each bulk cell's own "
-                  "neighbours, with their actual sizes and gaps, over the cell's tessellated φ_local (mean over the cells, then ± SE across "
-                  "seeds): the model's geometry alone, free of its statistics. The paper's shares 4π Ω_i/Ω_tot; the true faces' solid "
+                  "neighbours, with their actual sizes and gaps, over the cell's tessellated φ_local (mean over the cells, then over "
+                  "seeds ± " + std::string(pooled_se_words) + "): the model's geometry alone, free of its statistics. The paper's shares 4π Ω_i/Ω_tot; the true faces' solid "
                   "angles with the same circular caps (needs a tess.h5 with face solid angles); the occlusion variant's shares "
                   "(docs/model.md, \"The occlusion variant\"). 1 would be exact. Cells whose cones pass the sheet's asymptote are left out, as the model leaves them out of its φ; "
                   "\"(k runs)\" where fewer of the case's runs have the column.\n\n"

@@ -24,6 +24,11 @@ double chi_square_quantile(double p, double dof) {
     return boost::math::quantile(boost::math::chi_squared_distribution<double>(dof), p);
 }
 
+double chi_square_survival(double x, double dof) {
+    if (!(x >= 0.0) || !(dof > 0.0)) internal_error("chi_square_survival: needs x >= 0 and dof > 0");
+    return boost::math::cdf(boost::math::complement(boost::math::chi_squared_distribution<double>(dof), x));
+}
+
 double kolmogorov_survival(double lambda) {
     if (lambda <= 0.0) return 1.0;
     if (lambda < 0.2) return 1.0;  // the series is 1 to double precision here

@@ -13,6 +13,10 @@ double regularized_gamma_p(double a, double x);
 /// to a few ulp also at the 2n ~ 1e5 degrees of freedom of fit_rayleigh's interval).
 double chi_square_quantile(double p, double dof);
 
+/// Survival function of the chi-square distribution, P(X > x) at `dof` > 0 degrees of freedom, x >= 0
+/// (boost::math::cdf of the complement: accurate where it is tiny, unlike 1 − P).
+double chi_square_survival(double x, double dof);
+
 /// Survival function of the Kolmogorov distribution, Q(lambda) = 2 sum_k (-1)^(k-1) exp(-2 k^2 lambda^2)
 /// (Kolmogorov 1933); used with Stephens' small-sample factor lambda = (sqrt n + 0.12 + 0.11/sqrt n) D.
 double kolmogorov_survival(double lambda);

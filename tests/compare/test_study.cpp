@@ -219,7 +219,6 @@ TEST(CompareStudy, FiguresAndReportAreWritten) {
 #include "compare/figures.hpp"
 #include "compare/report.hpp"
 #include "compare/style.hpp"
-#include "fit/special_functions.hpp"
 
 namespace {
 // Two cases (Ad 12 and 2.4, Gaussian sigma 0.4), each with its model; `seeds` runs of the Ad 12 case.
@@ -566,10 +565,15 @@ TEST(CompareClaims, SeedScatterIsPooledOverTheCasesAtOneAd) {
     EXPECT_TRUE(std::isnan(none.se)) << "no value, no SE";
     EXPECT_NEAR(combined(a, c).se, sp * std::sqrt(1.5), 1e-12);
     EXPECT_NEAR(combined(a, c).t, 4.302653, 1e-5) << "the pool's 2 dof";
-    Estimate other{0, 1, 3};
+    // Across pools, Welch: two SEs alike at 2 dof each give (2v)² / (2v²/2) = 4 dof, t = 2.776445 (tables).
+    Estimate other{0, a.se, 3};
     other.dof = 2, other.pool = 4;
-    const double va = a.se * a.se;
-    EXPECT_NEAR(combined(a, other).t, fit::students_t_quantile(0.975, (va + 1) * (va + 1) / (va * va / 2 + 1.0 / 2)), 1e-9);
+    EXPECT_NEAR(combined(a, other).se, a.se * std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(combined(a, other).t, 2.776445, 1e-6);
+    // A single seed without an SE (no case at its Ad with two) against a pooled end: that end's SE
+    // × √(1 + n) at its pool's dof.
+    EXPECT_NEAR(combined(a, Estimate{1, NAN, 1}).se, a.se * std::sqrt(3.0), 1e-12);
+    EXPECT_NEAR(combined(a, Estimate{1, NAN, 1}).t, 4.302653, 1e-5);
 }
 
 TEST(CompareClaims, OmegaAtAd12IsPooledOverSeeds) {
@@ -789,13 +793,14 @@ TEST(CompareClaims, OmegaAndPcSetByAdAloneCompareTheCasesAtOneAd) {
               Verdict::holds);
     // Every pair counts: the extremes, one seed each at 2.18π and 2.52π, are within their errors
     // (SE s_p = 0.079π each, pooled from the inner cases' seeds: 0.34π ≤ 0.1π + t(8) 0.112π =
-    // 0.358π), but the two inner cases of five seeds each, 2.2π and 2.5π (SE 0.05π), are not
-    // (0.3π > 0.1π + t(8) 0.071π = 0.263π).
+    // 0.358π), and so is each extreme against the far inner case (0.29π ≤ 0.1π + t(8) 0.0866π =
+    // 0.2997π), but the two inner cases of five seeds each, 2.23π and 2.47π (SE 0.035π, their
+    // difference's 0.05π), are not (0.24π > 0.1π + t(8) 0.05π = 0.215π).
     std::vector<RunSpec> every_pair{{12, {}, omega_of(2.18), 0.1}, {12, {}, omega_of(2.52), 0.4}};
     for (int k = 0; k < 5; ++k) {
         const double off = 0.05 * (k - 2);  // seeds' SD 0.079
-        every_pair.push_back({12, {}, omega_of(2.2 + off), 0.2, 4000 + 10 * k});
-        every_pair.push_back({12, {}, omega_of(2.5 + off), 0.3, 4000 + 10 * k});
+        every_pair.push_back({12, {}, omega_of(2.23 + off), 0.2, 4000 + 10 * k});
+        every_pair.push_back({12, {}, omega_of(2.47 + off), 0.3, 4000 + 10 * k});
     }
     const Claim pairs = find_claim(evaluate_claims(study_of(every_pair)), omega_claim);
     EXPECT_EQ(pairs.verdict, Verdict::fails) << pairs.ours;
@@ -824,7 +829,9 @@ TEST(CompareClaims, ANoisyTwoSeedCaseNoLongerAgreesOnItsLuck) {
     // The report shows the pooled scatter per Ad: SD 0.0071π, 4 dof, and Bartlett's p.
     const std::string md = report_markdown(study_of({{12, {}, omega_of(2.04), 0.1}, {12, {}, omega_of(2.06), 0.1, 4010},
                                                      {12, {}, omega_of(2.2), 0.2}, {12, {}, omega_of(2.201), 0.2, 4010}}), {});
-    EXPECT_NE(md.find("| Ad = 12 | 0.01 (2 dof, p "), std::string::npos) << md.substr(md.find("The seeds' scatter"), 900);
+    const auto table = md.find("The seeds' scatter");
+    ASSERT_NE(table, std::string::npos);
+    EXPECT_NE(md.find("| ⟨Ω_tot⟩/π | 0.01 (2 dof, p ", table), std::string::npos) << md.substr(table, 900);
 }
 
 TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) {
@@ -878,6 +885,18 @@ TEST(CompareClaims, OmegaFlatInRadiusAndFallingWithAdAndPcOverEveryAdhesiveRun) 
     // t (12.7) times the known SE, so undecided, not counted by its sign.
     const auto one_end = evaluate_claims(study_of({{0, {}, omega_of(2.2)}, {0, {}, omega_of(2.4), 0.4, 4010}, {12, {}, omega_of(2.2)}}));
     EXPECT_EQ(find_claim(one_end, "⟨Ω_tot⟩ falls as Ad grows").verdict, Verdict::undecided);
+    // A single seed at an Ad where another case scatters takes that scatter: σ = 0.4 falls 0.2π
+    // to one seed at Ad = 12, where σ = 0.1's seeds are 0.1π apart (s_p 0.071π, 1 dof). Widened
+    // from its non-adhesive SE alone (0.001π × √3 × 12.7) the fall would be clear; against the
+    // pooled SE, Welch's ≈ 1 dof (t ≈ 12.7 × 0.071π) it is within t SE: undecided. σ = 0.1 falls
+    // 1.0π against 12.7 × 0.05π: clear.
+    const auto pooled_single = evaluate_claims(study_of({{0, {}, omega_of(3.199)}, {0, {}, omega_of(3.201), 0.4, 4010},
+                                                         {0, {}, omega_of(3.199), 0.1}, {0, {}, omega_of(3.201), 0.1, 4010},
+                                                         {12, {}, omega_of(3.0)}, {12, {}, omega_of(2.15), 0.1}, {12, {}, omega_of(2.25), 0.1, 4010}}));
+    const Claim& ps = find_claim(pooled_single, "⟨Ω_tot⟩ falls as Ad grows");
+    EXPECT_EQ(ps.verdict, Verdict::undecided) << ps.ours;
+    EXPECT_NE(ps.ours.find("Ad = 12 3π ± 0.071π (1 seed) (step within t SE)"), std::string::npos) << ps.ours;
+    EXPECT_NE(ps.ours.find("Ad = 12 2.2π ± 0.05π;"), std::string::npos) << ps.ours;
     // Every case counts: σ = 0.4 falls, σ = 0.1 rises (one seed each, by sign): does not hold, and
     // the shorter case is named.
     const auto one_rises = evaluate_claims(study_of({{0, {}, omega_of(3.2)}, {0.48, {}, omega_of(2.9)}, {12, {}, omega_of(2.2)},

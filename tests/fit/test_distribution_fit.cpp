@@ -45,6 +45,10 @@ TEST(SpecialFunctions, ChiSquareQuantilesMatchTables) {
     EXPECT_NEAR(students_t_quantile(0.975, 10), 2.2281389, 1e-6);
     EXPECT_NEAR(students_t_quantile(0.975, 1e6), normal_quantile(0.975), 1e-5);
     EXPECT_NEAR(regularized_gamma_p(1.0, 2.0), 1 - std::exp(-2.0), 1e-14);
+    // χ² survival: exp(−x/2) at 2 dof, relative accuracy also far in the tail; 3.841 at 1 dof is the 5 % point
+    EXPECT_NEAR(chi_square_survival(0.75674, 2), std::exp(-0.75674 / 2), 1e-14);
+    EXPECT_NEAR(chi_square_survival(100, 2) / std::exp(-50.0), 1, 1e-12);
+    EXPECT_NEAR(chi_square_survival(3.841459, 1), 0.05, 1e-7);
     // At fit_rayleigh's 2n ~ 1e5 degrees of freedom the quantile inverts the CDF closely.
     for (double p : {0.025, 0.5, 0.975}) EXPECT_NEAR(regularized_gamma_p(1e5, 0.5 * chi_square_quantile(p, 2e5)), p, 1e-12) << p;
     EXPECT_NEAR(normal_quantile(1e-10), -6.361340902404, 1e-9);  // deep tail (A&S 26.2.23 region)
