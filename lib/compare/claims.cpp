@@ -745,7 +745,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         const auto [worst, pairs] = pair_distance(
             s,
             [&](size_t i, size_t j) {
-                const auto &a = s.cases[i].gaps, &b = s.cases[j].gaps;
+                const auto &a = gaps.at(s.cases[i].key), &b = gaps.at(s.cases[j].key);
                 return a.empty() || b.empty() ? NAN : ks_distance(PiecewiseCdf::from_samples(a), PiecewiseCdf::from_samples(b));
             },
             [&](size_t i, size_t j) { return s.cases[i].key.ad == s.cases[j].key.ad; }, true, &which);

@@ -105,23 +105,6 @@ DemCase read_dem_run(const io::H5In& in) {
             if (included[i] != 0) to->push_back(cone[i] / phi[i]);
     }
     if (c.r.empty()) data_error(in.name(), "no bulk particles (/particles/included is all 0)");
-    // Gaps of the bulk particles' non-contacting neighbours (the contact peak at 0 removed, Fig. 6).
-    if (in.exists("/pairs/ds_over_r0")) {
-        const auto ds = required(in, {"/pairs/ds_over_r0"});
-        const long k = long(ds.size());
-        const auto contact = required(in, {"/pairs/in_contact"}, k);
-        // Neighbours below localstats' face-area threshold are not neighbours (all count without one).
-        const auto counted = in.exists("/pairs/counted") ? required(in, {"/pairs/counted"}, k) : std::vector<double>(size_t(k), 1.0);
-        const std::string off = first_existing(in, {"/pairs/offsets", "/particles/pair_offsets", "/cells/neighbour_offsets"});
-        std::vector<double> offsets;
-        if (!off.empty()) offsets = required(in, {"/pairs/offsets", "/particles/pair_offsets", "/cells/neighbour_offsets"}, n + 1);
-        for (long i = 0; i < (offsets.empty() ? 1 : n); ++i) {
-            if (!offsets.empty() && included[i] == 0) continue;
-            const long a = offsets.empty() ? 0 : long(offsets[i]), b = offsets.empty() ? k : long(offsets[i + 1]);
-            for (long j = a; j < b; ++j)
-                if (contact[j] == 0 && counted[j] != 0 && ds[j] > 0) c.gaps.push_back(ds[j]);
-        }
-    }
     return c;
 }
 
@@ -134,7 +117,7 @@ std::vector<DemCase> pool_by_case(std::vector<DemCase> runs) {
         if (pooled.empty() || !(pooled.back().key == run.key)) { pooled.push_back(std::move(run)); continue; }
         DemCase& p = pooled.back();
         auto append = [](std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); };
-        append(p.r, run.r); append(p.phi, run.phi); append(p.z, run.z); append(p.nb, run.nb); append(p.omega, run.omega); append(p.gaps, run.gaps);
+        append(p.r, run.r); append(p.phi, run.phi); append(p.z, run.z); append(p.nb, run.nb); append(p.omega, run.omega);
         append(p.cone_paper, run.cone_paper); append(p.cone_faces, run.cone_faces); append(p.cone_occlusion, run.cone_occlusion);
         p.sources.insert(p.sources.end(), run.sources.begin(), run.sources.end());
     }

@@ -26,7 +26,6 @@ struct DemCase {
     CaseKey key;
     std::vector<std::string> sources;
     std::vector<double> r, phi, z, nb, omega;  ///< per bulk particle; r = r_p / r_p0, omega in sr
-    std::vector<double> gaps;                  ///< d_s / r_p0 > 0 of each bulk particle's non-contacting neighbours (a bulk–bulk pair from both sides; RunStats::gaps holds each pair once)
     /// Per bulk particle, localstats' phi_cone, phi_cone_faces, phi_cone_occlusion over its
     /// phi_local (the model's cones on the cell's own neighbours; NaN where undefined); empty
     /// when the local.h5 has no such column.
