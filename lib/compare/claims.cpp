@@ -1,6 +1,7 @@
 // Per-run statistics and the paper's claims computed from them (claims.hpp). Rules and their
 // sources are stated in each row and in docs/compare.md.
 #include "compare/claims.hpp"
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -177,6 +178,27 @@ double profile_distance(const Profile& a, const Profile& b, double min_count, do
     });
     if (rms_difference) *rms_difference = bins ? std::sqrt(sum_d2 / bins) : NAN;
     return bins ? std::sqrt(sum / bins) : NAN;
+}
+
+double profile_bow(const Profile& p) {
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d y = Eigen::Vector3d::Zero();
+    double lo = INFINITY, hi = -INFINITY, scale = 0;
+    int bins = 0;
+    for (size_t k = 0; k < p.r.size(); ++k) {
+        if (p.count[k] < 10 || !(p.sem[k] > 0)) continue;
+        scale = std::max(scale, std::abs(p.mean[k]));
+        const double w = 1 / (p.sem[k] * p.sem[k]), x = p.r[k];
+        const Eigen::Vector3d f(1, x, x * x);
+        a += w * f * f.transpose();
+        y += w * p.mean[k] * f;
+        lo = std::min(lo, x), hi = std::max(hi, x);
+        ++bins;
+    }
+    if (bins < 3) return NAN;
+    const Eigen::Vector3d q = a.ldlt().solve(y);
+    const double rise = std::abs(q[1] * (hi - lo) + q[2] * (hi * hi - lo * lo));
+    return rise > 1e-9 * scale ? std::abs(q[2]) * (hi - lo) * (hi - lo) / 4 / rise : NAN;  // (a flat profile's rise is rounding)
 }
 
 namespace {
@@ -765,19 +787,27 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         c.claim = "⟨n_b⟩(r) quasi-linear";
         c.paper = "quasi-linear in r (Fig. 3)";
         int linear = 0, fitted = 0;
-        double worst = NAN;
-        for (const Profile& p : nb) {
-            const Line l = weighted_line(p);
+        double worst = NAN, most_bowed = NAN;
+        std::string bowed_case;
+        for (size_t i = 0; i < nb.size(); ++i) {
+            const Line l = weighted_line(nb[i]);
             if (l.bins < 3) continue;
             ++fitted;
             if (l.r2 >= 0.95) ++linear;
             if (!std::isfinite(worst) || l.r2 < worst) worst = l.r2;
+            const double b = profile_bow(nb[i]);
+            if (std::isfinite(b) && !(b <= most_bowed)) most_bowed = b, bowed_case = style::case_label(s.cases[i].key);
         }
         c.n = fitted;
         c.value = worst;
         c.verdict = fitted == 0 ? Verdict::no_data : linear == fitted ? Verdict::holds : Verdict::fails;
-        c.ours = fitted ? std::to_string(linear) + " of " + std::to_string(fitted) + " cases linear; lowest weighted R² " + num(worst) : "–";
-        c.rule = "weighted straight line through the size bins (≥ 10 particles); holds if weighted R² ≥ 0.95 in every case";
+        c.ours = fitted ? std::to_string(linear) + " of " + std::to_string(fitted) + " cases linear; lowest weighted R² " + num(worst) +
+                              (std::isfinite(most_bowed) ? "; most bowed " + bowed_case + ": its parabola departs from its chord by " +
+                                                               num(most_bowed * 100, 2) + " % of the rise" : std::string())
+                        : "–";
+        c.rule = "weighted straight line through the size bins (≥ 10 particles); holds if weighted R² ≥ 0.95 in every case (R² hides "
+                 "curvature: a profile ∝ r² over 0.45–2.15 r_p0 has R² 0.97; the text gives the largest bow, a weighted parabola's "
+                 "departure from its chord over the rise, 16 % for that r²)";
         out.push_back(c);
     }
     out.push_back(same_curve_claim(s, "⟨n_b⟩(r) independent of distribution, σ and Ad", "one curve (Fig. 3)", nb,

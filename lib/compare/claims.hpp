@@ -97,6 +97,12 @@ Verdict numeric_verdict(const Estimate& ours, double expected, double rounding);
 /// `rms_difference`, also the rms of the difference itself over those bins (the quantity's units).
 double profile_distance(const Profile& a, const Profile& b, double min_count = 10, double* rms_difference = nullptr);
 
+/// How far a profile bows from straight: a parabola fitted (weights 1/SEM²) through its bins with
+/// >= 10 particles, its largest departure from its own chord over their span, |c|(b − a)²/4, over
+/// the chord's rise |q(b) − q(a)|: 0 for a line, 8.75 % for r² on bins 0.65–1.35. NaN with fewer than
+/// three bins or no rise. Weighted R² hides it (a profile ∝ r² over 0.45–2.15 r_p0 has R² 0.97).
+double profile_bow(const Profile& p);
+
 /// Every claim row the data can speak to, in a fixed order.
 std::vector<Claim> evaluate_claims(const Study& study);
 /// The claims as CSV (claims.csv: one row per claim, with provenance).

@@ -539,6 +539,24 @@ TEST(CompareClaims, VerdictsFollowTheirRules) {
     EXPECT_DOUBLE_EQ(e.se, 1 / std::sqrt(3.0));
 }
 
+TEST(CompareClaims, ProfileBowIsTheParabolasSagittaOverItsRise) {
+    // r² on bins 0.65, 0.75, ..., 1.35: sagitta (0.7)²/4 = 0.1225 over a rise of 1.4 (by hand);
+    // a line bows 0; a flat profile has no rise; two bins no parabola; sparse bins are left out.
+    Profile sq, line, flat;
+    for (int k = 0; k < 8; ++k) {
+        const double r = 0.65 + 0.1 * k;
+        for (Profile* p : {&sq, &line, &flat}) p->r.push_back(r), p->count.push_back(100), p->sem.push_back(0.01 * (1 + k));
+        sq.mean.push_back(r * r), line.mean.push_back(3 - 2 * r), flat.mean.push_back(5);
+    }
+    EXPECT_NEAR(profile_bow(sq), 0.1225 / 1.4, 1e-9);
+    EXPECT_NEAR(profile_bow(line), 0, 1e-9);
+    EXPECT_TRUE(std::isnan(profile_bow(flat)));
+    sq.count.back() = 9;  // the last bin leaves: span 0.65–1.25, sagitta 0.09, rise 1.14
+    EXPECT_NEAR(profile_bow(sq), 0.09 / 1.14, 1e-9);
+    Profile two{{1, 2}, {50, 50}, {1, 4}, {0.1, 0.1}};
+    EXPECT_TRUE(std::isnan(profile_bow(two)));
+}
+
 TEST(CompareClaims, SeedScatterIsPooledOverTheCasesAtOneAd) {
     // Three cases of three seeds with sample variances 1, 2, 4 (SE = √(s²/3)): s_p² = 7/3 at 6
     // degrees of freedom; Bartlett's T = [6 ln(7/3) − 2 ln 8] / (1 + (3/2 − 1/6)/6) = 0.75674,
