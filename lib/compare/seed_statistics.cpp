@@ -22,30 +22,10 @@ Estimate across_runs(const std::vector<double>& values) {
 }
 
 SeedScatter pooled_scatter(const std::vector<Estimate>& own) {
-    SeedScatter p;
-    double ss = 0, inverse_dof = 0, log_terms = 0;
-    bool any_zero = false;
-    for (const Estimate& e : own) {
-        if (e.n < 2 || !std::isfinite(e.se)) continue;
-        const double var = double(e.n) * e.se * e.se;  // the sample variance s_k² (SE = s_k/√n_k)
-        ++p.cases;
-        p.dof += e.n - 1;
-        ss += (e.n - 1) * var;
-        inverse_dof += 1.0 / (e.n - 1);
-        if (var > 0) log_terms += (e.n - 1) * std::log(var);
-        else any_zero = true;
-    }
-    if (p.dof == 0) return p;
-    const double pooled = ss / p.dof;
-    p.sd = std::sqrt(pooled);
-    // Bartlett (1937): T = [D ln s_p² − Σ(n_k − 1) ln s_k²] / C, C = 1 + (Σ 1/(n_k − 1) − 1/D) / (3(k − 1)),
-    // D = Σ(n_k − 1); T ~ χ² at k − 1 degrees of freedom under equal variances.
-    if (p.cases >= 2 && !any_zero && pooled > 0) {
-        const double k1 = p.cases - 1;
-        const double t = (p.dof * std::log(pooled) - log_terms) / (1 + (inverse_dof - 1 / p.dof) / (3 * k1));
-        p.equal_variance_p = fit::chi_square_survival(std::max(t, 0.0), k1);
-    }
-    return p;
+    std::vector<fit::GroupSpread> spreads;
+    for (const Estimate& e : own)
+        if (e.n >= 2 && std::isfinite(e.se)) spreads.push_back({e.n, e.se * std::sqrt(double(e.n))});  // SE = s_k/√n_k
+    return fit::pool_scatter(spreads);
 }
 
 void pool_seed_scatter(std::vector<Estimate*> estimates, int pool) {

@@ -4,6 +4,7 @@
 #pragma once
 #include <cmath>
 #include <vector>
+#include "fit/pooled_scatter.hpp"
 
 namespace sizetopo::compare {
 
@@ -19,17 +20,12 @@ struct Estimate {
 };
 Estimate across_runs(const std::vector<double>& values);
 
-/// The scatter of one quantity from seed to seed, pooled over cases (ANOVA's within-group
-/// variance): s_p² = Σ(n_k − 1) s_k² / Σ(n_k − 1) over the cases with n_k >= 2 seeds, at Σ(n_k − 1)
-/// degrees of freedom, and Bartlett's test of the cases' equal variance (NaN with fewer than two
-/// such cases or a case without scatter; its chi-square approximation is rough at one or two
-/// degrees of freedom per case). With two seeds a case's own SD has one degree of freedom and
-/// scatters by a factor of ~30 (χ²₁'s 5–95 % range), so a case whose two seeds happened to agree
-/// would otherwise be decided on luck.
-struct SeedScatter {
-    double sd = NAN, dof = 0, equal_variance_p = NAN;
-    int cases = 0;  ///< with two seeds or more
-};
+/// The scatter of one quantity from seed to seed, pooled over cases (fit::pool_scatter: s_p² =
+/// Σ(n_k − 1) s_k² / Σ(n_k − 1), with Bartlett's p) from each case's own estimate over its seeds.
+/// With two seeds a case's own SD has one degree of freedom and scatters by a factor of ~30
+/// (χ²₁'s 5–95 % range), so a case whose two seeds happened to agree would otherwise be decided
+/// on luck.
+using SeedScatter = fit::PooledScatter;
 SeedScatter pooled_scatter(const std::vector<Estimate>& own);
 /// Every estimate gets SE = s_p / √n at the pool's degrees of freedom and the tag `pool` (where
 /// the pool has degrees of freedom; the others keep their own). Tags are a study's own: estimates

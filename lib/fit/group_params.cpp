@@ -9,6 +9,7 @@
 #include <tuple>
 #include "core/error.hpp"
 #include "core/linear_fit.hpp"
+#include "fit/pooled_scatter.hpp"
 
 namespace sizetopo::fit {
 
@@ -128,8 +129,8 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
         g.sem_kind = by_runs ? "runs" : "particles";
         g.omega_tot_sem = by_runs ? g.omega_tot_sem_runs : g.omega_tot_sem_particles;
         // Across particles p_c's error is binomial over the n_b - z_min Bernoulli trials (ignores correlations).
-        g.p_c_sem = by_runs ? standard_error(run_p_c)
-                            : std::sqrt(g.p_c * (1 - g.p_c) / std::max(1.0, sum_nb - g.z_min * n));
+        g.p_c_sem_runs = standard_error(run_p_c);
+        g.p_c_sem = by_runs ? g.p_c_sem_runs : std::sqrt(g.p_c * (1 - g.p_c) / std::max(1.0, sum_nb - g.z_min * n));
 
         std::size_t best = 0;
         g.ds_fits = fit_all_laws(gaps, options.confidence, where + " gaps", best);
@@ -143,7 +144,30 @@ std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitO
         g.gaps = std::move(gaps);
         out.push_back(std::move(g));
     }
+    pool_run_scatter(out);
     return out;
+}
+
+void pool_run_scatter(std::vector<GroupParams>& groups) {
+    std::map<double, std::vector<GroupParams*>> at_ad;
+    for (auto& g : groups) at_ad[g.ad].push_back(&g);
+    for (auto& [ad, members] : at_ad) {
+        std::vector<GroupSpread> omega, p_c;
+        for (const GroupParams* g : members) {
+            const double root_n = std::sqrt(double(g->n_runs));
+            omega.push_back({g->n_runs, g->omega_tot_sem_runs * root_n});
+            p_c.push_back({g->n_runs, g->p_c_sem_runs * root_n});
+        }
+        const PooledScatter po = pool_scatter(omega), pp = pool_scatter(p_c);
+        for (GroupParams* g : members) g->omega_tot_sem_pooled = g->p_c_sem_pooled = g->sem_pooled_dof = NAN;
+        if (po.dof == 0) continue;
+        for (GroupParams* g : members) {
+            const double root_n = std::sqrt(double(g->n_runs));
+            g->omega_tot_sem_pooled = po.sd / root_n;
+            g->p_c_sem_pooled = pp.sd / root_n;
+            g->sem_pooled_dof = po.dof;
+        }
+    }
 }
 
 std::vector<std::size_t> run_order(const std::vector<RunSample>& runs) {

@@ -55,6 +55,12 @@ struct GroupParams {
     double p_c_bernoulli = 0;       ///< (<Z> - z_min) / (<n_b> - z_min)
     double p_c = 0;                 ///< = p_c_bernoulli: the probability the model's step (ii) draws with
     double p_c_sem = 0;
+    double p_c_sem_runs = NAN;      ///< sd of the runs' Bernoulli readings / √n_runs (NaN with one run)
+    // The runs' scatter pooled over the groups at this Ad (fit::pool_scatter; a group's own two or
+    // three runs give a poor SD), SE = s_p / √n_runs, also for a group of one run; NaN where no group
+    // at this Ad has two runs. The laws in Ad weigh by these where they exist.
+    double omega_tot_sem_pooled = NAN, p_c_sem_pooled = NAN;
+    double sem_pooled_dof = NAN;    ///< their degrees of freedom, Σ(n_runs − 1) over the groups at this Ad
     std::vector<DistributionFitResult> ds_fits;  ///< registry order
     std::string ds_model;
     double ds_scale = 0;            ///< the chosen law's parameter, units of r_p0
@@ -70,6 +76,9 @@ struct GroupParams {
 /// (seed, identity), so the result does not depend on the order of the inputs. Throws a data error
 /// for a group without particles or gaps, and for spread=runs on a group with one run.
 std::vector<GroupParams> fit_groups(std::vector<RunSample> runs, const GroupFitOptions& options);
+/// Sets the pooled SEs of every group (GroupParams::omega_tot_sem_pooled, p_c_sem_pooled) from the
+/// groups at its Ad; fit_groups calls it on its result.
+void pool_run_scatter(std::vector<GroupParams>& groups);
 
 /// The order in which runs enter outputs (provenance, the --runs table): by (identity, source),
 /// so nothing written depends on the order of the inputs on the command line.

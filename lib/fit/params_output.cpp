@@ -20,7 +20,8 @@ io::CsvWriter params_csv(const std::vector<GroupParams>& groups, const std::vect
     for (const char* c : {"ad", "sigma", "distribution", "n_runs", "n_particles", "omega_tot_mean", "omega_tot_sem", "p_c",
                           "ds_model", "ds_scale", "omega_tot_over_pi", "omega_tot_sem_particles", "omega_tot_sem_runs",
                           "sem_kind", "z_mean", "nb_mean", "z_min", "p_c_pooled", "p_c_bernoulli", "p_c_sem", "ds_n",
-                          "ds_confidence", "neighbour_bias", "z_min_measured", "p_c_measured"})
+                          "ds_confidence", "neighbour_bias", "z_min_measured", "p_c_measured", "p_c_sem_runs",
+                          "omega_tot_sem_pooled", "p_c_sem_pooled", "sem_pooled_dof"})
         cols.push_back(c);
     for (const auto& law : distribution_laws())
         for (const std::string& suffix : {law->parameter_name(), std::string("lo"), std::string("hi"), std::string("ks"), std::string("ks_p")})
@@ -35,7 +36,8 @@ io::CsvWriter params_csv(const std::vector<GroupParams>& groups, const std::vect
               num(g.omega_tot_sem_particles), num(g.omega_tot_sem_runs), g.sem_kind, num(g.z_mean), num(g.nb_mean),
               std::to_string(g.z_min), num(g.p_c_pooled), num(g.p_c_bernoulli), num(g.p_c_sem),
               std::to_string(g.ds_fits.empty() ? 0 : g.ds_fits.front().n), num(g.ds_fits.empty() ? 0 : g.ds_fits.front().confidence),
-              num(g.neighbour_bias), std::to_string(g.z_min_measured), num(g.p_c_measured)})
+              num(g.neighbour_bias), std::to_string(g.z_min_measured), num(g.p_c_measured), num(g.p_c_sem_runs),
+              num(g.omega_tot_sem_pooled), num(g.p_c_sem_pooled), num(g.sem_pooled_dof)})
             row.push_back(v);
         for (const auto& f : g.ds_fits)
             for (double v : {f.parameter, f.ci_low, f.ci_high, f.ks_distance, f.ks_pvalue}) row.push_back(num(v));
@@ -98,7 +100,13 @@ std::vector<LawRow> fit_laws(const std::vector<GroupParams>& groups, const LawOp
                     ad.push_back(a);
                     x.push_back(form->abscissa(a));
                     y.push_back(quantity == "omega_tot" ? g->omega_tot_mean : g->p_c);
-                    s.push_back(!options.weighted ? 1.0 : quantity == "omega_tot" ? g->omega_tot_sem : g->p_c_sem);
+                    // weights: the SE from the runs' scatter pooled at this Ad where there is one (a
+                    // group's own two runs would weigh it by luck), else the group's own
+                    const double pooled = quantity == "omega_tot" ? g->omega_tot_sem_pooled : g->p_c_sem_pooled;
+                    s.push_back(!options.weighted       ? 1.0
+                                : std::isfinite(pooled) ? pooled
+                                : quantity == "omega_tot" ? g->omega_tot_sem
+                                                          : g->p_c_sem);
                 }
                 LawFitOptions fit_options;
                 fit_options.absolute_sigma = options.absolute_sigma && options.weighted;

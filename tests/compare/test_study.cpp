@@ -564,7 +564,7 @@ TEST(CompareClaims, SeedScatterIsPooledOverTheCasesAtOneAd) {
     const SeedScatter p = pooled_scatter({{0, std::sqrt(1 / 3.0), 3}, {0, std::sqrt(2 / 3.0), 3}, {0, std::sqrt(4 / 3.0), 3}, {5, NAN, 1}});
     EXPECT_NEAR(p.sd, std::sqrt(7 / 3.0), 1e-12);
     EXPECT_EQ(p.dof, 6);
-    EXPECT_EQ(p.cases, 3) << "the single seed adds no scatter";
+    EXPECT_EQ(p.groups, 3) << "the single seed adds no scatter";
     EXPECT_NEAR(p.equal_variance_p, 0.684977, 1e-6);
     EXPECT_TRUE(std::isnan(pooled_scatter({{0, 0.1, 2}}).equal_variance_p)) << "one case: nothing to compare";
     EXPECT_TRUE(std::isnan(pooled_scatter({{0, 0.1, 2}, {0, 0, 2}}).equal_variance_p)) << "seeds that agree exactly";

@@ -175,3 +175,46 @@ TEST(GroupParams, GapHistogramIsWhatTheModelReads) {
     EXPECT_NEAR(law->cdf(1.0), below, 1e-9);
     std::filesystem::remove(path);
 }
+
+TEST(GroupParams, RunScatterIsPooledOverTheGroupsAtOneAdAndWeighsTheLaws) {
+    // Two groups at each of four Ad, two runs each. At Ad = 12 their own run SDs of ⟨Ω_tot⟩ are
+    // 0.2 and 1e-6 (seeds that happened to agree): pooled s_p = √((0.04 + 1e-12) / 2) at 2 dof,
+    // SE s_p/√2 for both. A third group of one run at Ad = 12 gets s_p itself.
+    std::vector<GroupParams> groups;
+    const double ads[] = {0.015, 0.48, 2.4, 12}, omega[] = {10.0, 9.2, 8.0, 6.9};
+    for (int a = 0; a < 4; ++a)
+        for (int k = 0; k < 2; ++k) {
+            GroupParams g;
+            g.ad = ads[a], g.sigma = 0.1 * (k + 1), g.distribution = "gaussian", g.n_runs = 2;
+            g.omega_tot_mean = omega[a] + 0.05 * k;
+            g.p_c = 0.3 - 0.02 * a + 0.01 * k;
+            const double sd = k == 0 ? 0.2 : 1e-6;
+            g.omega_tot_sem = g.omega_tot_sem_runs = sd / std::sqrt(2.0);
+            g.p_c_sem = g.p_c_sem_runs = 0.1 * sd / std::sqrt(2.0);
+            groups.push_back(g);
+        }
+    GroupParams single = groups.back();
+    single.sigma = 0.4, single.n_runs = 1, single.omega_tot_sem_runs = single.p_c_sem_runs = NAN;
+    groups.push_back(single);
+    pool_run_scatter(groups);
+    const double sp = std::sqrt((0.04 + 1e-12) / 2);
+    for (const auto& g : groups) {
+        EXPECT_NEAR(g.omega_tot_sem_pooled, sp / std::sqrt(double(g.n_runs)), 1e-12) << g.key();
+        EXPECT_NEAR(g.p_c_sem_pooled, 0.1 * sp / std::sqrt(double(g.n_runs)), 1e-12) << g.key();
+        EXPECT_EQ(g.sem_pooled_dof, 2) << g.key();
+    }
+    // The laws weigh by the pooled SEs: the fit's χ² is its residuals over them (not over the
+    // groups' own SEs, by which the lucky group would weigh 4·10¹⁰ times the other).
+    groups.pop_back();
+    const auto laws = fit_laws(groups, {});
+    const auto all = std::find_if(laws.begin(), laws.end(), [](const LawRow& l) { return l.quantity == "omega_tot" && l.subset == "all"; });
+    ASSERT_NE(all, laws.end());
+    double chi2 = 0;
+    for (std::size_t i = 0; i < groups.size(); ++i) chi2 += std::pow(all->fit.residuals[i] / groups[i].omega_tot_sem_pooled, 2);
+    EXPECT_NEAR(all->fit.chi_square, chi2, 1e-9 * chi2);
+    // An Ad without two runs in any group keeps no pooled SE (the laws fall back to the group's own).
+    std::vector<GroupParams> lone(1, groups.front());
+    lone[0].n_runs = 1, lone[0].omega_tot_sem_runs = NAN;
+    pool_run_scatter(lone);
+    EXPECT_TRUE(std::isnan(lone[0].omega_tot_sem_pooled));
+}
