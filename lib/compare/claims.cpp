@@ -101,13 +101,23 @@ double profile_distance(const Profile& a, const Profile& b, double min_count, do
     return bins ? std::sqrt(sum / bins) : NAN;
 }
 
+namespace {
+// The size bins a weighted fit through a profile uses: >= 10 particles and a positive SEM (its
+// weight 1/SEM²).
+std::vector<size_t> fit_bins(const Profile& p) {
+    std::vector<size_t> use;
+    for (size_t k = 0; k < p.r.size(); ++k)
+        if (p.count[k] >= 10 && p.sem[k] > 0) use.push_back(k);
+    return use;
+}
+}  // namespace
+
 double profile_bow(const Profile& p) {
     Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
     Eigen::Vector3d y = Eigen::Vector3d::Zero();
     double lo = INFINITY, hi = -INFINITY, scale = 0;
     int bins = 0;
-    for (size_t k = 0; k < p.r.size(); ++k) {
-        if (p.count[k] < 10 || !(p.sem[k] > 0)) continue;
+    for (size_t k : fit_bins(p)) {
         scale = std::max(scale, std::abs(p.mean[k]));
         const double w = 1 / (p.sem[k] * p.sem[k]), x = p.r[k];
         const Eigen::Vector3d f(1, x, x * x);
@@ -217,9 +227,7 @@ struct Line {
 };
 Line weighted_line(const Profile& p) {
     Line l;
-    std::vector<size_t> use;
-    for (size_t k = 0; k < p.r.size(); ++k)
-        if (p.count[k] >= 10 && p.sem[k] > 0) use.push_back(k);
+    const std::vector<size_t> use = fit_bins(p);
     l.bins = int(use.size());
     if (use.size() < 3) return l;
     double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
