@@ -127,7 +127,17 @@ std::string claims_table(const std::vector<Claim>& claims) {
                      "paper's is tested on each case it speaks of (ours: the mean of those cases ± the standard error across them, "
                      "their range and how many agree); **partly**: some of its cases agree, some differ.\n\n"
                      "| claim | paper | ours | verdict | rule |\n|---|---|---|---|---|\n";
-    for (const auto& c : claims) md += "| " + c.claim + " | " + c.paper + " | " + c.ours + " | **" + verdict_text(c.verdict) + "** | " + c.rule + " |\n";
+    // Many rows share a rule (every number of the paper's is tested alike); each text is written once, under the table,
+    // and a row names its number, so the table stays readable. claims.csv keeps the full rule in every row.
+    std::vector<std::string> rules;
+    for (const auto& c : claims) {
+        auto at = std::find(rules.begin(), rules.end(), c.rule);
+        if (at == rules.end()) at = rules.insert(rules.end(), c.rule);
+        md += "| " + c.claim + " | " + c.paper + " | " + c.ours + " | **" + verdict_text(c.verdict) + "** | " +
+              std::to_string(at - rules.begin() + 1) + " |\n";
+    }
+    md += "\nThe rules:\n\n";
+    for (std::size_t i = 0; i < rules.size(); ++i) md += std::to_string(i + 1) + ". " + rules[i] + "\n";
     return md + "\n";
 }
 

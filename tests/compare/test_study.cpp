@@ -646,6 +646,43 @@ TEST(CompareReport, SummaryFirstProvenanceCompact) {
     EXPECT_NE(costs.find("| tessellate | 1 | 2.5 s | 2.5 s (2.5–2.5 s) | 1 |"), std::string::npos) << costs;
 }
 
+TEST(CompareReport, EachRuleIsWrittenOnceAndEveryRowNamesItsOwn) {
+    const Study s = two_case_study(2);
+    const auto claims = evaluate_claims(s);
+    const std::string md = report_markdown(s, {});
+    const auto table = md.find("| claim | paper | ours | verdict | rule |"), list = md.find("The rules:\n\n", table);
+    ASSERT_NE(table, std::string::npos);
+    ASSERT_NE(list, std::string::npos);
+    // The numbered list under the table, and each table row's number.
+    std::vector<std::string> rules;
+    std::istringstream in(md.substr(list + 12));
+    for (std::string line; std::getline(in, line) && !line.empty();) {
+        const auto dot = line.find(". ");
+        ASSERT_NE(dot, std::string::npos) << line;
+        EXPECT_EQ(std::stoul(line.substr(0, dot)), rules.size() + 1) << "numbered in order";
+        rules.push_back(line.substr(dot + 2));
+    }
+    std::set<std::string> distinct;
+    int shown = 0, shared = 0;
+    for (const auto& c : claims) {
+        distinct.insert(c.rule);
+        const std::string row = "| " + c.claim + " | " + c.paper + " | " + c.ours + " | **" + verdict_text(c.verdict) + "** | ";
+        const auto at = md.find(row, table);
+        ASSERT_NE(at, std::string::npos) << c.claim;
+        ASSERT_LT(at, list);
+        const auto number = std::stoul(md.substr(at + row.size()));
+        ASSERT_GE(number, 1u);
+        ASSERT_LE(number, rules.size());
+        EXPECT_EQ(rules[number - 1], c.rule) << c.claim;
+        EXPECT_EQ(md.substr(table, list - table).find(c.rule), std::string::npos) << "not in the table: " << c.claim;
+        ++shown;
+        shared += std::count_if(claims.begin(), claims.end(), [&](const Claim& o) { return o.rule == c.rule; }) > 1;
+    }
+    EXPECT_EQ(rules.size(), distinct.size()) << "each rule once";
+    EXPECT_GT(shown, 0);
+    EXPECT_GT(shared, 0) << "some rows share a rule, so the list is shorter than the table";
+}
+
 TEST(CompareClaims, CasesOverSeedsAndTheClaimsCsv) {
     const Study s = two_case_study(3);
     const auto cases = cases_over_seeds(s);
