@@ -312,7 +312,15 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     const bool omega = panel == AdPanel::omega;
     const double scale = omega ? 1 / M_PI : 1.0;
     const char* column = omega ? "omega_tot_mean" : "p_c";
+    // The error bar is the SE the laws weigh by (fitparams, "Laws in Ad"): the runs' scatter pooled over the groups at
+    // the point's Ad where it exists, else the group's own SE.
     const char* sem = omega ? "omega_tot_sem" : "p_c_sem";
+    const char* sem_pooled = omega ? "omega_tot_sem_pooled" : "p_c_sem_pooled";
+    auto error_of = [&](size_t r) {
+        const double pooled = t.has(sem_pooled) ? t.number(r, sem_pooled) : NAN;
+        const double e = std::isfinite(pooled) ? pooled : t.has(sem) ? t.number(r, sem) : NAN;
+        return std::isfinite(e) ? e * scale : 0.0;
+    };
     f.xlabel = "Ad  (adhesion number; non-adhesive placed at 10^{-5})";
     f.ylabel = omega ? "⟨Ω_{tot}⟩ / π  (Ω in sr)" : "p_c  (contact probability)";
     f.log_x = true;
@@ -329,10 +337,10 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     for (size_t r = 0; r < t.rows.size(); ++r) sizes.insert(style::size_label(keys[r].distribution, keys[r].sigma));
     for (size_t r = 0; r < t.rows.size(); ++r) {
         const auto look = pal.of(keys[r]);
-        const double x = style::plot_ad(keys[r].ad), y = t.number(r, column) * scale, e = t.has(sem) ? t.number(r, sem) * scale : 0.0;
+        const double x = style::plot_ad(keys[r].ad), y = t.number(r, column) * scale, e = error_of(r);
         lo = std::min(lo, x);
         hi = std::max(hi, x);
-        Series p = Series::of("", SeriesStyle::errorbars, {x}, {y}, {std::isfinite(e) ? e : 0.0});
+        Series p = Series::of("", SeriesStyle::errorbars, {x}, {y}, {e});
         p.rgb = look.rgb;
         p.point_type = look.point_type;
         f.series.push_back(p);
@@ -421,7 +429,8 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     f.x_range = std::make_pair(lo / 3, hi * 3);
     f.key = "outside below center vertical maxcols 1 box";
     f.caption = std::string(omega ? "The mean total solid angle ⟨Ω_tot⟩ (units of π)" : "The contact probability p_c (the Bernoulli reading the "
-                            "model draws with, fitparams' p_c)") + " against Ad, one point per case of params.csv (mean ± SE; labelled "
+                            "model draws with, fitparams' p_c)") + " against Ad, one point per case of params.csv (mean ± SE, the runs' scatter pooled over the cases at its Ad where it "
+                "exists, as the laws weigh it; labelled "
                 "by size distribution and σ, coloured by Ad; the non-adhesive case at Ad = 10⁻⁵ as in the paper)" +
                 (law_text.empty() ? std::string(", no law (laws.csv needs three or more Ad values)") : ", the exponential laws of laws.csv fitted "
                  "to all cases (" + law_text + "; coefficients ± one standard error in the key) drawn solid over the data's Ad range and dotted "

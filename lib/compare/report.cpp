@@ -332,13 +332,16 @@ std::string report_markdown(const Study& s, const std::vector<DrawnFigure>& figu
         const io::CsvTable& t = *s.params;
         auto col = [&](size_t r, const char* c, double scale = 1.0) { return t.has(c) ? num(t.number(r, c) * scale) : std::string("–"); };
         md += "\n## Fitted model parameters (fitparams)\n\np_c is the Bernoulli reading (⟨Z⟩ − z_min)/(⟨n_b⟩ − z_min) the model draws "
-              "with; the pooled reading ΣZ/Σn_b beside it. SE: across runs with two or more runs, else across particles (column \"SE over\").\n\n"
-              "| case | runs | particles | ⟨Ω_tot⟩/π | SE | p_c | SE | p_c pooled | z_min | d_s law | scale/r_p0 | SE over |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+              "with; the pooled reading ΣZ/Σn_b beside it. SE: the group's own, across runs with two or more runs, else across particles "
+              "(column \"SE over\"); pooled SE: the runs' scatter pooled over the groups at its Ad, s_p/√n_runs, as in the tables above, "
+              "which the laws in Ad weigh by.\n\n"
+              "| case | runs | particles | ⟨Ω_tot⟩/π | SE | pooled SE | p_c | SE | pooled SE | p_c pooled | z_min | d_s law | scale/r_p0 | SE over |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (size_t r = 0; r < t.rows.size(); ++r)
             md += "| " + style::case_label({t.text(r, "distribution"), t.number(r, "sigma"), t.number(r, "ad")}) + " | " + t.text(r, "n_runs") + " | " +
                   t.text(r, "n_particles") + " | " + col(r, "omega_tot_mean", 1 / M_PI) + " | " + col(r, "omega_tot_sem", 1 / M_PI) + " | " +
-                  col(r, "p_c") + " | " + col(r, "p_c_sem") + " | " + col(r, "p_c_pooled") + " | " + (t.has("z_min") ? t.text(r, "z_min") : "–") +
+                  col(r, "omega_tot_sem_pooled", 1 / M_PI) + " | " + col(r, "p_c") + " | " + col(r, "p_c_sem") + " | " + col(r, "p_c_sem_pooled") +
+                  " | " + col(r, "p_c_pooled") + " | " + (t.has("z_min") ? t.text(r, "z_min") : "–") +
                   " | " + t.text(r, "ds_model") + " | " + col(r, "ds_scale") + " | " + (t.has("sem_kind") ? t.text(r, "sem_kind") : "–") + " |\n";
         if (t.has("neighbour_bias") && t.has("z_min_measured") && t.has("p_c_measured")) {
             md += "\nThe measured ingredients of the variant (granocentric-mc --measured): the neighbours' size bias K (from the cells' "

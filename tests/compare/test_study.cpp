@@ -683,6 +683,31 @@ TEST(CompareReport, EachRuleIsWrittenOnceAndEveryRowNamesItsOwn) {
     EXPECT_GT(shared, 0) << "some rows share a rule, so the list is shorter than the table";
 }
 
+TEST(CompareReport, TheFittedParametersShowTheirOwnAndThePooledSE) {
+    {
+        std::ofstream p(dir() + "/params_pooled.csv");
+        p << "ad,sigma,distribution,n_runs,n_particles,omega_tot_mean,omega_tot_sem,omega_tot_sem_pooled,p_c,p_c_sem,p_c_sem_pooled,"
+             "p_c_pooled,z_min,ds_model,ds_scale,sem_kind\n"
+          << "12,0.4,gaussian,2,1000," << 2.25 * M_PI << "," << 0.01 * M_PI << "," << 0.02 * M_PI << ",0.3,0.004,0.006,0.25,2,rayleigh,1.2,runs\n"
+          << "2.4,0.4,gaussian,1,1000," << 2.5 * M_PI << "," << 0.03 * M_PI << ",nan,0.2,0.005,nan,0.22,2,rayleigh,0.8,particles\n";
+    }
+    const Study s = two_case_study(1, dir() + "/params_pooled.csv");
+    const std::string md = report_markdown(s, {});
+    EXPECT_NE(md.find("| ⟨Ω_tot⟩/π | SE | pooled SE | p_c | SE | pooled SE | p_c pooled |"), std::string::npos);
+    EXPECT_NE(md.find("| Gaussian σ = 0.4, Ad = 12 | 2 | 1000 | 2.25 | 0.01 | 0.02 | 0.3 | 0.004 | 0.006 | 0.25 | 2 | rayleigh | 1.2 | runs |"),
+              std::string::npos)
+        << md.substr(md.find("## Fitted model parameters"), 900);
+    // Fig. 5b and 5d draw the SE the laws weigh by: the pooled one where it exists (Ad = 12), else the group's own (Ad = 2.4).
+    for (const AdPanel panel : {AdPanel::omega, AdPanel::p_c}) {
+        std::map<double, double> error_at;
+        for (const auto& se : vs_ad_figure(s, panel).series)
+            if (se.style == SeriesStyle::errorbars) error_at[se.x[0]] = se.yerr[0];
+        ASSERT_EQ(error_at.size(), 2u);
+        EXPECT_NEAR(error_at[12], panel == AdPanel::omega ? 0.02 : 0.006, 1e-6);   // the CSV holds 6 digits of 0.02π
+        EXPECT_NEAR(error_at[2.4], panel == AdPanel::omega ? 0.03 : 0.005, 1e-6);
+    }
+}
+
 TEST(CompareClaims, CasesOverSeedsAndTheClaimsCsv) {
     const Study s = two_case_study(3);
     const auto cases = cases_over_seeds(s);
