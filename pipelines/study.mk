@@ -90,6 +90,9 @@ $(1)_LOCALS := $$(addsuffix /local.h5,$$($(1)_RUNS))
 $(1)_MC := $$(foreach c,$$($(1)_CASES),$(1)/mc/$$(subst /,_,$$(c)).summary.csv)
 # The model variant with measured ingredients beside the paper's (granocentric-mc --measured).
 $(1)_VARIANT := $$(patsubst %.summary.csv,%.measured.h5,$$($(1)_MC))
+# The paper's model at the paper's own values (granocentric-mc --paper-values), for the cases at the
+# Ad it gives them for: 12 and non-adhesive.
+$(1)_PAPER := $$(foreach c,$$(filter %/ad12 %/adnonadh,$$($(1)_CASES)),$(1)/mc/$$(subst /,_,$$(c)).paper.h5)
 $(1)_GAPS := $$(foreach c,$$($(1)_CASES),$(1)/fit/gaps/$$(subst /,_,$$(c)).csv)
 $(1)_CASE_FITS := $$(foreach c,$$($(1)_CASES),$(1)/fit/cases/$$(subst /,_,$$(c)).csv)
 # Keep every per-run file (they are intermediate to Make's pattern chains, not temporary).
@@ -134,13 +137,15 @@ $(1)/mc/variant.args: FORCE
 	@echo '$$(VARIANT_OPTS)' | $$(UPDATE_KEEP) $$@
 $(1)/mc/%.measured.h5 $(1)/mc/%.measured.summary.csv $(1)/mc/%.measured.profiles.csv &: $(1)/fit/cases/%.csv $(1)/fit/gaps/%.csv $(1)/mc/mc.args $(1)/mc/variant.args $$(call STAGE_CODE,$$(GRANOCENTRIC_MC))
 	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/cases/$$*.csv --measured --gap hist:$(1)/fit/gaps/$$*.csv --cells $$$$(cat $(1)/mc/mc.args) $$$$(cat $(1)/mc/variant.args) -o $(1)/mc/$$*.measured.h5 --profiles $(1)/mc/$$*.measured.profiles.csv --summary $(1)/mc/$$*.measured.summary.csv
+$(1)/mc/%.paper.h5 $(1)/mc/%.paper.summary.csv $(1)/mc/%.paper.profiles.csv &: $(1)/fit/cases/%.csv $(1)/mc/mc.args $$(call STAGE_CODE,$$(GRANOCENTRIC_MC))
+	$$(RUN) $$(GRANOCENTRIC_MC) $$$$($$(STUDY_ARGS) mc $$* '' '') --params $(1)/fit/cases/$$*.csv --paper-values --cells $$$$(cat $(1)/mc/mc.args) -o $(1)/mc/$$*.paper.h5 --profiles $(1)/mc/$$*.paper.profiles.csv --summary $(1)/mc/$$*.paper.summary.csv
 $(1)/compare/compare.args: FORCE
 	@echo '$$(COMPARE_OPTS)' | $$(UPDATE_KEEP) $$@
 # The report, its figures, agreement.csv and the claims table (claims.csv) are made together; a new
 # compare re-makes them (the claims are computed by it).
-$(1)/compare/report.md: $$($(1)_MC) $$($(1)_VARIANT) $(1)/fit/params.csv $(1)/compare/compare.args $$(call STAGE_CODE,$$(COMPARE))
+$(1)/compare/report.md: $$($(1)_MC) $$($(1)_VARIANT) $$($(1)_PAPER) $(1)/fit/params.csv $(1)/compare/compare.args $$(call STAGE_CODE,$$(COMPARE))
 	@mkdir -p $(1)/compare
-	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --variant $$($(1)_VARIANT) --params $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --claims $(1)/compare/claims.csv --report $$@
+	$$(COMPARE) --dem $$($(1)_LOCALS) --model $$(patsubst %.summary.csv,%.h5,$$($(1)_MC)) --variant $$($(1)_VARIANT) $$(if $$($(1)_PAPER),--paper-values $$($(1)_PAPER)) --params $(1)/fit/params.csv $$(addprefix --laws ,$$($(1)_LAWS)) --packing $$(firstword $$($(1)_RUNS))/packing.h5 $$$$(cat $(1)/compare/compare.args) -o $(1)/compare/agreement.csv --figures $(1)/compare --claims $(1)/compare/claims.csv --report $$@
 endef
 
 # --- the paper's study and a reduced one --------------------------------------------------------------

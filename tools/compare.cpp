@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
             app.add_option("--dem", opt.dem, "local.h5 files (any runs of any cases)")->required();
             app.add_option("--model", opt.model, "mc.h5 files from granocentric-mc")->required();
             app.add_option("--variant", opt.variant, "mc.h5 files of a model variant (granocentric-mc --measured), drawn and tabled beside the paper's model");
+            app.add_option("--paper-values", opt.paper_values, "mc.h5 files of the paper's model at the paper's own values (granocentric-mc --paper-values, at Ad = 12 and non-adhesive), tabled beside it and tested on the paper's claims of the model");
             app.add_option("--params", opt.params, "params.csv from fitparams (Fig. 5b, 5d, 6 and the report)");
             app.add_option("--laws", opt.laws, "laws.csv from fitparams (law lines of Fig. 5b, 5d)");
             app.add_option("--packing", opt.packing, "a packing.h5 for Fig. 1a");

@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
         "  granocentric-mc --omega-star 2.6 --pc 0.33 --z-min 2 --gap rayleigh:1.1 --distribution lognormal --sigma 0.3\n"
         "  granocentric-mc --params params.csv --row ad=12,sigma=0.4,distribution=lognormal --profiles -\n"
         "  granocentric-mc --preset ad12 --gap hist:ds_pdf.csv --cells 1e5 --per-cell -o mc.h5\n"
-        "  granocentric-mc --params params.csv --row ad=12,sigma=0.4,distribution=gaussian --measured --gap hist:gaps/gaussian_sigma0.4_ad12.csv"};
+        "  granocentric-mc --params params.csv --row ad=12,sigma=0.4,distribution=gaussian --measured --gap hist:gaps/gaussian_sigma0.4_ad12.csv\n"
+        "  granocentric-mc --params params.csv --row ad=0,sigma=0.2,distribution=gaussian --paper-values -o mc_paper.h5"};
     std::string cells_text = "1000000";
     bool per_cell = false;
     return cli::run_tool(argc, argv, info, cli::seed | cli::threads | cli::progress, common,
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
             app.add_option("--row", choices.row_key, "row of --params: 0-based number or COLUMN=VALUE,... (e.g. ad=12,sigma=0.4,distribution=lognormal)");
             app.add_option("--pc-column", choices.pc_column, "column of --params holding p_c (default p_c_model if present, else p_c)");
             app.add_flag("--measured", choices.measured, "with --params: the measured-ingredient variant, also taking the row's neighbour_bias (as --neighbour-bias), z_min_measured (--z-min) and p_c_measured (--pc); explicit options still win (docs/model.md)");
+            app.add_flag("--paper-values", choices.paper_values, "with --params: the row's case (distribution, sigma, Ad) with the paper's own values at that Ad, those of --preset ad12 at Ad = 12 and of --preset non-adhesive at Ad = 0 (no other Ad: the paper gives none); explicit options still win");
             app.add_option("--cells", cells_text, "number of cells (default 1e6)");
             o_max_neighbours = app.add_option("--max-neighbours", max_neighbours, "the paper's m: at most M potential neighbours, saturated cells counted (default 0: unlimited)");
             app.add_option("--include-next", include_next, "step (v), the neighbour that crosses Omega*: random (default, Bernoulli 1/2 per cell), never, always");

@@ -122,16 +122,29 @@ const ModelCase* match_variant(const DemCase& d, const std::vector<ModelCase>& v
     return nullptr;
 }
 
+namespace {
+// A family of model runs beside the paper's model with our fitted parameters (the variant, the
+// paper's own values): each run belongs to exactly its case, and a case may have none.
+void agree_exactly(const Study& s, const std::vector<ModelCase>& runs, std::vector<const ModelCase*>& matched,
+                   std::vector<Agreement>& rows, bool warn_missing, const char* what) {
+    matched.clear();
+    rows.clear();
+    for (auto& c : s.cases) {
+        const ModelCase* v = match_variant(c, runs);
+        matched.push_back(v);
+        if (v) rows.push_back(agree(c, *v, s.options.bin_width));
+        else if (warn_missing && !runs.empty()) std::cerr << "compare: warning: no " << what << " run for DEM case " << c.key.legend() << "\n";
+    }
+}
+}  // namespace
+
 void compute_agreement(Study& s) {
     s.matched.clear();
     s.rows.clear();
-    s.matched_variant.clear();
-    s.variant_rows.clear();
+    agree_exactly(s, s.variants, s.matched_variant, s.variant_rows, true, "variant");
+    // The paper gives its values at Ad = 12 and non-adhesive only, so the other cases have none: no warning.
+    agree_exactly(s, s.paper_models, s.matched_paper, s.paper_rows, false, "paper's values");
     for (auto& c : s.cases) {
-        const ModelCase* v = match_variant(c, s.variants);
-        s.matched_variant.push_back(v);
-        if (v) s.variant_rows.push_back(agree(c, *v, s.options.bin_width));
-        else if (!s.variants.empty()) std::cerr << "compare: warning: no variant run for DEM case " << c.key.legend() << "\n";
         const ModelCase* m = match_model(c, s.models);
         s.matched.push_back(m);
         if (!m) std::cerr << "compare: warning: no model run for DEM case " << c.key.legend() << " (row left empty)\n";
@@ -160,6 +173,8 @@ io::CsvWriter agreement_table(const Study& s) {
     for (size_t i = 0; i < s.rows.size(); ++i) row(s.rows[i], s.matched[i], "paper");
     for (size_t i = 0, k = 0; i < s.cases.size(); ++i)
         if (s.matched_variant[i]) row(s.variant_rows[k++], s.matched_variant[i], "variant");
+    for (size_t i = 0, k = 0; i < s.cases.size(); ++i)
+        if (s.matched_paper[i]) row(s.paper_rows[k++], s.matched_paper[i], "paper_values");
     return table;
 }
 

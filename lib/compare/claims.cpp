@@ -794,13 +794,19 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         {"φ_local", &Agreement::ks_phi, &Agreement::profile_phi, "fairly good agreement (Fig. 7)", "model lines on the DEM points (Fig. 2a)"},
         {"n_b", &Agreement::ks_nb, &Agreement::profile_nb, "not shown in the paper", "model lines on the DEM points (Fig. 3)"},
         {"Z_local", &Agreement::ks_z, &Agreement::profile_z, "not shown in the paper", "model lines on the DEM points (Fig. 2b)"}};
+    // The paper's construction with our fitted values, and (where there are such runs) with the paper's own values,
+    // which are what its figures draw (Fig. 7: 2.2π, 0.3, Rayleigh 1.28 at Ad = 12).
+    struct Family { const std::vector<Agreement>* rows; const char* name; };
+    std::vector<Family> families{{&s.rows, "model vs DEM"}};
+    if (!s.paper_rows.empty()) families.push_back({&s.paper_rows, "model at the paper's values vs DEM"});
+    for (const Family& family : families)
     for (const Quantity& q : quantities) {
         Claim c;
-        c.claim = std::string("model vs DEM: ⟨") + q.name + "⟩(r) profiles";
+        c.claim = std::string(family.name) + ": ⟨" + q.name + "⟩(r) profiles";
         c.paper = q.paper_profile;
         int ok = 0, n = 0;
         double worst = 0;
-        for (const auto& a : s.rows) {
+        for (const auto& a : *family.rows) {
             if (!std::isfinite(a.*q.profile) || !a.distribution_matches) continue;  // a model of another case says nothing of this one
             ++n;
             ok += a.*q.profile <= 2;
@@ -813,13 +819,14 @@ std::vector<Claim> evaluate_claims(const Study& s) {
         c.rule = "profile error (rms over size bins of (model − DEM)/SE) ≤ 2 in every case";
         out.push_back(c);
     }
+    for (const Family& family : families)
     for (const Quantity& q : quantities) {
         Claim c;
-        c.claim = std::string("model vs DEM: ") + q.name + " distributions";
+        c.claim = std::string(family.name) + ": " + q.name + " distributions";
         c.paper = q.paper_distribution;
         int ok = 0, n = 0;
         double worst = 0;
-        for (const auto& a : s.rows) {
+        for (const auto& a : *family.rows) {
             if (!std::isfinite(a.*q.ks) || a.n_particles == 0 || !a.distribution_matches) continue;
             ++n;
             const double crit = 1.36 / std::sqrt(double(a.n_particles));

@@ -10,6 +10,7 @@
 #include <sstream>
 #include "compare/claims.hpp"
 #include "compare/style.hpp"
+#include "model/presets.hpp"
 
 namespace sizetopo::compare {
 
@@ -44,6 +45,15 @@ bool is_under(const fs::path& p, const fs::path& dir) {
 }
 
 // "- **DEM against the model:** ..." over agreement rows (nothing without rows with a model).
+// The paper's own parameter values, from the presets granocentric-mc --paper-values takes them from.
+std::string paper_values_text() {
+    std::string words;
+    for (const model::Preset& p : model::presets())
+        words += std::string(words.empty() ? "" : "; ") + style::ad_label(p.ad) + ": Ω* = " + num(p.omega_star_over_pi) + "π, p_c = " +
+                 num(p.p_c) + ", z_min = " + std::to_string(p.z_min) + ", gap law " + p.gap;
+    return words;
+}
+
 std::string against_model(const std::vector<Agreement>& rows, const std::string& model) {
     std::vector<double> ks, ks_nb, ks_z, crit_ratio, prof_phi, prof_z, prof_nb, dphi;
     size_t unconverged = 0;   // model runs whose phi_global one cell holds (ModelCase::phi_global_converged)
@@ -71,6 +81,35 @@ std::string against_model(const std::vector<Agreement>& rows, const std::string&
                                          : std::string()) + ".\n";
 }
 
+// Which parameter values describe our DEM better, the paper's or our fitted ones (both in the
+// paper's construction): case by case, the smaller distance of each kind.
+std::string fitted_or_paper_values(const Study& s) {
+    struct Distance { const char* name; double Agreement::*of; };
+    const Distance distances[] = {{"KS φ_local", &Agreement::ks_phi}, {"KS n_b", &Agreement::ks_nb}, {"KS Z", &Agreement::ks_z},
+                                  {"profile φ_local", &Agreement::profile_phi}, {"profile Z", &Agreement::profile_z},
+                                  {"profile n_b", &Agreement::profile_nb}};
+    std::vector<std::pair<const Agreement*, const Agreement*>> pairs;   // (fitted, paper's values) of one case
+    for (size_t i = 0, k = 0; i < s.cases.size() && i < s.matched_paper.size(); ++i) {
+        if (!s.matched_paper[i]) continue;
+        const Agreement& paper = s.paper_rows[k++];
+        if (i < s.rows.size() && s.rows[i].distribution_matches && std::isfinite(s.rows[i].ks_phi)) pairs.emplace_back(&s.rows[i], &paper);
+    }
+    if (pairs.empty()) return "";
+    std::string words;
+    for (const Distance& d : distances) {
+        int fitted = 0, paper = 0;
+        for (const auto& [f, p] : pairs) {
+            if (!std::isfinite(f->*d.of) || !std::isfinite(p->*d.of)) continue;
+            fitted += f->*d.of < p->*d.of;
+            paper += p->*d.of < f->*d.of;
+        }
+        words += std::string(words.empty() ? "" : ", ") + d.name + " " + std::to_string(fitted) + " / " + std::to_string(paper);
+    }
+    return "- **Our fitted values or the paper's?** Both in the paper's construction, at the " + std::to_string(pairs.size()) +
+           (pairs.size() == 1 ? " case" : " cases") +
+           " the paper gives values for, the cases where each is the closer to the DEM (fitted / paper's): " + words + ".\n";
+}
+
 std::string summary(const Study& s, const std::vector<Claim>& claims) {
     std::set<std::string> sizes, ads;
     std::set<double> ad_values;   // ordered by value, not by text
@@ -94,7 +133,8 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
                                       : std::to_string(*seeds_per_case.begin()) + "–" + std::to_string(*seeds_per_case.rbegin())) +
               " seeds per case") + ", " +
           std::to_string(particles) + " bulk particles; " + std::to_string(s.models.size()) + " model runs" +
-          (s.variants.empty() ? std::string() : " and " + std::to_string(s.variants.size()) + " of the variant with " + variant_name(s)) + ".\n";
+          (s.variants.empty() ? std::string() : ", " + std::to_string(s.variants.size()) + " of the variant with " + variant_name(s)) +
+          (s.paper_models.empty() ? std::string() : ", " + std::to_string(s.paper_models.size()) + " at the paper's own values") + ".\n";
     if (*seeds_per_case.rbegin() == 1)
         md += "- **Errors:** each case has one seed, so no case has an across-seed standard error: a case's number agrees with the "
               "paper's within half its last digit and is undecided beyond it.\n";
@@ -117,6 +157,8 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
           " undecided; the others have no data here.\n" + numbers + shapes;
     md += against_model(s.rows, "the model");
     md += against_model(s.variant_rows, "the model variant with " + variant_name(s));
+    md += against_model(s.paper_rows, "the model at the paper's own values (" + paper_values_text() + ")");
+    md += fitted_or_paper_values(s);
     return md + "\n";
 }
 
@@ -153,11 +195,14 @@ std::string agreement_section(const Study& s) {
         std::string(s.variant_rows.empty() ? "" : "Rows marked **variant**: the model variant whose ingredients are measured on the "
         "DEM cells (granocentric-mc --measured: neighbours drawn size-biased, the case's own gap histogram, z_min the fewest contacts "
         "of any bulk particle and p_c read at it; docs/model.md), beside the paper's construction with our fitted parameters.\n\n") +
+        std::string(s.paper_rows.empty() ? "" : "Rows marked **paper's values**: the paper's construction at the paper's own values (" +
+        paper_values_text() + "; granocentric-mc --paper-values), for the cases at those Ad.\n\n") +
         "| case | runs | KS φ | KS 5 % | W1 φ | KS n_b | W1 n_b | KS Z | W1 Z | profile φ | profile Z | profile n_b | φ_global DEM | φ_global model | ⟨Z⟩ DEM | ⟨Z⟩ model |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::vector<std::pair<const Agreement*, std::string>> all;
     for (const auto& a : s.rows) all.emplace_back(&a, style::case_label(a.key));
     for (const auto& a : s.variant_rows) all.emplace_back(&a, style::case_label(a.key) + ", **variant**");
+    for (const auto& a : s.paper_rows) all.emplace_back(&a, style::case_label(a.key) + ", **paper's values**");
     for (const auto& [row, label] : all)
         md += "| " + label + " | " + std::to_string(row->n_runs) + " | " + num(row->ks_phi) + " | " +
               num(1.36 / std::sqrt(double(std::max<size_t>(1, row->n_particles))), 2) + " | " + num(row->w1_phi) + " | " + num(row->ks_nb) + " | " +

@@ -28,16 +28,16 @@ Study load_study(const CompareOptions& opt) {
     }
     // Unfinished packings and the same packing twice are refused unless allowed (io/run_checks).
     s.unfinished = io::check_runs("compare", records, {opt.allow_unfinished, opt.allow_duplicates});
-    for (auto& p : opt.model) {
-        const io::H5In in = io::H5In::open(p);
-        s.models.push_back(read_model(in));
-        s.provenance.input(in);
-    }
-    for (auto& p : opt.variant) {
-        const io::H5In in = io::H5In::open(p);
-        s.variants.push_back(read_model(in));
-        s.provenance.input(in);
-    }
+    const auto read_models = [&](const std::vector<std::string>& paths, std::vector<ModelCase>& into) {
+        for (auto& p : paths) {
+            const io::H5In in = io::H5In::open(p);
+            into.push_back(read_model(in));
+            s.provenance.input(in);
+        }
+    };
+    read_models(opt.model, s.models);
+    read_models(opt.variant, s.variants);
+    read_models(opt.paper_values, s.paper_models);
     if (!opt.params.empty()) {
         s.params = io::read_csv(opt.params);
         s.provenance.input(*s.params);

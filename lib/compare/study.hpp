@@ -20,6 +20,7 @@ struct CompareOptions {
     std::vector<std::string> dem;     ///< local.h5 files (any number of runs of any cases)
     std::vector<std::string> model;   ///< mc.h5 files
     std::vector<std::string> variant; ///< mc.h5 files of a model variant shown beside the paper's (granocentric-mc --measured); optional
+    std::vector<std::string> paper_values; ///< mc.h5 files of the paper's model at the paper's own values (granocentric-mc --paper-values); optional
     std::string params, laws;         ///< fitparams outputs (optional: Fig. 5b, 5d, 6 fits, report)
     std::string packing;              ///< a packing.h5 for Fig. 1a (optional)
     std::string output = "-";         ///< agreement CSV
@@ -98,6 +99,9 @@ struct Study {
     std::vector<ModelCase> variants;        ///< --variant runs
     std::vector<const ModelCase*> matched_variant;  ///< per case: the variant run of exactly its case (nullptr: none)
     std::vector<Agreement> variant_rows;    ///< per case with a variant run
+    std::vector<ModelCase> paper_models;    ///< --paper-values runs: the paper's construction and values (at Ad = 12 and non-adhesive)
+    std::vector<const ModelCase*> matched_paper;  ///< per case: the --paper-values run of exactly its case (nullptr: none)
+    std::vector<Agreement> paper_rows;      ///< per case with a --paper-values run
     std::optional<io::CsvTable> params, laws;
     io::Provenance provenance;
     int unfinished = 0;                     ///< DEM runs whose packing is not at rest (--allow-unfinished)

@@ -124,14 +124,32 @@ ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
         // p_c_measured is p_c read at z_min_measured: another column or z_min would unpair them.
         if (c.measured && !c.pc_column.empty()) usage_error("--measured takes p_c from the row's p_c_measured: drop --pc-column");
         if (c.measured && c.z_min && !c.p_c) usage_error("--measured with --z-min needs --pc too (p_c_measured belongs to z_min_measured)");
+        if (c.measured && c.paper_values) usage_error("--measured and --paper-values are two different sets of ingredients: give one");
         const ParamsRow row = apply_params_row(table, c.row_key, c.pc_column, p);
         prov.param("params_row", double(row.row));
-        prov.param("p_c_column", c.measured ? std::string("p_c_measured") : row.p_c_column);
-        prov.param("z_min_source", std::string(c.measured ? "column z_min_measured" : row.z_min_from_column ? "column z_min" : "ad"));
-        if (c.measured) apply_measured_ingredients(table, row.row, p);
-        prov.param("ingredients", std::string(c.measured ? "measured (neighbour_bias, z_min_measured, p_c_measured)" : "fitted"));
-    } else if (c.measured) {
-        usage_error("--measured takes its ingredients from a --params row");
+        std::string ingredients = "fitted", z_min_source = row.z_min_from_column ? "column z_min" : "ad";
+        if (c.measured) {
+            apply_measured_ingredients(table, row.row, p);
+            ingredients = "measured (neighbour_bias, z_min_measured, p_c_measured)";
+            z_min_source = "column z_min_measured";
+        }
+        if (c.paper_values) {
+            // fitparams writes a non-adhesive case as Ad = 0; a table written by hand may say so in words.
+            const double ad = std::isfinite(row.ad) ? row.ad : lower(row.ad_text).rfind("non", 0) == 0 ? 0.0 : NAN;
+            const Preset* preset = preset_for_ad(ad);
+            if (!preset)
+                data_error(table.source, "line " + std::to_string(table.line_of(row.row)) + ", column ad: the paper gives its model's values "
+                           "at Ad = 12 and non-adhesive (0) only, not at '" + row.ad_text + "' (--paper-values)");
+            apply_preset(preset->name, p);
+            ingredients = std::string("the paper's values (preset ") + preset->name + ")";
+            z_min_source = "the preset";
+        }
+        prov.param("p_c_column", c.measured ? std::string("p_c_measured") : c.paper_values ? std::string("the preset") : row.p_c_column);
+        prov.param("z_min_source", z_min_source);
+        prov.param("ingredients", ingredients);
+    } else if (c.measured || c.paper_values) {
+        usage_error(std::string(c.measured ? "--measured takes its ingredients" : "--paper-values takes its case (sizes and Ad)") +
+                    " from a --params row");
     }
     if (c.sigma) p.sizes.sigma = *c.sigma;
     // Every size distribution (uniform, bimodal, table:FILE too) through the one parser.

@@ -41,13 +41,16 @@ struct ModelChoices {
     std::string params_file, row_key;      ///< --params FILE --row KEY (both or neither)
     std::string pc_column;                 ///< --pc-column ("" : p_c_model, else p_c)
     bool measured = false;                 ///< --measured: the row's measured ingredients too
+    bool paper_values = false;             ///< --paper-values: the row's case, the paper's values at its Ad (preset_for_ad)
     std::optional<std::string> distribution, omega_star, gap, include_next, redistribute, gap_scaling;
     std::optional<double> sigma, r_min, r_max, p_c, neighbour_bias;
     std::optional<int> z_min, max_neighbours;
 };
 
 /// The model's parameters by precedence: each explicit choice > the --params row > the --preset >
-/// ModelParams' defaults (the ad12 values, monodisperse). Reads the params file and records it,
+/// ModelParams' defaults (the ad12 values, monodisperse). With `paper_values` the row gives the
+/// case (sizes and Ad) and the preset of its Ad gives Ω*, p_c, z_min and the gap law (a bad-data
+/// error at an Ad the paper gives no values for); explicit choices still win. Reads the params file and records it,
 /// the row, the p_c column and where z_min came from in `prov`. Usage errors for bad words.
 ModelParams resolve_model_params(const ModelChoices& choices, io::Provenance& prov);
 

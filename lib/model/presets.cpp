@@ -10,8 +10,8 @@ namespace sizetopo::model {
 
 const std::vector<Preset>& presets() {
     static const std::vector<Preset> list = {
-        {"ad12", "Ad = 12: Omega* = 2.2 pi, p_c = 0.3, z_min = 2, d_s Rayleigh scale 1.28", 2.2, 0.3, 2, "rayleigh:1.28"},
-        {"non-adhesive", "jammed non-adhesive: Omega* = 3.2 pi, p_c = 0.41, z_min = 0, d_s uniform on [0, 1]", 3.2, 0.41, 0, "uniform:1"},
+        {"ad12", "Ad = 12: Omega* = 2.2 pi, p_c = 0.3, z_min = 2, d_s Rayleigh scale 1.28", 2.2, 0.3, 2, "rayleigh:1.28", 12},
+        {"non-adhesive", "jammed non-adhesive: Omega* = 3.2 pi, p_c = 0.41, z_min = 0, d_s uniform on [0, 1]", 3.2, 0.41, 0, "uniform:1", 0},
     };
     return list;
 }
@@ -29,6 +29,12 @@ void apply_preset(const std::string& name, ModelParams& p) {
         known += std::string(known.empty() ? "" : ", ") + preset.name;
     }
     usage_error("--preset: unknown preset '" + name + "' (known: " + known + ")");
+}
+
+const Preset* preset_for_ad(double ad) {
+    for (const Preset& preset : presets())
+        if (preset.ad == ad) return &preset;
+    return nullptr;
 }
 
 }  // namespace sizetopo::model

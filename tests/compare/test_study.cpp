@@ -78,10 +78,12 @@ void write_local(const std::string& path, const std::string& distribution, doubl
 }
 
 // An mc.h5 with phi uniform on [0.3, 0.5], n_b in {10, 12}, Z in {4, 6} (equal weights), run for `row`.
-void write_model(const std::string& path, const std::string& distribution, double sigma, const std::string& row, double v_c_max_share = NAN) {
+// `phi_lo` moves phi's range to [phi_lo, phi_lo + 0.2].
+void write_model(const std::string& path, const std::string& distribution, double sigma, const std::string& row, double v_c_max_share = NAN,
+                 double phi_lo = 0.3) {
     io::H5Out out;
     std::vector<double> edges, count, density;
-    for (int k = 0; k <= 20; ++k) edges.push_back(0.3 + 0.01 * k);
+    for (int k = 0; k <= 20; ++k) edges.push_back(phi_lo + 0.01 * k);
     for (int k = 0; k < 20; ++k) { count.push_back(100); density.push_back(5.0); }
     out.write("/pdf/phi_local/edges", edges);
     out.write("/pdf/phi_local/count", count);
@@ -461,6 +463,43 @@ TEST(CompareFigures, TheVariantIsDrawnAndTabledBesideThePapersModel) {
     const std::string md = report_markdown(s, {});
     EXPECT_NE(md.find("Gaussian σ = 0.4, Ad = 12, **variant**"), std::string::npos);
     EXPECT_NE(md.find("DEM against the model variant with measured ingredients"), std::string::npos);
+}
+
+TEST(CompareReport, ThePapersOwnValuesAreTabledTestedAndSetBesideOurFittedOnes) {
+    // The paper's values for the Ad = 12 case only (it gives none at 2.4), its φ_local on [0.6, 0.8]:
+    // far from the DEM's, where the fitted run's [0.3, 0.5] is not; n_b and Z as the fitted run's.
+    CompareOptions o = two_case_study(1).options;
+    write_model(dir() + "/p12.h5", "gaussian", 0.4, "ad=12,sigma=0.4,distribution=gaussian", NAN, 0.6);
+    o.paper_values = {dir() + "/p12.h5"};
+    testing::internal::CaptureStderr();
+    Study s = load_study(o);
+    compute_agreement(s);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(err.find("paper's values run"), std::string::npos) << "no warning for the Ad the paper gives no values for: " << err;
+    ASSERT_EQ(s.paper_rows.size(), 1u);
+    EXPECT_EQ(s.paper_rows[0].key.ad, 12);
+    ASSERT_EQ(s.rows.size(), 2u);
+    EXPECT_GT(s.paper_rows[0].ks_phi, s.rows[1].ks_phi);
+    EXPECT_EQ(s.paper_rows[0].ks_nb, s.rows[1].ks_nb);
+    const std::string md = report_markdown(s, {});
+    EXPECT_NE(md.find("| Gaussian σ = 0.4, Ad = 12, **paper's values** |"), std::string::npos);
+    EXPECT_NE(md.find("DEM against the model at the paper's own values (Ad = 12: Ω* = 2.2π, p_c = 0.3, z_min = 2, gap law rayleigh:1.28; "
+                      "non-adhesive: Ω* = 3.2π, p_c = 0.41, z_min = 0, gap law uniform:1)"), std::string::npos);
+    EXPECT_NE(md.find("at the 1 case the paper gives values for, the cases where each is the closer to the DEM (fitted / paper's): "
+                      "KS φ_local 1 / 0, KS n_b 0 / 0, KS Z 0 / 0, profile φ_local 0 / 0"), std::string::npos)
+        << md.substr(0, 3000);
+    const std::string csv = agreement_table(s).str();
+    EXPECT_NE(csv.find(",paper_values,"), std::string::npos);
+    // The paper's claims of its model are tested on these runs too, beside ours.
+    int paper_rows = 0;
+    for (const Claim& c : evaluate_claims(s))
+        if (c.claim.rfind("model at the paper's values vs DEM: ", 0) == 0) {
+            ++paper_rows;
+            EXPECT_EQ(c.n, 1) << c.claim;
+        }
+    EXPECT_EQ(paper_rows, 6);
+    for (const Claim& c : evaluate_claims(two_case_study(1)))
+        EXPECT_EQ(c.claim.find("paper's values"), std::string::npos) << "no rows without such runs: " << c.claim;
 }
 
 TEST(CompareReport, AModelPhiGlobalHeldByOneCellIsNotUsed) {

@@ -115,3 +115,51 @@ TEST(ModelChoices, MeasuredIngredientsFromTheRow) {
     EXPECT_THROW(resolve_model_params(alone, prov), Error);
     std::filesystem::remove(path);
 }
+
+TEST(ModelChoices, ThePapersValuesAtTheRowsAd) {
+    const auto path = std::filesystem::temp_directory_path() / ("sizetopo_paper_values_" + std::to_string(::getpid()) + ".csv");
+    {
+        std::ofstream f(path);   // fitted values far from the paper's, so that every one is seen replaced
+        f << "ad,sigma,distribution,omega_tot_mean,p_c,ds_model,ds_scale,z_min\n"
+             "12,0.4,lognormal,6.5,0.06,rayleigh,1.1,2\n"
+             "0,0.2,gaussian,10.0,0.35,rayleigh,0.36,0\n"
+             "2.4,0.4,gaussian,8.0,0.11,rayleigh,0.85,2\n";
+    }
+    io::Provenance prov;
+    ModelChoices c;
+    c.params_file = path.string();
+    c.paper_values = true;
+    c.row_key = "0";   // Ad = 12: the paper's Monte Carlo example (2.2π, 0.3, z_min 2, Rayleigh 1.28)
+    const ModelParams ad12 = resolve_model_params(c, prov);
+    EXPECT_NEAR(ad12.omega_star, 2.2 * std::numbers::pi, 1e-12);
+    EXPECT_EQ(ad12.p_c, 0.3);
+    EXPECT_EQ(ad12.z_min, 2);
+    EXPECT_EQ(ad12.gap, "rayleigh:1.28");
+    EXPECT_EQ(ad12.sizes.kind, SizeKind::lognormal) << "the case's sizes from the row";
+    EXPECT_EQ(ad12.sizes.sigma, 0.4);
+    c.row_key = "1";   // non-adhesive: the jammed values (3.2π, 0.41, z_min 0, uniform on [0, r_p0])
+    const ModelParams jammed = resolve_model_params(c, prov);
+    EXPECT_NEAR(jammed.omega_star, 3.2 * std::numbers::pi, 1e-12);
+    EXPECT_EQ(jammed.p_c, 0.41);
+    EXPECT_EQ(jammed.z_min, 0);
+    EXPECT_EQ(jammed.gap, "uniform:1");
+    EXPECT_EQ(jammed.sizes.kind, SizeKind::gaussian);
+    EXPECT_EQ(jammed.sizes.sigma, 0.2);
+    c.p_c = 0.25;      // explicit options still win
+    EXPECT_EQ(resolve_model_params(c, prov).p_c, 0.25);
+    c.p_c.reset();
+    c.row_key = "2";   // the paper gives no values at Ad = 2.4: named, not guessed
+    try {
+        resolve_model_params(c, prov);
+        ADD_FAILURE() << "no error at Ad = 2.4";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not at '2.4'"), std::string::npos) << e.what();
+    }
+    c.row_key = "0";
+    c.measured = true;  // two sets of ingredients at once
+    EXPECT_THROW(resolve_model_params(c, prov), Error);
+    ModelChoices alone;  // the case comes from a row
+    alone.paper_values = true;
+    EXPECT_THROW(resolve_model_params(alone, prov), Error);
+    std::filesystem::remove(path);
+}

@@ -57,9 +57,12 @@ for ad in $ads; do
     [ \"\$(h5attr \$mc /parameters/redistribute)\" = occlusion ] &&
     [ \"\$(csvcol $root/fit/gaps/gaussian_sigma0.3_ad$ad.csv count | awk '{s+=\$1} END{print s}')\" -gt 0 ]"
 done
-check "agreement.csv compares each case with its model run, then with the variant's" bash -c "
-  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '$ads $ads ' ] &&
-  [ \"\$(csvcol $root/compare/agreement.csv model_kind | uniq -c | awk '{printf \"%s%s \", \$1, \$2}')\" = '3paper 3variant ' ] &&
+# The paper's own values exist at Ad = 12 (and non-adhesive) only: one paper_values row, at Ad = 12,
+# whose model run has the paper's Ω* = 2.2π and p_c = 0.3.
+check "agreement.csv compares each case with its model run, then with the variant's, then Ad = 12 with the paper's values" bash -c "
+  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '$ads $ads 12 ' ] &&
+  [ \"\$(csvcol $root/compare/agreement.csv model_kind | uniq -c | awk '{printf \"%s%s \", \$1, \$2}')\" = '3paper 3variant 1paper_values ' ] &&
+  [ \"\$(h5attr $root/mc/gaussian_sigma0.3_ad12.paper.h5 /parameters/omega_star_over_pi)\" = 2.2 ] && [ \"\$(h5attr $root/mc/gaussian_sigma0.3_ad12.paper.h5 /parameters/p_c)\" = 0.3 ] &&
   [ \"\$(csvcol $root/compare/agreement.csv distribution_matches | sort -u)\" = yes ] &&
   paste -d, <(csvcol $root/compare/agreement.csv case) <(csvcol $root/compare/agreement.csv model_case) | awk -F, '\$1!=\$2{exit 1}' &&
   for k in ks_phi ks_nb ks_z; do csvcol $root/compare/agreement.csv \$k | awk '!(\$1 >= 0 && \$1 <= 1){exit 1}' || exit 1; done"
@@ -73,20 +76,20 @@ check "claims.csv: the paper's claims, ⟨Ω_tot⟩ at Ad = 12 measured on the o
 check "the tiny study's report says it is a pipeline check (its deposits are not at rest)" \
   bash -c "k=\$(sed -n 's/^# unfinished_runs=\([1-3]\) of 3.*/\1/p' $root/fit/params.csv) && [ -n \"\$k\" ] &&
     grep -q \"^\*\*A pipeline check, not results:\*\* \$k of 3 DEM runs not at rest\" $root/compare/report.md"
-check "first run ran 3 deposits, 3 tessellations, 3 analyses, 4 fits (the study's, one per case), 3 model runs and 3 of the variant" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 4 6"
+check "first run ran 3 deposits, 3 tessellations, 3 analyses, 4 fits (the study's, one per case), 3 model runs, 3 of the variant and 1 at the paper's values" \
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "3 3 3 4 7"
 
 : > $log; m
 check "a second make runs nothing" test ! -s $log
 : > $log; m TESS_OPTS="--threads 1"
 check "changing TESS_OPTS re-runs tessellate and downstream only" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 3 3 4 6"
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 3 3 4 7"
 : > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8"
 check "changing LOCAL_OPTS re-runs localstats and downstream only" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 3 4 6"
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 3 4 7"
 : > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8" MC_OPTS="--bins 8"
 check "changing MC_OPTS re-runs only the model" \
-  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 0 0 6"
+  test "$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)" = "0 0 0 0 7"
 : > $log; m TESS_OPTS="--threads 1" LOCAL_OPTS="--bins 8" MC_OPTS="--bins 8" VARIANT_OPTS="--redistribute proportional"
 check "changing VARIANT_OPTS re-runs only the variant, which then has the paper's shares" bash -c "
   test '$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)' = '0 0 0 0 3' &&
@@ -104,8 +107,8 @@ check "each case's fit lists its own runs only, gives the study fit's row, and i
   done"
 touch $root/gaussian/sigma0.3/ad12/seed1/local.h5
 : > $log; m "${opts[@]}"
-check "a new run of one case re-makes the study's fit, that case's fit and its two model runs only" bash -c "
-  test '$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)' = '0 0 0 2 2' &&
+check "a new run of one case (Ad = 12) re-makes the study's fit, that case's fit and its three model runs only" bash -c "
+  test '$(count deposit) $(count tessellate) $(count localstats) $(count fitparams) $(count granocentric-mc)' = '0 0 0 2 3' &&
   [ $root/mc/gaussian_sigma0.3_ad12.h5 -nt $root/mc/gaussian_sigma0.3_ad2.4.h5 ]"
 make -s --no-print-directory tools VERSION=pipeline-relink-check > /dev/null 2>&1
 relinked=$("$SIZETOPO_BIN/compare" --version)
@@ -123,7 +126,7 @@ echo stale > $stamps/granocentric-mc && touch -d @0 $stamps/granocentric-mc
 make -s --no-print-directory $stamps/granocentric-mc > /dev/null
 make -s --no-print-directory tools $stamps/granocentric-mc VERSION=pipeline-relink-check > /dev/null 2>&1
 : > $log; m "${opts[@]}"; rc=$?
-check "a changed code stamp re-makes the model runs, a relink in between or not" test "$rc $(count fitparams) $(count granocentric-mc)" = "0 0 6"
+check "a changed code stamp re-makes the model runs, a relink in between or not" test "$rc $(count fitparams) $(count granocentric-mc)" = "0 0 7"
 cp -p $WORK/stamp.held $stamps/granocentric-mc
 check "code_stamp.sh tells two tools' code apart" \
   bash -c "[ \"\$(scripts/code_stamp.sh $SIZETOPO_BIN/convert)\" != \"\$(scripts/code_stamp.sh $SIZETOPO_BIN/compare)\" ]"
@@ -193,7 +196,7 @@ mv $gone/packing.h5 $WORK/held.h5
 check "FINISHED_ONLY=1: a run leaving the list re-makes the study's fit (its input list changed), no case fit, no model run, no deposit" bash -c "
   [ \"$(count deposit) $(count fitparams) $(count granocentric-mc)\" = '0 1 0' ] && [ ! -e $gone/packing.h5 ] &&
   [ \"\$(csvcol $root/fit/params.csv ad | tr '\n' ' ')\" = '0.48 12 ' ] &&
-  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '0.48 12 0.48 12 ' ]"
+  [ \"\$(csvcol $root/compare/agreement.csv ad | tr '\n' ' ')\" = '0.48 12 0.48 12 12 ' ]"
 scripts/publish_report.sh $root $WORK/published $gone > /dev/null
 check "publish_report.sh copies the report with its figures and tables and lists the runs left" bash -c "
   cmp <(sed 's|, SVG beside it)|, SVG in $root/compare/ after a run)|' $root/compare/report.md) $WORK/published/report.md && cmp $root/fit/params.csv $WORK/published/params.csv &&
