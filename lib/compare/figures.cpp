@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <set>
 #include "compare/claims.hpp"
 #include "compare/style.hpp"
@@ -45,17 +46,27 @@ Series key_entry(std::string title, SeriesStyle style, int dash = 1, int point_t
 }
 
 // "4 cases, 1–3 runs each, 1632–1734 bulk particles per case": the N and seeds of a caption.
-std::string cases_sentence(const Study& s) {
+// The indices of the cases a figure draws; `drawn` empty: every case.
+std::vector<size_t> drawn_or_all(const Study& s, const std::vector<size_t>& drawn) {
+    if (!drawn.empty()) return drawn;
+    std::vector<size_t> all(s.cases.size());
+    std::iota(all.begin(), all.end(), size_t(0));
+    return all;
+}
+
+std::string cases_sentence(const Study& s, const std::vector<size_t>& drawn = {}) {
     int rmin = 1 << 30, rmax = 0;
     size_t pmin = size_t(-1), pmax = 0;
-    for (const auto& c : s.cases) {
+    const auto indices = drawn_or_all(s, drawn);
+    for (size_t i : indices) {
+        const DemCase& c = s.cases[i];
         rmin = std::min(rmin, int(c.sources.size()));
         rmax = std::max(rmax, int(c.sources.size()));
         pmin = std::min(pmin, c.r.size());
         pmax = std::max(pmax, c.r.size());
     }
     auto span = [](auto a, auto b) { return a == b ? std::to_string(a) : std::to_string(a) + "–" + std::to_string(b); };
-    return std::to_string(s.cases.size()) + (s.cases.size() == 1 ? " case" : " cases") + ", " + span(rmin, rmax) +
+    return std::to_string(indices.size()) + (indices.size() == 1 ? " case" : " cases") + ", " + span(rmin, rmax) +
            (rmax == 1 ? " run (seed)" : " runs (seeds)") + " each, " + span(pmin, pmax) + " bulk particles per case, seeds pooled";
 }
 
@@ -89,11 +100,12 @@ std::string variant_words(const Study& s) {
 
 // Key entries explaining the DEM marker, per size distribution the dash of its model lines, and
 // the variant's line where the figure draws it.
-void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, const std::string& dem_text, bool variant_drawn = true) {
+void explain_points_and_lines(Figure& f, const Study& s, SeriesStyle dem_style, const std::string& dem_text, bool variant_drawn = true,
+                              const std::vector<size_t>& drawn = {}) {
     if (!dem_text.empty()) f.series.push_back(key_entry(dem_text, dem_style, 1, 6));
     const style::Palette pal = palette(s);
     std::set<std::pair<std::string, double>> sizes;
-    for (size_t i = 0; i < s.cases.size(); ++i)
+    for (size_t i : drawn_or_all(s, drawn))
         if (s.matched[i]) sizes.insert({s.cases[i].key.distribution, s.cases[i].key.sigma});
     for (const auto& [d, sigma] : sizes)
         f.series.push_back(key_entry("model, " + style::size_label(d, sigma), SeriesStyle::lines, pal.of({d, sigma, 0}).dash));
@@ -193,17 +205,36 @@ Figure omega_cdf_figure(const Study& s) {
     return f;
 }
 
+namespace {
+std::vector<size_t> fig7_cases(const Study& s) {
+    // The paper's Fig. 7 follows one σ (0.4) through the Ad: the σ whose cases span the most Ad (the largest σ on a tie),
+    // both distributions; every case where none spans two.
+    std::map<double, std::set<double>> ads_of_sigma;
+    for (const auto& c : s.cases) ads_of_sigma[c.key.sigma].insert(c.key.ad);
+    double sigma = NAN;
+    size_t most = 1;
+    for (const auto& [sg, ads] : ads_of_sigma)
+        if (ads.size() >= most && ads.size() > 1) { most = ads.size(); sigma = sg; }
+    std::vector<size_t> drawn;
+    for (size_t i = 0; i < s.cases.size(); ++i)
+        if (std::isnan(sigma) || s.cases[i].key.sigma == sigma) drawn.push_back(i);
+    return drawn;
+}
+}  // namespace
+
 Figure phi_pdf_figure(const Study& s) {
     const style::Palette pal = palette(s);
     Figure f;
     f.xlabel = "φ_{local}  (local packing fraction)";
     f.ylabel = "PDF  (per unit φ_{local})";
     f.y_range = std::make_pair(0.0, NAN);
+    const std::vector<size_t> drawn = fig7_cases(s);
     double phi_max = 0;
-    for (const auto& c : s.cases) for (double v : c.phi) if (std::isfinite(v)) phi_max = std::max(phi_max, v);
+    for (size_t i : drawn) for (double v : s.cases[i].phi) if (std::isfinite(v)) phi_max = std::max(phi_max, v);
     f.x_range = std::make_pair(0.0, std::min(1.0, std::ceil(10 * phi_max + 1) / 10));
     const double w = 0.02;
-    for (size_t i = 0; i < s.cases.size(); ++i) {
+    bool variant_drawn = false;
+    for (size_t i : drawn) {
         const auto look = pal.of(s.cases[i].key);
         std::map<long, double> h;
         for (double v : s.cases[i].phi) if (std::isfinite(v)) h[long(std::floor(v / w))] += 1;
@@ -220,12 +251,16 @@ Figure phi_pdf_figure(const Study& s) {
             std::vector<double> vx;
             for (size_t k = 0; k + 1 < v->phi_edges.size(); ++k) vx.push_back(0.5 * (v->phi_edges[k] + v->phi_edges[k + 1]));
             f.series.push_back(variant_line(vx, v->phi_density, look));
+            variant_drawn = true;
         }
     }
-    explain_points_and_lines(f, s, SeriesStyle::points, "DEM (histogram, bins of 0.02)");
-    f.caption = "Probability density of the local packing fraction φ_local: DEM (points, histogram of the bulk particles in bins of "
-                "0.02) and the model (broken line of the same colour, its dash by size distribution)" +
-                (any_variant(s) ? " and " + variant_words(s) : std::string()) + ". " + cases_sentence(s) + ".";
+    explain_points_and_lines(f, s, SeriesStyle::points, "DEM (histogram, bins of 0.02)", variant_drawn, drawn);
+    const bool every = drawn.size() == s.cases.size();
+    f.caption = "Probability density of the local packing fraction φ_local" +
+                (every ? std::string() : " at σ = " + num(s.cases[drawn.front()].key.sigma) + " for every Ad, as the paper's Fig. 7") +
+                ": DEM (points, histogram of the bulk particles in bins of 0.02) and the model (broken line of the same colour, its dash "
+                "by size distribution)" + (variant_drawn ? " and " + variant_words(s) : std::string()) + ". " + cases_sentence(s, drawn) +
+                (every ? std::string() : "; the other σ in agreement.csv (KS, W1)") + ".";
     return f;
 }
 

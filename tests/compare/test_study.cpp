@@ -502,6 +502,29 @@ TEST(CompareReport, ThePapersOwnValuesAreTabledTestedAndSetBesideOurFittedOnes) 
         EXPECT_EQ(c.claim.find("paper's values"), std::string::npos) << "no rows without such runs: " << c.claim;
 }
 
+TEST(CompareFigures, Fig7FollowsTheSigmaThatSpansTheMostAd) {
+    // σ = 0.4 at Ad = 12 and 2.4, σ = 0.1 at Ad = 12 only: Fig. 7 draws the two σ = 0.4 cases, as the paper's.
+    CompareOptions o = two_case_study(1).options;
+    write_local(dir() + "/c12_s01.h5", "gaussian", 0.1, 12, 0.3, 10, 12, 4, 6, 1000);
+    write_model(dir() + "/m12_s01.h5", "gaussian", 0.1, "ad=12,sigma=0.1,distribution=gaussian");
+    o.dem.push_back(dir() + "/c12_s01.h5");
+    o.model.push_back(dir() + "/m12_s01.h5");
+    Study s = load_study(o);
+    compute_agreement(s);
+    ASSERT_EQ(s.cases.size(), 3u);
+    const Figure f = phi_pdf_figure(s);
+    std::set<std::string> drawn;
+    for (const auto& se : f.series)
+        if (se.style == SeriesStyle::points && !se.key_only) drawn.insert(se.title);
+    EXPECT_EQ(drawn, (std::set<std::string>{"Gaussian σ = 0.4, Ad = 12", "Gaussian σ = 0.4, Ad = 2.4"}));
+    EXPECT_NE(f.caption.find("at σ = 0.4 for every Ad, as the paper's Fig. 7"), std::string::npos) << f.caption;
+    EXPECT_NE(f.caption.find("2 cases"), std::string::npos) << f.caption;
+    for (const auto& se : f.series) EXPECT_EQ(se.title.find("σ = 0.1"), std::string::npos) << "no key entry of the other σ: " << se.title;
+    // One σ through the Ad already: every case, no σ named.
+    const Figure all = phi_pdf_figure(two_case_study(1));
+    EXPECT_EQ(all.caption.find("as the paper's Fig. 7"), std::string::npos);
+}
+
 TEST(CompareReport, AModelPhiGlobalHeldByOneCellIsNotUsed) {
     // The variant's run records that one cell holds 5 % of its volume: its phi_global is left out
     // (NaN in the table, named in the report); the paper's model (0.02 %) keeps its value.
