@@ -44,7 +44,6 @@ bool is_under(const fs::path& p, const fs::path& dir) {
     return !rel.empty() && *rel.begin() != "..";
 }
 
-// "- **DEM against the model:** ..." over agreement rows (nothing without rows with a model).
 // The paper's own parameter values, from the presets granocentric-mc --paper-values takes them from.
 std::string paper_values_text() {
     std::string words;
@@ -54,6 +53,7 @@ std::string paper_values_text() {
     return words;
 }
 
+// "- **DEM against the model:** ..." over agreement rows (nothing without rows with a model).
 std::string against_model(const std::vector<Agreement>& rows, const std::string& model) {
     std::vector<double> ks, ks_nb, ks_z, crit_ratio, prof_phi, prof_z, prof_nb, dphi;
     size_t unconverged = 0;   // model runs whose phi_global one cell holds (ModelCase::phi_global_converged)
