@@ -88,26 +88,32 @@ std::string fitted_or_paper_values(const Study& s) {
     const Distance distances[] = {{"KS φ_local", &Agreement::ks_phi}, {"KS n_b", &Agreement::ks_nb}, {"KS Z", &Agreement::ks_z},
                                   {"profile φ_local", &Agreement::profile_phi}, {"profile Z", &Agreement::profile_z},
                                   {"profile n_b", &Agreement::profile_nb}};
-    std::vector<std::pair<const Agreement*, const Agreement*>> pairs;   // (fitted, paper's values) of one case
+    // (fitted, paper's values) of one case, per Ad: the paper's values differ between its Ad, and so do the answers.
+    std::map<double, std::vector<std::pair<const Agreement*, const Agreement*>>> pairs_at;
     for (size_t i = 0, k = 0; i < s.cases.size() && i < s.matched_paper.size(); ++i) {
         if (!s.matched_paper[i]) continue;
         const Agreement& paper = s.paper_rows[k++];
-        if (i < s.rows.size() && s.rows[i].distribution_matches && std::isfinite(s.rows[i].ks_phi)) pairs.emplace_back(&s.rows[i], &paper);
+        if (i < s.rows.size() && s.rows[i].distribution_matches && std::isfinite(s.rows[i].ks_phi))
+            pairs_at[s.cases[i].key.ad].emplace_back(&s.rows[i], &paper);
     }
-    if (pairs.empty()) return "";
-    std::string words;
-    for (const Distance& d : distances) {
-        int fitted = 0, paper = 0;
-        for (const auto& [f, p] : pairs) {
-            if (!std::isfinite(f->*d.of) || !std::isfinite(p->*d.of)) continue;
-            fitted += f->*d.of < p->*d.of;
-            paper += p->*d.of < f->*d.of;
+    if (pairs_at.empty()) return "";
+    std::string per_ad;
+    for (const auto& [ad, pairs] : pairs_at) {
+        std::string words;
+        for (const Distance& d : distances) {
+            int fitted = 0, paper = 0;
+            for (const auto& [f, p] : pairs) {
+                if (!std::isfinite(f->*d.of) || !std::isfinite(p->*d.of)) continue;
+                fitted += f->*d.of < p->*d.of;
+                paper += p->*d.of < f->*d.of;
+            }
+            words += std::string(words.empty() ? "" : ", ") + d.name + " " + std::to_string(fitted) + " / " + std::to_string(paper);
         }
-        words += std::string(words.empty() ? "" : ", ") + d.name + " " + std::to_string(fitted) + " / " + std::to_string(paper);
+        per_ad += std::string(per_ad.empty() ? "" : "; ") + style::ad_label(ad) + " (" + std::to_string(pairs.size()) +
+                  (pairs.size() == 1 ? " case" : " cases") + "): " + words;
     }
-    return "- **Our fitted values or the paper's?** Both in the paper's construction, at the " + std::to_string(pairs.size()) +
-           (pairs.size() == 1 ? " case" : " cases") +
-           " the paper gives values for, the cases where each is the closer to the DEM (fitted / paper's): " + words + ".\n";
+    return "- **Our fitted values or the paper's?** Both in the paper's construction, at each Ad the paper gives values for, the "
+           "cases where each is the closer to the DEM (fitted / paper's): " + per_ad + ".\n";
 }
 
 std::string summary(const Study& s, const std::vector<Claim>& claims) {

@@ -485,8 +485,8 @@ TEST(CompareReport, ThePapersOwnValuesAreTabledTestedAndSetBesideOurFittedOnes) 
     EXPECT_NE(md.find("| Gaussian σ = 0.4, Ad = 12, **paper's values** |"), std::string::npos);
     EXPECT_NE(md.find("DEM against the model at the paper's own values (Ad = 12: Ω* = 2.2π, p_c = 0.3, z_min = 2, gap law rayleigh:1.28; "
                       "non-adhesive: Ω* = 3.2π, p_c = 0.41, z_min = 0, gap law uniform:1)"), std::string::npos);
-    EXPECT_NE(md.find("at the 1 case the paper gives values for, the cases where each is the closer to the DEM (fitted / paper's): "
-                      "KS φ_local 1 / 0, KS n_b 0 / 0, KS Z 0 / 0, profile φ_local 0 / 0"), std::string::npos)
+    EXPECT_NE(md.find("at each Ad the paper gives values for, the cases where each is the closer to the DEM (fitted / paper's): "
+                      "Ad = 12 (1 case): KS φ_local 1 / 0, KS n_b 0 / 0, KS Z 0 / 0, profile φ_local 0 / 0"), std::string::npos)
         << md.substr(0, 3000);
     const std::string csv = agreement_table(s).str();
     EXPECT_NE(csv.find(",paper_values,"), std::string::npos);
