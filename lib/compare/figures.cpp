@@ -367,7 +367,10 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     std::map<double, std::vector<double>> values_at_ad;   // sorted y of the points at one Ad
     for (size_t r = 0; r < t.rows.size(); ++r) values_at_ad[keys[r].ad].push_back(t.number(r, column) * scale);
     for (auto& [ad, v] : values_at_ad) std::sort(v.begin(), v.end());
-    // Points are labelled by their size distribution; with a single one (the key names it) by Ad.
+    // Points are labelled by their size distribution; with a single one (the key names it) by Ad. A stack of more than
+    // max_labels labels at one Ad runs off the plot (nine cases at Ad = 12): there the key's point types tell them apart.
+    constexpr size_t max_labels = 3;
+    bool unlabelled = false;
     std::set<std::string> sizes;
     for (size_t r = 0; r < t.rows.size(); ++r) sizes.insert(style::size_label(keys[r].distribution, keys[r].sigma));
     for (size_t r = 0; r < t.rows.size(); ++r) {
@@ -381,11 +384,12 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
         f.series.push_back(p);
         const std::string size = style::size_label(keys[r].distribution, keys[r].sigma);
         shown[size] = look.point_type;
+        const auto& ys = values_at_ad[keys[r].ad];
+        if (ys.size() > max_labels && sizes.size() > 1) { unlabelled = true; continue; }
         Series label = Series::of("", SeriesStyle::labels, {x}, {y});
         label.text = {sizes.size() == 1 ? style::ad_label(keys[r].ad) : size};
         label.rgb = look.rgb;
         // Left of the point, stacked by value among the points at the same Ad so that no two overlap.
-        const auto& ys = values_at_ad[keys[r].ad];
         const double rank = double(std::lower_bound(ys.begin(), ys.end(), y) - ys.begin()) - 0.5 * double(ys.size() - 1);
         label.options = "right offset char -1.2," + num(1.1 * rank);
         f.series.push_back(label);
@@ -465,8 +469,10 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     f.key = "outside below center vertical maxcols 1 box";
     f.caption = std::string(omega ? "The mean total solid angle ⟨Ω_tot⟩ (units of π)" : "The contact probability p_c (the Bernoulli reading the "
                             "model draws with, fitparams' p_c)") + " against Ad, one point per case of params.csv (mean ± SE, the runs' scatter pooled over the cases at its Ad where it "
-                "exists, as the laws weigh it; labelled "
-                "by size distribution and σ, coloured by Ad; the non-adhesive case at Ad = 10⁻⁵ as in the paper)" +
+                "exists, as the laws weigh it; labelled by size distribution and σ" +
+                (unlabelled ? " where an Ad has at most " + std::to_string(max_labels) + " cases, elsewhere told apart by the key's point types"
+                            : std::string()) +
+                ", coloured by Ad; the non-adhesive case at Ad = 10⁻⁵ as in the paper)" +
                 (law_text.empty() ? std::string(", no law (laws.csv needs three or more Ad values)") : ", the exponential laws of laws.csv fitted "
                  "to all cases (" + law_text + "; coefficients ± one standard error in the key) drawn solid over the data's Ad range and dotted "
                  "beyond it") + ". Asterisks: the paper's values (" + num(ref_nonadh) + (omega ? "π" : "") + " non-adhesive, " + num(ref_ad12) +

@@ -745,6 +745,26 @@ TEST(CompareReport, EachRuleIsWrittenOnceAndEveryRowNamesItsOwn) {
     EXPECT_GT(shared, 0) << "some rows share a rule, so the list is shorter than the table";
 }
 
+TEST(CompareFigures, Fig5bLabelsItsPointsOnlyWhereFewShareAnAd) {
+    // Four size distributions at Ad = 12 (a stack of four labels runs off the plot), two at Ad = 2.4.
+    {
+        std::ofstream p(dir() + "/params_crowded.csv");
+        p << "ad,sigma,distribution,n_runs,n_particles,omega_tot_mean,omega_tot_sem,p_c,p_c_sem,ds_model,ds_scale\n";
+        for (double sigma : {0.1, 0.2, 0.3, 0.4}) p << "12," << sigma << ",gaussian,2,1000," << (2.0 + sigma / 4) * M_PI << ",0.01,0.06,0.001,rayleigh,1.2\n";
+        for (const char* d : {"gaussian", "lognormal"}) p << "2.4,0.4," << d << ",2,1000," << 2.56 * M_PI << ",0.01,0.11,0.001,rayleigh,0.85\n";
+    }
+    const Figure f = vs_ad_figure(two_case_study(1, dir() + "/params_crowded.csv"), AdPanel::omega);
+    std::multiset<double> labelled_at;
+    int points = 0;
+    for (const auto& se : f.series) {
+        if (se.style == SeriesStyle::labels) labelled_at.insert(se.x[0]);
+        if (se.style == SeriesStyle::errorbars) ++points;
+    }
+    EXPECT_EQ(points, 6);
+    EXPECT_EQ(labelled_at, (std::multiset<double>{2.4, 2.4})) << "labels at Ad = 2.4 only";
+    EXPECT_NE(f.caption.find("where an Ad has at most 3 cases, elsewhere told apart by the key's point types"), std::string::npos) << f.caption;
+}
+
 TEST(CompareReport, TheFittedParametersShowTheirOwnAndThePooledSE) {
     {
         std::ofstream p(dir() + "/params_pooled.csv");
