@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
         "sigma, Ad) with granocentric-mc runs (mc.h5): Kolmogorov-Smirnov and Wasserstein-1 distances between the "
         "phi_local, n_b and Z_local distributions, size-profile errors weighted by the DEM standard errors, global phi "
         "and mean Z; draws the paper's figures (gnuplot, PNG and SVG) and writes a Markdown report. A model run is "
-        "matched to a case by the --row it was run with (ad=...) and its distribution and sigma; a mismatch is warned "
-        "about and labelled in the table.",
+        "matched to a case by the Ad of its params.csv row (the case_ad it records, else its --row ad=...) and its "
+        "distribution and sigma; a mismatch is warned about and labelled in the table.",
         "  compare --dem runs/*/*/*/*/local.h5 --model runs/mc/*.h5 -o agreement.csv\n"
         "  compare --dem a/local.h5 b/local.h5 --model mc.h5 --params params.csv --laws laws.csv \\\n"
         "          --figures figs --report report.md --packing a/packing.h5 -o agreement.csv"};

@@ -135,6 +135,11 @@ void agree_exactly(const Study& s, const std::vector<ModelCase>& runs, std::vect
         if (v) rows.push_back(agree(c, *v, s.options.bin_width));
         else if (warn_missing && !runs.empty()) std::cerr << "compare: warning: no " << what << " run for DEM case " << c.key.legend() << "\n";
     }
+    // A run that belongs to no case is not used: say so (a case with none may be expected, a run without one is not).
+    for (const ModelCase& m : runs)
+        if (std::find(matched.begin(), matched.end(), &m) == matched.end())
+            std::cerr << "compare: warning: " << what << " run " << m.source << " (" << (m.ad_known ? m.key.legend() : "Ad unknown")
+                      << ") matches no DEM case: not used\n";
 }
 }  // namespace
 

@@ -6,18 +6,13 @@
 #include <vector>
 #include "compare/seed_statistics.hpp"
 #include "compare/study.hpp"
+#include "model/presets.hpp"
 
 namespace sizetopo::compare {
 
-/// The paper's own numbers (Liu, Chen, Wu & Li; section "Modified granocentric model"): used by
-/// the claims and drawn as reference marks on the figures.
-namespace paper {
-inline constexpr double omega_nonadhesive_over_pi = 3.2;  ///< <Omega_tot> of jammed non-adhesive packings (after Clusel et al. 2009)
-inline constexpr double omega_ad12_over_pi = 2.2;         ///< <Omega_tot> at Ad = 12 (Omega*_tot of its MC example)
-inline constexpr double p_c_nonadhesive = 0.41;           ///< after Clusel et al. 2009
-inline constexpr double p_c_ad12 = 0.3;                   ///< "around 0.3 for the adhesive particles"; the MC example at Ad = 12
-inline constexpr double rayleigh_ad12 = 1.28;             ///< Rayleigh scale of d_s / r_p0 at Ad = 12
-}  // namespace paper
+/// The paper's own numbers, used by the claims and drawn as reference marks on the figures: the
+/// ones granocentric-mc's presets hold.
+namespace paper = model::paper_values;
 
 /// Literature values the paper's claims are read against (its "adhesive loose packing" and
 /// "random loose packing"): drawn on the figures and used by the claims.

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <set>
 #include "compare/claims.hpp"
+#include "fit/pooled_scatter.hpp"
 #include "compare/style.hpp"
 #include "core/error.hpp"
 #include "fit/distribution_fit.hpp"
@@ -256,8 +257,15 @@ Figure phi_pdf_figure(const Study& s) {
     }
     explain_points_and_lines(f, s, SeriesStyle::points, "DEM (histogram, bins of 0.02)", variant_drawn, drawn);
     const bool every = drawn.size() == s.cases.size();
+    std::set<double> ads_drawn, ads_all;
+    for (size_t i : drawn) ads_drawn.insert(s.cases[i].key.ad);
+    for (const auto& c : s.cases) ads_all.insert(c.key.ad);
     f.caption = "Probability density of the local packing fraction φ_local" +
-                (every ? std::string() : " at σ = " + num(s.cases[drawn.front()].key.sigma) + " for every Ad, as the paper's Fig. 7") +
+                (every ? std::string()
+                       : " at σ = " + num(s.cases[drawn.front()].key.sigma) +
+                             (ads_drawn.size() == ads_all.size() ? std::string(" for every Ad")
+                                                                 : " at the " + std::to_string(ads_drawn.size()) + " Ad it was run at") +
+                             ", as the paper's Fig. 7") +
                 ": DEM (points, histogram of the bulk particles in bins of 0.02) and the model (broken line of the same colour, its dash "
                 "by size distribution)" + (variant_drawn ? " and " + variant_words(s) : std::string()) + ". " + cases_sentence(s, drawn) +
                 (every ? std::string() : "; the other σ in agreement.csv (KS, W1)") + ".";
@@ -352,8 +360,7 @@ Figure vs_ad_figure(const Study& s, AdPanel panel) {
     const char* sem = omega ? "omega_tot_sem" : "p_c_sem";
     const char* sem_pooled = omega ? "omega_tot_sem_pooled" : "p_c_sem_pooled";
     auto error_of = [&](size_t r) {
-        const double pooled = t.has(sem_pooled) ? t.number(r, sem_pooled) : NAN;
-        const double e = std::isfinite(pooled) ? pooled : t.has(sem) ? t.number(r, sem) : NAN;
+        const double e = fit::weight_se(t.has(sem_pooled) ? t.number(r, sem_pooled) : NAN, t.has(sem) ? t.number(r, sem) : NAN);
         return std::isfinite(e) ? e * scale : 0.0;
     };
     f.xlabel = "Ad  (adhesion number; non-adhesive placed at 10^{-5})";

@@ -133,9 +133,15 @@ ModelCase read_model(const io::H5In& in) {
         data_error(in.name(), "not a granocentric-mc output (no /parameters distribution or /pdf/phi_local)");
     m.key.sigma = ps.number("sigma").value_or(0.0);
     if (const std::string r = ps.as_text("redistribute"); !r.empty()) m.redistribution = r;
-    // Ad is not a model parameter: it is the case the parameters were fitted for (--row ad=...).
+    // Ad is not a model parameter: it is the case of the params.csv row the run was made from, which
+    // granocentric-mc records (param case_ad); a run of an older version says it in its --row ad=....
     for (const auto& rec : io::read_provenance(in)) {
         if (rec.get("tool") != "granocentric-mc") continue;
+        if (const double ad = number_or(rec.get("param.case_ad"), NAN); std::isfinite(ad)) {
+            m.key.ad = ad;
+            m.ad_known = true;
+            continue;
+        }
         const std::string row = option_value(rec.get("command_line"), "--row");
         std::istringstream s(row);
         for (std::string kv; std::getline(s, kv, ',');)

@@ -1,5 +1,6 @@
 // params.csv and laws.csv writers, and the law fits over groups.
 #include "fit/params_output.hpp"
+#include "fit/pooled_scatter.hpp"
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -100,13 +101,10 @@ std::vector<LawRow> fit_laws(const std::vector<GroupParams>& groups, const LawOp
                     ad.push_back(a);
                     x.push_back(form->abscissa(a));
                     y.push_back(quantity == "omega_tot" ? g->omega_tot_mean : g->p_c);
-                    // weights: the SE from the runs' scatter pooled at this Ad where there is one (a
-                    // group's own two runs would weigh it by luck), else the group's own
-                    const double pooled = quantity == "omega_tot" ? g->omega_tot_sem_pooled : g->p_c_sem_pooled;
-                    s.push_back(!options.weighted       ? 1.0
-                                : std::isfinite(pooled) ? pooled
-                                : quantity == "omega_tot" ? g->omega_tot_sem
-                                                          : g->p_c_sem);
+                    const bool omega = quantity == "omega_tot";
+                    s.push_back(!options.weighted ? 1.0
+                                                  : weight_se(omega ? g->omega_tot_sem_pooled : g->p_c_sem_pooled,
+                                                              omega ? g->omega_tot_sem : g->p_c_sem));
                 }
                 LawFitOptions fit_options;
                 fit_options.absolute_sigma = options.absolute_sigma && options.weighted;

@@ -24,4 +24,9 @@ struct PooledScatter {
 };
 PooledScatter pool_scatter(const std::vector<GroupSpread>& groups);
 
+/// The SE a group's mean counts with beside other groups (the laws in Ad weigh by it, Fig. 5b and
+/// 5d draw it): the runs' scatter pooled at its Ad where there is one (a group's own two runs would
+/// weigh it by luck), else the group's own SE.
+inline double weight_se(double pooled_se, double own_se) { return std::isfinite(pooled_se) ? pooled_se : own_se; }
+
 }  // namespace sizetopo::fit

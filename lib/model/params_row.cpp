@@ -79,7 +79,8 @@ ParamsRow apply_params_row(const io::CsvTable& t, const std::string& key, const 
     p.gap = model + ":" + io::format_double(scale);
     out.ad_text = trim(t.text(r, "ad"));
     double ad;
-    out.ad = io::parse_number(out.ad_text, ad) ? ad : NAN;
+    // fitparams writes a non-adhesive case as Ad = 0; a table written by hand may say so in words.
+    out.ad = io::parse_number(out.ad_text, ad) ? ad : lower(out.ad_text).rfind("non", 0) == 0 ? 0.0 : NAN;
     if (t.has("z_min")) {  // the z_min fitparams used for this row's p_c
         const double z = t.number(r, "z_min");
         if (!(z >= 0 && z == std::floor(z) && z <= 1000))
@@ -125,6 +126,8 @@ ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
         if (c.measured && !c.pc_column.empty()) usage_error("--measured takes p_c from the row's p_c_measured: drop --pc-column");
         if (c.measured && c.z_min && !c.p_c) usage_error("--measured with --z-min needs --pc too (p_c_measured belongs to z_min_measured)");
         if (c.measured && c.paper_values) usage_error("--measured and --paper-values are two different sets of ingredients: give one");
+        if (c.paper_values && !c.preset.empty()) usage_error("--paper-values takes the preset of the row's Ad: drop --preset");
+        if (c.paper_values && !c.pc_column.empty()) usage_error("--paper-values takes p_c from the preset: drop --pc-column");
         const ParamsRow row = apply_params_row(table, c.row_key, c.pc_column, p);
         prov.param("params_row", double(row.row));
         std::string ingredients = "fitted", z_min_source = row.z_min_from_column ? "column z_min" : "ad";
@@ -134,16 +137,18 @@ ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
             z_min_source = "column z_min_measured";
         }
         if (c.paper_values) {
-            // fitparams writes a non-adhesive case as Ad = 0; a table written by hand may say so in words.
-            const double ad = std::isfinite(row.ad) ? row.ad : lower(row.ad_text).rfind("non", 0) == 0 ? 0.0 : NAN;
-            const Preset* preset = preset_for_ad(ad);
+            const Preset* preset = preset_for_ad(row.ad);
             if (!preset)
                 data_error(table.source, "line " + std::to_string(table.line_of(row.row)) + ", column ad: the paper gives its model's values "
                            "at Ad = 12 and non-adhesive (0) only, not at '" + row.ad_text + "' (--paper-values)");
             apply_preset(preset->name, p);
-            ingredients = std::string("the paper's values (preset ") + preset->name + ")";
-            z_min_source = "the preset";
+            const bool overridden = c.omega_star || c.p_c || c.z_min || c.gap;
+            ingredients = std::string("the paper's values (preset ") + preset->name + ")" +
+                          (overridden ? ", explicit options over them" : "");
+            z_min_source = c.z_min ? "the option" : "the preset";
         }
+        // The case this row is: compare matches a model run to its DEM case by it.
+        if (std::isfinite(row.ad)) prov.param("case_ad", row.ad);
         prov.param("p_c_column", c.measured ? std::string("p_c_measured") : c.paper_values ? std::string("the preset") : row.p_c_column);
         prov.param("z_min_source", z_min_source);
         prov.param("ingredients", ingredients);

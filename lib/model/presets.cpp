@@ -5,13 +5,17 @@
 #include "model/presets.hpp"
 #include <numbers>
 #include "core/error.hpp"
+#include "io/provenance.hpp"
 
 namespace sizetopo::model {
 
 const std::vector<Preset>& presets() {
+    using namespace paper_values;
     static const std::vector<Preset> list = {
-        {"ad12", "Ad = 12: Omega* = 2.2 pi, p_c = 0.3, z_min = 2, d_s Rayleigh scale 1.28", 2.2, 0.3, 2, "rayleigh:1.28", 12},
-        {"non-adhesive", "jammed non-adhesive: Omega* = 3.2 pi, p_c = 0.41, z_min = 0, d_s uniform on [0, 1]", 3.2, 0.41, 0, "uniform:1", 0},
+        {"ad12", "Ad = 12: Omega* = 2.2 pi, p_c = 0.3, z_min = 2, d_s Rayleigh scale 1.28", omega_ad12_over_pi, p_c_ad12, 2,
+         "rayleigh:" + io::format_double(rayleigh_ad12), 12},
+        {"non-adhesive", "jammed non-adhesive: Omega* = 3.2 pi, p_c = 0.41, z_min = 0, d_s uniform on [0, 1]", omega_nonadhesive_over_pi,
+         p_c_nonadhesive, 0, "uniform:1", 0},
     };
     return list;
 }

@@ -79,8 +79,9 @@ void write_local(const std::string& path, const std::string& distribution, doubl
 
 // An mc.h5 with phi uniform on [0.3, 0.5], n_b in {10, 12}, Z in {4, 6} (equal weights), run for `row`.
 // `phi_lo` moves phi's range to [phi_lo, phi_lo + 0.2].
+// `case_ad`: the param case_ad granocentric-mc records (then `row` need not name the Ad).
 void write_model(const std::string& path, const std::string& distribution, double sigma, const std::string& row, double v_c_max_share = NAN,
-                 double phi_lo = 0.3) {
+                 double phi_lo = 0.3, const std::string& case_ad = "") {
     io::H5Out out;
     std::vector<double> edges, count, density;
     for (int k = 0; k <= 20; ++k) edges.push_back(phi_lo + 0.01 * k);
@@ -108,6 +109,7 @@ void write_model(const std::string& path, const std::string& distribution, doubl
     out.attr("/parameters", "sigma", sigma);
     io::Provenance p;  // the record granocentric-mc leaves: its command line names the --row
     io::ProvenanceRecord rec{{{"tool", "granocentric-mc"}, {"command_line", "granocentric-mc --params p.csv --row " + row}}};
+    if (!case_ad.empty()) rec.fields.emplace_back("param.case_ad", case_ad);
     p.input("p.csv", "0", {rec});
     p.write(out);
     out.commit(path);
@@ -469,13 +471,19 @@ TEST(CompareReport, ThePapersOwnValuesAreTabledTestedAndSetBesideOurFittedOnes) 
     // The paper's values for the Ad = 12 case only (it gives none at 2.4), its φ_local on [0.6, 0.8]:
     // far from the DEM's, where the fitted run's [0.3, 0.5] is not; n_b and Z as the fitted run's.
     CompareOptions o = two_case_study(1).options;
-    write_model(dir() + "/p12.h5", "gaussian", 0.4, "ad=12,sigma=0.4,distribution=gaussian", NAN, 0.6);
-    o.paper_values = {dir() + "/p12.h5"};
+    // Its Ad from the case_ad granocentric-mc records (its --row a number); a second run, of a case not in the study, is named.
+    write_model(dir() + "/p12.h5", "gaussian", 0.4, "0", NAN, 0.6, "12");
+    write_model(dir() + "/p0.h5", "gaussian", 0.4, "1", NAN, 0.6, "0");
+    o.paper_values = {dir() + "/p12.h5", dir() + "/p0.h5"};
     testing::internal::CaptureStderr();
     Study s = load_study(o);
     compute_agreement(s);
     const std::string err = testing::internal::GetCapturedStderr();
-    EXPECT_EQ(err.find("paper's values run"), std::string::npos) << "no warning for the Ad the paper gives no values for: " << err;
+    EXPECT_EQ(err.find("no paper's values run for DEM case"), std::string::npos) << "no warning for the Ad the paper gives no values for: " << err;
+    const auto unused = err.find("paper's values run " + dir() + "/p0.h5 (");
+    ASSERT_NE(unused, std::string::npos) << err;
+    EXPECT_NE(err.find(") matches no DEM case: not used", unused), std::string::npos) << err;
+    EXPECT_EQ(err.find("p12.h5"), std::string::npos) << "the matched run is not named: " << err;
     ASSERT_EQ(s.paper_rows.size(), 1u);
     EXPECT_EQ(s.paper_rows[0].key.ad, 12);
     ASSERT_EQ(s.rows.size(), 2u);

@@ -121,9 +121,10 @@ TEST(ModelChoices, ThePapersValuesAtTheRowsAd) {
     {
         std::ofstream f(path);   // fitted values far from the paper's, so that every one is seen replaced
         f << "ad,sigma,distribution,omega_tot_mean,p_c,ds_model,ds_scale,z_min\n"
-             "12,0.4,lognormal,6.5,0.06,rayleigh,1.1,2\n"
-             "0,0.2,gaussian,10.0,0.35,rayleigh,0.36,0\n"
-             "2.4,0.4,gaussian,8.0,0.11,rayleigh,0.85,2\n";
+             "12,0.4,lognormal,6.5,0.06,rayleigh,1.1,0\n"
+             "0,0.2,gaussian,10.0,0.35,rayleigh,0.36,2\n"
+             "2.4,0.4,gaussian,8.0,0.11,rayleigh,0.85,2\n"
+             "non-adhesive,0.3,lognormal,10.1,0.36,rayleigh,0.37,2\n";
     }
     io::Provenance prov;
     ModelChoices c;
@@ -145,9 +146,26 @@ TEST(ModelChoices, ThePapersValuesAtTheRowsAd) {
     EXPECT_EQ(jammed.gap, "uniform:1");
     EXPECT_EQ(jammed.sizes.kind, SizeKind::gaussian);
     EXPECT_EQ(jammed.sizes.sigma, 0.2);
+    c.row_key = "3";   // a non-adhesive case written in words is Ad = 0
+    const ModelParams words = resolve_model_params(c, prov);
+    EXPECT_EQ(words.p_c, 0.41);
+    EXPECT_EQ(words.z_min, 0);
+    EXPECT_EQ(words.sizes.kind, SizeKind::lognormal);
+    c.row_key = "1";
     c.p_c = 0.25;      // explicit options still win
-    EXPECT_EQ(resolve_model_params(c, prov).p_c, 0.25);
+    c.gap = "rayleigh:0.5";
+    const ModelParams over = resolve_model_params(c, prov);
+    EXPECT_EQ(over.p_c, 0.25);
+    EXPECT_EQ(over.gap, "rayleigh:0.5");
+    EXPECT_EQ(over.z_min, 0) << "the rest still the preset's";
     c.p_c.reset();
+    c.gap.reset();
+    c.preset = "ad12";  // the preset is the row's Ad's: another one is refused, not silently replaced
+    EXPECT_THROW(resolve_model_params(c, prov), Error);
+    c.preset.clear();
+    c.pc_column = "p_c_pooled";  // p_c is the preset's
+    EXPECT_THROW(resolve_model_params(c, prov), Error);
+    c.pc_column.clear();
     c.row_key = "2";   // the paper gives no values at Ad = 2.4: named, not guessed
     try {
         resolve_model_params(c, prov);

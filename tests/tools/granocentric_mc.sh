@@ -52,12 +52,15 @@ check "--params row by number; non-adhesive row gets z_min 0" bash -c "
   $MC --preset non-adhesive --distribution gaussian --sigma 0.2 --cells 20000 --summary b.csv -q && diff <(data a.csv) <(data b.csv) &&
   grep -q 'param.z_min=0' a.csv && grep -q 'input.*params.csv' a.csv"
 # --paper-values: the row's case at the paper's own values of its Ad (the presets), whatever the row's fitted ones.
-sed 's/^12,0.4,lognormal,3,15000,6.911503837897545,0.01,0.3,rayleigh,1.28/12,0.4,lognormal,3,15000,6.5,0.01,0.06,rayleigh,1.1/' params.csv > fitted.csv
+sed -e 's/^12,0.4,lognormal,3,15000,6.911503837897545,0.01,0.3,rayleigh,1.28/12,0.4,lognormal,3,15000,6.5,0.01,0.06,rayleigh,1.1/' \
+    -e 's/^non-adhesive,0.2,gaussian,3,15000,10.053096491487338,0.01,0.41,uniform,1/non-adhesive,0.2,gaussian,3,15000,10.1,0.01,0.35,rayleigh,0.36/' \
+    params.csv > fitted.csv
 printf 'ad,sigma,distribution,omega_tot_mean,p_c,ds_model,ds_scale\n2.4,0.4,gaussian,8.0,0.11,rayleigh,0.85\n' > ad24.csv
-check "--paper-values at Ad = 12 and non-adhesive equal the presets" bash -c "
+check "--paper-values at Ad = 12 and non-adhesive equal the presets, whatever the rows' fitted values" bash -c "
+  [ \$(diff params.csv fitted.csv | grep -c '^>') = 2 ] &&
   $MC --params fitted.csv --row 0 --paper-values --cells 20000 --summary a.csv -q &&
   $MC --preset ad12 --distribution lognormal --sigma 0.4 --cells 20000 --summary b.csv -q && diff <(data a.csv) <(data b.csv) &&
-  grep -q 'ingredients=the paper.s values (preset ad12)' a.csv &&
+  grep -q 'ingredients=the paper.s values (preset ad12)$' a.csv && grep -q 'param.case_ad=12$' a.csv &&
   $MC --params fitted.csv --row 1 --paper-values --cells 20000 --summary a.csv -q &&
   $MC --preset non-adhesive --distribution gaussian --sigma 0.2 --cells 20000 --summary b.csv -q && diff <(data a.csv) <(data b.csv)"
 expect_fail "--paper-values at an Ad the paper gives no values for" 3 "ad24.csv.*column ad.*not at '2.4'" $MC --params ad24.csv --row 0 --paper-values --cells 10
