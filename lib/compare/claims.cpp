@@ -803,6 +803,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
     for (const Quantity& q : quantities) {
         Claim c;
         c.claim = std::string(family.name) + ": ⟨" + q.name + "⟩(r) profiles";
+        c.of_model = true;
         c.paper = q.paper_profile;
         int ok = 0, n = 0;
         double worst = 0;
@@ -823,6 +824,7 @@ std::vector<Claim> evaluate_claims(const Study& s) {
     for (const Quantity& q : quantities) {
         Claim c;
         c.claim = std::string(family.name) + ": " + q.name + " distributions";
+        c.of_model = true;
         c.paper = q.paper_distribution;
         int ok = 0, n = 0;
         double worst = 0;

@@ -31,6 +31,7 @@ struct Claim {
     Verdict verdict = Verdict::no_data;
     double value = NAN, se = NAN, expected = NAN;  ///< numeric claims: ours, its SE, the paper's
     int n = 0;                                     ///< cases (number claims), or what the shape claim counts (cases, pairs, size distributions)
+    bool of_model = false;                         ///< a claim of the model against the DEM (not of the packings themselves)
 };
 
 /// Verdict of a number against the paper's: agrees when |ours - paper| <= t SE + half a unit of

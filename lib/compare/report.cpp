@@ -146,7 +146,9 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
               "paper's within half its last digit and is undecided beyond it.\n";
     int agree = 0, partly = 0, differ = 0, open = 0;
     std::string numbers, shapes;
-    std::map<Verdict, std::string> by_verdict;   // the shape claims, grouped
+    std::map<Verdict, std::string> by_verdict;   // the shape claims of the packings, grouped
+    int model_rows = 0;                           // the model's against the DEM: counted, named only where they hold
+    std::string model_holding;
     for (const auto& c : claims) {
         if (c.verdict == Verdict::no_data) continue;
         const bool numeric = std::isfinite(c.expected);
@@ -155,9 +157,16 @@ std::string summary(const Study& s, const std::vector<Claim>& claims) {
          : c.verdict == Verdict::undecided                            ? open
                                                                       : differ)++;
         if (numeric) numbers += "  - " + c.claim + ": ours " + c.ours + "; paper " + c.paper + " — **" + verdict_text(c.verdict) + "**\n";
-        else by_verdict[c.verdict] += std::string(by_verdict[c.verdict].empty() ? "" : "; ") + c.claim;
+        else if (c.of_model) {
+            ++model_rows;
+            if (c.verdict == Verdict::holds) model_holding += std::string(model_holding.empty() ? "" : "; ") + c.claim;
+        } else by_verdict[c.verdict] += std::string(by_verdict[c.verdict].empty() ? "" : "; ") + c.claim;
     }
     for (auto& [v, list] : by_verdict) shapes += "  - **" + verdict_text(v) + ":** " + list + ".\n";
+    if (model_rows)
+        shapes += "  - **the model against the DEM** (its φ_local, n_b and Z_local distributions and size profiles; table below): " +
+                  (model_holding.empty() ? "none of the " + std::to_string(model_rows) + " rows holds"
+                                         : "holds: " + model_holding + "; the other rows of " + std::to_string(model_rows) + " do not") + ".\n";
     md += "- **The paper's claims** (table below): " + std::to_string(agree) + " agree or hold, " + std::to_string(partly) +
           " agree in part of their cases, " + std::to_string(differ) + " differ or do not hold, " + std::to_string(open) +
           " undecided; the others have no data here.\n" + numbers + shapes;

@@ -498,6 +498,14 @@ TEST(CompareReport, ThePapersOwnValuesAreTabledTestedAndSetBesideOurFittedOnes) 
         << md.substr(0, 3000);
     const std::string csv = agreement_table(s).str();
     EXPECT_NE(csv.find(",paper_values,"), std::string::npos);
+    // The summary counts the model's rows on a line of their own, not in the lists of the packings' claims.
+    const auto model_line = md.find("  - **the model against the DEM** (its φ_local, n_b and Z_local distributions and size profiles; table below): ");
+    ASSERT_NE(model_line, std::string::npos) << md.substr(0, 3000);
+    EXPECT_NE(md.find(" 12 ", model_line), std::string::npos) << "six rows of each model family: " << md.substr(model_line, 400);
+    for (const char* list : {"  - **holds:** ", "  - **does not hold:** "})
+        if (const auto at = md.find(list); at != std::string::npos) {
+            EXPECT_EQ(md.substr(at, md.find('\n', at) - at).find("vs DEM"), std::string::npos) << md.substr(at, 400);
+        }
     // The paper's claims of its model are tested on these runs too, beside ours.
     int paper_rows = 0;
     for (const Claim& c : evaluate_claims(s))
