@@ -9,10 +9,10 @@
 #include <numeric>
 #include <set>
 #include "compare/claims.hpp"
-#include "fit/pooled_scatter.hpp"
 #include "compare/style.hpp"
 #include "core/error.hpp"
 #include "fit/distribution_fit.hpp"
+#include "fit/pooled_scatter.hpp"
 #include "fit/exp_law.hpp"
 #include "io/packing.hpp"
 #include "render/packing_render.hpp"

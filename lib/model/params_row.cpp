@@ -141,7 +141,7 @@ ModelParams resolve_model_params(const ModelChoices& c, io::Provenance& prov) {
             if (!preset)
                 data_error(table.source, "line " + std::to_string(table.line_of(row.row)) + ", column ad: the paper gives its model's values "
                            "at Ad = 12 and non-adhesive (0) only, not at '" + row.ad_text + "' (--paper-values)");
-            apply_preset(preset->name, p);
+            apply_preset(*preset, p);
             const bool overridden = c.omega_star || c.p_c || c.z_min || c.gap;
             ingredients = std::string("the paper's values (preset ") + preset->name + ")" +
                           (overridden ? ", explicit options over them" : "");

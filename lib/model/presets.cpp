@@ -20,16 +20,17 @@ const std::vector<Preset>& presets() {
     return list;
 }
 
+void apply_preset(const Preset& preset, ModelParams& p) {
+    p.omega_star = preset.omega_star_over_pi * std::numbers::pi;
+    p.p_c = preset.p_c;
+    p.z_min = preset.z_min;
+    p.gap = preset.gap;
+}
+
 void apply_preset(const std::string& name, ModelParams& p) {
     std::string known;
     for (const Preset& preset : presets()) {
-        if (name == preset.name) {
-            p.omega_star = preset.omega_star_over_pi * std::numbers::pi;
-            p.p_c = preset.p_c;
-            p.z_min = preset.z_min;
-            p.gap = preset.gap;
-            return;
-        }
+        if (name == preset.name) return apply_preset(preset, p);
         known += std::string(known.empty() ? "" : ", ") + preset.name;
     }
     usage_error("--preset: unknown preset '" + name + "' (known: " + known + ")");

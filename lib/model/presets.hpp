@@ -31,6 +31,8 @@ struct Preset {
 const std::vector<Preset>& presets();
 /// Sets Omega*, p_c, z_min and the gap law of `p` from preset `name`; usage error if unknown.
 void apply_preset(const std::string& name, ModelParams& p);
+/// Sets them from a preset already found (presets(), preset_for_ad).
+void apply_preset(const Preset& preset, ModelParams& p);
 /// The preset of the paper's values at adhesion number `ad` (0: non-adhesive), or nullptr: the
 /// paper gives its model's values at Ad = 12 and for jammed non-adhesive packings only.
 const Preset* preset_for_ad(double ad);
